@@ -9,6 +9,7 @@ use anyhow::{Context, Result};
 use tiny_skia::{FillRule, Paint, PathBuilder, Pixmap, Rect, Stroke, StrokeDash, Transform};
 
 use super::palette::{Rgb, WHITE};
+use super::place::Bounds;
 use super::text::{self, Align, Style};
 
 /// A figure being drawn.
@@ -202,24 +203,50 @@ impl Canvas {
         text::draw(&mut self.pixmap, s, x, baseline, align, style);
     }
 
-    /// Text on a white box (a label that stays readable over lines and fills).
-    pub fn label_boxed(&mut self, s: &str, x: f32, y: f32, align: Align, style: Style) {
-        let w = text::width(s, style);
-        let h = text::cap_height(style);
-        let left = match align {
-            Align::Left => x,
-            Align::Centre => x - w / 2.0,
-            Align::Right => x - w,
-        };
-        let pad = style.size * 0.18;
-        self.fill_rect(left - pad, y - h / 2.0 - pad * 1.4, w + 2.0 * pad, h + pad * 2.8, WHITE);
+    /// Text on a white box (a label that stays readable over lines and fills); the box is
+    /// [`label_bounds`], returned for the labels placed after it to avoid.
+    pub fn label_boxed(&mut self, s: &str, x: f32, y: f32, align: Align, style: Style) -> Bounds {
+        let (x0, y0, w, h) = label_rect(s, x, y, align, style);
+        self.fill_rect(x0, y0, w, h, WHITE);
         self.text_mid(s, x, y, align, style);
+        Bounds::new(x0, y0, x0 + w, y0 + h)
     }
 
     /// The figure as PNG bytes.
     pub fn png(&self) -> Result<Vec<u8>> {
         self.pixmap.encode_png().context("cannot encode the PNG")
     }
+}
+
+/// The white box [`Canvas::label_boxed`] draws under `s` centred vertically on `y`.
+pub fn label_bounds(s: &str, x: f32, y: f32, align: Align, style: Style) -> Bounds {
+    let (x0, y0, w, h) = label_rect(s, x, y, align, style);
+    Bounds::new(x0, y0, x0 + w, y0 + h)
+}
+
+/// The label's box as left, top, width, height.
+fn label_rect(s: &str, x: f32, y: f32, align: Align, style: Style) -> (f32, f32, f32, f32) {
+    let (left, w, h) = extent(s, x, align, style);
+    let pad = style.size * 0.18;
+    (left - pad, y - h / 2.0 - pad * 1.4, w + 2.0 * pad, h + pad * 2.8)
+}
+
+/// The box of `s` drawn by [`Canvas::text_mid`] at (`x`, `y`): its advance across, a capital
+/// letter's height down (descenders, rare in labels, hang below it).
+pub fn text_mid_bounds(s: &str, x: f32, y: f32, align: Align, style: Style) -> Bounds {
+    let (left, w, h) = extent(s, x, align, style);
+    Bounds::new(left, y - h / 2.0, left + w, y + h / 2.0)
+}
+
+/// The left edge, the width and the cap height of `s` anchored at `x`.
+fn extent(s: &str, x: f32, align: Align, style: Style) -> (f32, f32, f32) {
+    let w = text::width(s, style);
+    let left = match align {
+        Align::Left => x,
+        Align::Centre => x - w / 2.0,
+        Align::Right => x - w,
+    };
+    (left, w, text::cap_height(style))
 }
 
 /// A path through `points` (closed if asked); `None` for fewer than two points.

@@ -10,6 +10,8 @@
 //!   patterns);
 //! - [`legend`]: a key of colour swatches and labels;
 //! - [`frame`]: a figure's title and the notes' section it illustrates;
+//! - [`place`]: label placement, the best of a few candidate boxes that overlaps no text or
+//!   mark already placed;
 //! - [`view`]: scene coordinates fitted onto a rectangle of the canvas (the hidden-surface
 //!   figures' screen views);
 //! - [`chart`]: axes with ticks and units, linear and log scales, lines, markers and a legend
@@ -28,6 +30,7 @@ pub mod chart;
 pub mod frame;
 pub mod legend;
 pub mod palette;
+pub mod place;
 pub mod text;
 pub mod view;
 

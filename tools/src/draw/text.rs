@@ -65,7 +65,7 @@ pub struct Style {
 
 impl Style {
     /// Regular text of `size` pixels in `colour`.
-    pub fn new(size: f32, colour: Rgb) -> Style {
+    pub const fn new(size: f32, colour: Rgb) -> Style {
         Style { size, weight: Weight::Regular, colour }
     }
 

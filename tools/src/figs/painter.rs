@@ -14,14 +14,16 @@
 
 use anyhow::{Result, bail};
 use chiaro::corpus::cases::painter::PainterCase;
-use chiaro::hidden::painter::{PainterOptions, depth_sort_with, paint};
+use chiaro::hidden::painter::{PaintedPiece, PainterOptions, depth_sort_with, paint};
 use chiaro::scene::Scene;
 use chiaro::trace::{NoTrace, PainterStep, PainterTest, Step};
 
+use crate::draw::canvas::{label_bounds, text_mid_bounds};
 use crate::draw::cells::{Cell, Grid};
 use crate::draw::frame::{self, SMALL, TOP};
 use crate::draw::legend::{self, Entry, Swatch};
 use crate::draw::palette::{ACCENT, INK, MUTED, RULE, WHITE};
+use crate::draw::place::{self, Bounds};
 use crate::draw::text::Style;
 use crate::draw::{Align, Canvas};
 use crate::figs::num;
@@ -189,8 +191,154 @@ pub fn at(grid: &Grid, x: f64, y: f64) -> (f32, f32) {
     (grid.x as f32 + x as f32 * grid.cell as f32, grid.y as f32 + y as f32 * grid.cell as f32)
 }
 
-/// Draws the picture and the story of `case`'s trace `steps`.
-pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usize>) -> Result<()> {
+/// The points of cell (col, row) where its colour shows: away from its middle (where a number
+/// may sit) and from its edges (where outlines run). The figure keeps its labels off them where
+/// it can, and the test reads the cells' colours there.
+pub fn probes(grid: &Grid, col: usize, row: usize) -> [(f32, f32); 3] {
+    let (x, y, side) = grid.rect(col, row);
+    let (x, y, q) = (x as f32, y as f32, side as f32 / 4.0);
+    [(x + q, y + q), (x + 3.0 * q, y + q), (x + q, y + 3.0 * q)]
+}
+
+/// Where a paint-order number goes: the pixel kept by piece `k` nearest the middle of all it
+/// kept (the middle itself may lie in another piece's), or the piece's vertex average when it
+/// kept none.
+fn number_at(g: &Grid, owner: &[Option<usize>], k: usize, piece: &PaintedPiece) -> (f32, f32) {
+    let w = g.cols;
+    let mine: Vec<(f64, f64)> = (0..owner.len())
+        .filter(|&i| owner[i] == Some(k))
+        .map(|i| ((i % w) as f64 + 0.5, (i / w) as f64 + 0.5))
+        .collect();
+    let (x, y) = if mine.is_empty() {
+        let n = piece.vertices.len() as f64;
+        (
+            piece.vertices.iter().map(|v| v.x).sum::<f64>() / n,
+            piece.vertices.iter().map(|v| v.y).sum::<f64>() / n,
+        )
+    } else {
+        let n = mine.len() as f64;
+        let m = (mine.iter().map(|p| p.0).sum::<f64>() / n, mine.iter().map(|p| p.1).sum::<f64>() / n);
+        let d = |p: &(f64, f64)| (p.0 - m.0).hypot(p.1 - m.1);
+        *mine.iter().min_by(|a, b| d(a).total_cmp(&d(b))).expect("a pixel")
+    };
+    at(g, x, y)
+}
+
+/// Where a splitting line's label goes: beside a point of the line (its middle first, then
+/// nearer its ends), above it, below it, or to either side, inside the picture and clear of
+/// the `taken` boxes (the numbers, their names, the labels placed before); of those the place
+/// that hides the fewest of the cells' [`probes`], then the fewest points of the `outlines`.
+/// When no place is clear, centred above the middle.
+fn line_label_at(
+    g: &Grid,
+    text: &str,
+    style: Style,
+    (pa, pb): ((f32, f32), (f32, f32)),
+    taken: &[Bounds],
+    outlines: &[(f32, f32)],
+) -> (f32, f32, Align) {
+    let mut places = Vec::new();
+    for t in [0.5, 0.35, 0.65, 0.2, 0.8] {
+        let p = (pa.0 + (pb.0 - pa.0) * t, pa.1 + (pb.1 - pa.1) * t);
+        places.extend([
+            (p.0, p.1 - 20.0, Align::Centre),
+            (p.0, p.1 + 20.0, Align::Centre),
+            (p.0 + 14.0, p.1, Align::Left),
+            (p.0 - 14.0, p.1, Align::Right),
+        ]);
+    }
+    let boxes: Vec<Bounds> = places.iter().map(|p| label_bounds(text, p.0, p.1, p.2, style)).collect();
+    let area = Bounds::new(
+        g.x as f32,
+        g.y as f32,
+        (g.x + g.width() as i32) as f32,
+        (g.y + g.height() as i32) as f32,
+    );
+    let hidden = |b: &Bounds| {
+        let cells: usize = (0..g.rows)
+            .flat_map(|j| (0..g.cols).map(move |i| (i, j)))
+            .map(|(i, j)| probes(g, i, j).iter().filter(|p| b.contains(**p)).count())
+            .sum();
+        cells * 10_000 + outlines.iter().filter(|p| b.contains(**p)).count()
+    };
+    place::best(&boxes, taken, &area, hidden).map_or(places[0], |i| places[i])
+}
+
+/// The radius of a paint-order number's disc.
+const RADIUS: f32 = 22.0;
+/// The style of a piece's name under its number.
+const NAME: Style = Style::new(SMALL - 8.0, INK);
+/// The style of a splitting line's label.
+const LINE_LABEL: Style = Style::new(SMALL - 6.0, ACCENT);
+
+/// Where a piece's name goes: under its number's disc.
+fn name_at(centre: (f32, f32)) -> (f32, f32) {
+    (centre.0, centre.1 + RADIUS + 14.0)
+}
+
+/// Where the picture's text goes.
+#[derive(Debug)]
+struct Layout {
+    /// The centre of each painted piece's number, in paint order.
+    numbers: Vec<(f32, f32)>,
+    /// The boxes of the numbers' discs and names.
+    marks: Vec<Bounds>,
+    /// Each splitting line's label: its text, anchor and alignment.
+    labels: Vec<(String, f32, f32, Align)>,
+}
+
+/// Lays out the picture's text: the paint-order numbers at the middle of the pixels each
+/// painted piece kept, then each splitting line's label clear of them and of the labels before.
+fn layout(
+    g: &Grid,
+    order: &[PaintedPiece],
+    owner: &[Option<usize>],
+    painted: usize,
+    drawn: &[(Segment, Vec<&str>)],
+) -> Layout {
+    let numbers: Vec<(f32, f32)> =
+        order.iter().enumerate().take(painted).map(|(k, piece)| number_at(g, owner, k, piece)).collect();
+    let mut marks = Vec::new();
+    for (centre, piece) in numbers.iter().zip(order) {
+        marks.push(Bounds::around(*centre, RADIUS + 3.0));
+        let (nx, ny) = name_at(*centre);
+        marks.push(text_mid_bounds(&piece.name, nx, ny, Align::Centre, NAME).grow(2.0));
+    }
+    // The outlines drawn, as points a label should rather not hide.
+    let outlines: Vec<(f32, f32)> = order
+        .iter()
+        .flat_map(|piece| {
+            let pts: Vec<(f32, f32)> = piece.vertices.iter().map(|v| at(g, v.x, v.y)).collect();
+            (0..pts.len())
+                .flat_map(move |i| place::along(pts[i], pts[(i + 1) % pts.len()], 6.0))
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    let mut taken = marks.clone();
+    let mut labels = Vec::new();
+    for ((a, b), by) in drawn {
+        let names: Vec<String> = by.iter().map(|b| format!("{b}'s plane")).collect();
+        let text = names.join(", ");
+        let ends = (at(g, a.0, a.1), at(g, b.0, b.1));
+        let (x, y, align) = line_label_at(g, &text, LINE_LABEL, ends, &taken, &outlines);
+        taken.push(label_bounds(&text, x, y, align, LINE_LABEL));
+        labels.push((text, x, y, align));
+    }
+    Layout { numbers, marks, labels }
+}
+
+/// What the picture shows: the scene, the story, the pieces in paint order, how many of them
+/// are painted, and which piece owns each pixel.
+struct Sorted {
+    scene: Scene,
+    s: Story,
+    order: Vec<PaintedPiece>,
+    painted: usize,
+    owner: Vec<Option<usize>>,
+}
+
+/// Reads `case`'s trace `steps` and sorts its scene again untraced, for the pieces' vertices.
+fn sorted(case: &PainterCase, steps: &[Step]) -> Result<Sorted> {
     let scene = Scene::from_spec(&case.scene).map_err(|e| anyhow::anyhow!("scene: {e}"))?;
     if !steps.iter().any(|s| matches!(s, Step::Painter(_))) {
         bail!("the trace has no painter's steps to draw");
@@ -206,6 +354,30 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
         bail!("the trace's paint order differs from the sort's: the figure cannot show it");
     }
     let (owner, _) = paint(&scene, &order[..painted]);
+    Ok(Sorted { scene, s, order, painted, owner })
+}
+
+/// The splitting lines, each with the polygons whose planes cut along it (two cuts along one
+/// line share it and its label).
+fn split_lines(s: &Story) -> Vec<(Segment, Vec<&str>)> {
+    let mut drawn: Vec<(Segment, Vec<&str>)> = Vec::new();
+    for sp in &s.splits {
+        let Some(ends) = sp.ends else { continue };
+        let same = |e: &Segment| {
+            let close = |p: (f64, f64), q: (f64, f64)| (p.0 - q.0).hypot(p.1 - q.1) < 1e-6;
+            (close(e.0, ends.0) && close(e.1, ends.1)) || (close(e.0, ends.1) && close(e.1, ends.0))
+        };
+        match drawn.iter_mut().find(|(e, _)| same(e)) {
+            Some((_, by)) => by.push(&sp.by),
+            None => drawn.push((ends, vec![&sp.by])),
+        }
+    }
+    drawn
+}
+
+/// Draws the picture and the story of `case`'s trace `steps`.
+pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usize>) -> Result<()> {
+    let Sorted { scene, s, order, painted, owner } = sorted(case, steps)?;
     let (w, h) = (scene.viewport.width, scene.viewport.height);
 
     let title = match step {
@@ -229,50 +401,17 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
             c.stroke_polygon(&pts, MUTED, 1.5, Some(8.0));
         }
     }
-    // The splitting lines, across the polygon cut; two cuts along one line share a label.
-    let mut drawn: Vec<(Segment, Vec<&str>)> = Vec::new();
-    for sp in &s.splits {
-        let Some(ends) = sp.ends else { continue };
-        let same = |e: &Segment| {
-            let close = |p: (f64, f64), q: (f64, f64)| (p.0 - q.0).hypot(p.1 - q.1) < 1e-6;
-            (close(e.0, ends.0) && close(e.1, ends.1)) || (close(e.0, ends.1) && close(e.1, ends.0))
-        };
-        match drawn.iter_mut().find(|(e, _)| same(e)) {
-            Some((_, by)) => by.push(&sp.by),
-            None => drawn.push((ends, vec![&sp.by])),
-        }
+    // The splitting lines, across the polygon cut, and their labels.
+    let drawn = split_lines(&s);
+    let lay = layout(&g, &order[..], &owner, painted, &drawn);
+    for (((a, b), _), (text, x, y, align)) in drawn.iter().zip(&lay.labels) {
+        c.line(at(&g, a.0, a.1), at(&g, b.0, b.1), ACCENT, 5.0);
+        c.label_boxed(text, *x, *y, *align, LINE_LABEL);
     }
-    for ((a, b), by) in &drawn {
-        let (pa, pb) = (at(&g, a.0, a.1), at(&g, b.0, b.1));
-        c.line(pa, pb, ACCENT, 5.0);
-        let names: Vec<String> = by.iter().map(|b| format!("{b}'s plane")).collect();
-        let mid = ((pa.0 + pb.0) / 2.0, (pa.1 + pb.1) / 2.0);
-        c.label_boxed(&names.join(", "), mid.0, mid.1 - 20.0, Align::Centre, Style::new(SMALL - 6.0, ACCENT));
-    }
-    // The paint-order numbers, at the middle of the pixels each piece kept.
-    for (k, piece) in order.iter().enumerate().take(painted) {
-        let mine: Vec<(f64, f64)> = (0..owner.len())
-            .filter(|&i| owner[i] == Some(k))
-            .map(|i| ((i % w as usize) as f64 + 0.5, (i / w as usize) as f64 + 0.5))
-            .collect();
-        // The kept pixel nearest their middle (the middle itself may lie in another piece's).
-        let (x, y) = if mine.is_empty() {
-            let n = piece.vertices.len() as f64;
-            (
-                piece.vertices.iter().map(|v| v.x).sum::<f64>() / n,
-                piece.vertices.iter().map(|v| v.y).sum::<f64>() / n,
-            )
-        } else {
-            let n = mine.len() as f64;
-            let m = (mine.iter().map(|p| p.0).sum::<f64>() / n, mine.iter().map(|p| p.1).sum::<f64>() / n);
-            let d = |p: &(f64, f64)| (p.0 - m.0).hypot(p.1 - m.1);
-            *mine.iter().min_by(|a, b| d(a).total_cmp(&d(b))).expect("a pixel")
-        };
-        let centre = at(&g, x, y);
+    for ((k, piece), centre) in order.iter().enumerate().zip(lay.numbers) {
         let swapped = s.swapped.contains(&piece.name);
-        let r = 22.0;
-        c.disc(centre, r, WHITE);
-        c.circle(centre, r, if swapped { ACCENT } else { INK }, if swapped { 4.0 } else { 2.0 });
+        c.disc(centre, RADIUS, WHITE);
+        c.circle(centre, RADIUS, if swapped { ACCENT } else { INK }, if swapped { 4.0 } else { 2.0 });
         c.text_mid(
             &(k + 1).to_string(),
             centre.0,
@@ -280,7 +419,8 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
             Align::Centre,
             Style::new(SMALL - 2.0, INK).bold(),
         );
-        c.text_mid(&piece.name, centre.0, centre.1 + r + 14.0, Align::Centre, Style::new(SMALL - 8.0, INK));
+        let (nx, ny) = name_at(centre);
+        c.text_mid(&piece.name, nx, ny, Align::Centre, NAME);
     }
 
     // The story.
@@ -391,14 +531,11 @@ mod tests {
             for (j, row) in rows.iter().enumerate() {
                 for (i, ch) in row.chars().enumerate() {
                     let want = scene.index_of(&ch.to_string()).map_or(WHITE, polygon_colour);
-                    let (x, y, side) = g.rect(i, j);
                     // Points of the cell away from its middle (numbers) and its edges
-                    // (outlines); an outline may still cross one of them, not all three.
-                    let points = [(side / 4, side / 4), (3 * side / 4, side / 4), (side / 4, 3 * side / 4)];
-                    let hits = points
-                        .iter()
-                        .filter(|(dx, dy)| c.pixel(x as u32 + dx, y as u32 + dy) == want)
-                        .count();
+                    // (outlines), which the labels keep off where they can; an outline or a
+                    // label may still cover one or two of them, not all three.
+                    let hits =
+                        probes(&g, i, j).iter().filter(|p| c.pixel(p.0 as u32, p.1 as u32) == want).count();
                     assert!(hits >= 1, "{name}: pixel ({i}, {j}) is {ch}");
                 }
             }
@@ -408,6 +545,40 @@ mod tests {
         let s = story(&case.trace().unwrap(), true);
         assert_eq!(s.swapped, ["A"]);
         assert_eq!(s.painted, ["A", "B"]);
+    }
+
+    #[test]
+    fn the_splitting_lines_labels_cover_no_number_name_or_other_label() {
+        let mut labelled = 0;
+        for e in std::fs::read_dir(crate::replay::corpus_root().join("hidden/painter")).unwrap() {
+            let name = e.unwrap().file_name().to_string_lossy().into_owned();
+            let (case, scene) = case(&name);
+            let Case::Painter(p) = &case else { unreachable!() };
+            let sorted = sorted(p, &case.trace().unwrap()).unwrap();
+            let g = grid(scene.viewport.width, scene.viewport.height);
+            let lines = split_lines(&sorted.s);
+            let lay = layout(&g, &sorted.order, &sorted.owner, sorted.painted, &lines);
+            assert_eq!(lay.labels.len(), lines.len(), "{name}: a label per line");
+            let area = Bounds::new(
+                g.x as f32,
+                g.y as f32,
+                (g.x + g.width() as i32) as f32,
+                (g.y + g.height() as i32) as f32,
+            );
+            let boxes: Vec<Bounds> =
+                lay.labels.iter().map(|(t, x, y, a)| label_bounds(t, *x, *y, *a, LINE_LABEL)).collect();
+            for (k, b) in boxes.iter().enumerate() {
+                assert!(b.within(&area), "{name}: label {k} leaves the picture");
+                assert!(
+                    !lay.marks.iter().any(|m| m.overlaps(b)),
+                    "{name}: label {k} covers a number or a name"
+                );
+                assert!(!boxes[..k].iter().any(|o| o.overlaps(b)), "{name}: label {k} covers another label");
+                labelled += 1;
+            }
+        }
+        // The cycle's two lines and the interpenetrating pair's one.
+        assert!(labelled >= 3, "{labelled} labels checked");
     }
 
     #[test]
