@@ -281,8 +281,6 @@ fn name_at(centre: (f32, f32)) -> (f32, f32) {
 struct Layout {
     /// The centre of each painted piece's number, in paint order.
     numbers: Vec<(f32, f32)>,
-    /// The boxes of the numbers' discs and names.
-    marks: Vec<Bounds>,
     /// Each splitting line's label: its text, anchor and alignment.
     labels: Vec<(String, f32, f32, Align)>,
 }
@@ -298,12 +296,6 @@ fn layout(
 ) -> Layout {
     let numbers: Vec<(f32, f32)> =
         order.iter().enumerate().take(painted).map(|(k, piece)| number_at(g, owner, k, piece)).collect();
-    let mut marks = Vec::new();
-    for (centre, piece) in numbers.iter().zip(order) {
-        marks.push(Bounds::around(*centre, RADIUS + 3.0));
-        let (nx, ny) = name_at(*centre);
-        marks.push(text_mid_bounds(&piece.name, nx, ny, Align::Centre, NAME).grow(2.0));
-    }
     // The outlines drawn, as points a label should rather not hide.
     let outlines: Vec<(f32, f32)> = order
         .iter()
@@ -314,7 +306,7 @@ fn layout(
                 .collect::<Vec<_>>()
         })
         .collect();
-    let mut taken = marks.clone();
+    let mut taken = marks(&numbers, order);
     let mut labels = Vec::new();
     for ((a, b), by) in drawn {
         let names: Vec<String> = by.iter().map(|b| format!("{b}'s plane")).collect();
@@ -324,7 +316,18 @@ fn layout(
         taken.push(label_bounds(&text, x, y, align, LINE_LABEL));
         labels.push((text, x, y, align));
     }
-    Layout { numbers, marks, labels }
+    Layout { numbers, labels }
+}
+
+/// The boxes of the numbers' discs and of the names under them.
+fn marks(numbers: &[(f32, f32)], order: &[PaintedPiece]) -> Vec<Bounds> {
+    let mut marks = Vec::new();
+    for (centre, piece) in numbers.iter().zip(order) {
+        marks.push(Bounds::around(*centre, RADIUS + 3.0));
+        let (nx, ny) = name_at(*centre);
+        marks.push(text_mid_bounds(&piece.name, nx, ny, Align::Centre, NAME).grow(2.0));
+    }
+    marks
 }
 
 /// What the picture shows: the scene, the story, the pieces in paint order, how many of them
@@ -570,7 +573,7 @@ mod tests {
             for (k, b) in boxes.iter().enumerate() {
                 assert!(b.within(&area), "{name}: label {k} leaves the picture");
                 assert!(
-                    !lay.marks.iter().any(|m| m.overlaps(b)),
+                    !marks(&lay.numbers, &sorted.order).iter().any(|m| m.overlaps(b)),
                     "{name}: label {k} covers a number or a name"
                 );
                 assert!(!boxes[..k].iter().any(|o| o.overlaps(b)), "{name}: label {k} covers another label");
