@@ -6,8 +6,10 @@
 //! the cell's own colour.
 
 use super::canvas::Canvas;
+use super::canvas::text_mid_bounds;
 use super::palette::{ACCENT, INK, MUTED, Rgb};
-use super::text::{Align, Style};
+use super::place::Bounds;
+use super::text::{self, Align, Style};
 
 /// A grid of `cols` × `rows` square cells, its top-left corner at (`x`, `y`).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -102,6 +104,30 @@ impl Grid {
             let (_, cy) = self.centre(0, row);
             canvas.text_mid(&row.to_string(), self.x as f32 - size * 0.5, cy, Align::Right, style);
         }
+    }
+
+    /// The boxes of the numbers [`Grid::index_labels`] draws at `size`, for labels to keep
+    /// clear of.
+    pub fn index_bounds(&self, size: f32) -> Vec<Bounds> {
+        let style = Style::new(size, MUTED);
+        let cap = text::cap_height(style);
+        let mut out = Vec::new();
+        for col in 0..self.cols {
+            let (cx, _) = self.centre(col, 0);
+            let baseline = self.y as f32 - size * 0.45;
+            out.push(text_mid_bounds(&col.to_string(), cx, baseline - cap / 2.0, Align::Centre, style));
+        }
+        for row in 0..self.rows {
+            let (_, cy) = self.centre(0, row);
+            out.push(text_mid_bounds(&row.to_string(), self.x as f32 - size * 0.5, cy, Align::Right, style));
+        }
+        out
+    }
+
+    /// The grid's box on the canvas.
+    pub fn bounds(&self) -> Bounds {
+        let (x, y) = (self.x as f32, self.y as f32);
+        Bounds::new(x, y, x + self.width() as f32, y + self.height() as f32)
     }
 
     /// A caption centred under the grid.

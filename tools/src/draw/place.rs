@@ -39,6 +39,13 @@ impl Bounds {
         self.x0 < o.x1 && o.x0 < self.x1 && self.y0 < o.y1 && o.y0 < self.y1
     }
 
+    /// The area the two boxes share, in square pixels.
+    pub fn overlap_area(&self, o: &Bounds) -> f32 {
+        let w = (self.x1.min(o.x1) - self.x0.max(o.x0)).max(0.0);
+        let h = (self.y1.min(o.y1) - self.y0.max(o.y0)).max(0.0);
+        w * h
+    }
+
     /// Whether the point lies in the box.
     pub fn contains(&self, p: (f32, f32)) -> bool {
         (self.x0..self.x1).contains(&p.0) && (self.y0..self.y1).contains(&p.1)
@@ -115,6 +122,8 @@ mod tests {
         // Touching is not overlapping.
         assert!(!Bounds::new(50.0, 0.0, 60.0, 10.0).overlaps(&taken[0]));
         assert!(Bounds::new(49.0, 0.0, 60.0, 10.0).overlaps(&taken[0]));
+        assert_eq!(Bounds::new(40.0, 45.0, 60.0, 70.0).overlap_area(&taken[0]), 50.0);
+        assert_eq!(Bounds::new(50.0, 0.0, 60.0, 10.0).overlap_area(&taken[0]), 0.0);
     }
 
     #[test]

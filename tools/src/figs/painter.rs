@@ -248,12 +248,7 @@ fn line_label_at(
         ]);
     }
     let boxes: Vec<Bounds> = places.iter().map(|p| label_bounds(text, p.0, p.1, p.2, style)).collect();
-    let area = Bounds::new(
-        g.x as f32,
-        g.y as f32,
-        (g.x + g.width() as i32) as f32,
-        (g.y + g.height() as i32) as f32,
-    );
+    let area = g.bounds();
     let hidden = |b: &Bounds| {
         let cells: usize = (0..g.rows)
             .flat_map(|j| (0..g.cols).map(move |i| (i, j)))
@@ -562,12 +557,7 @@ mod tests {
             let lines = split_lines(&sorted.s);
             let lay = layout(&g, &sorted.order, &sorted.owner, sorted.painted, &lines);
             assert_eq!(lay.labels.len(), lines.len(), "{name}: a label per line");
-            let area = Bounds::new(
-                g.x as f32,
-                g.y as f32,
-                (g.x + g.width() as i32) as f32,
-                (g.y + g.height() as i32) as f32,
-            );
+            let area = g.bounds();
             let boxes: Vec<Bounds> =
                 lay.labels.iter().map(|(t, x, y, a)| label_bounds(t, *x, *y, *a, LINE_LABEL)).collect();
             for (k, b) in boxes.iter().enumerate() {

@@ -19,11 +19,13 @@ use chiaro::scene::Scene;
 use chiaro::shade::{Method, PolygonShader, Shading, SpanEdges};
 use chiaro::trace::{LightStep, Recorder, ShadeStep, Step};
 
+use crate::draw::canvas::label_bounds;
 use crate::draw::cells::{Cell, Grid};
 use crate::draw::chart::{Axis, Chart};
 use crate::draw::frame::{self, LABEL, SMALL, TOP};
 use crate::draw::legend::{self, Entry, Swatch};
 use crate::draw::palette::{ACCENT, INK, MUTED, NORMAL, RULE, Rgb, WHITE, series};
+use crate::draw::place::{self, Bounds};
 use crate::draw::text::Style;
 use crate::draw::{Align, Canvas};
 use crate::figs::num;
@@ -159,6 +161,57 @@ pub fn builtin_phong(c: &mut Canvas) {
     draw_polygon(c, &scene, &steps, Method::Phong);
 }
 
+/// Where the label of the vertex at `q` goes: beside it, away from the polygon's `centre`
+/// first and then turned further round the vertex, near then farther, inside `area` (the
+/// grid: off the axis numbers) and clear of the `taken` boxes; of those the one of least
+/// `cost`. When none is clear, beside the vertex straight away from the centre, kept on the
+/// canvas left of the notes (where it always went).
+fn vertex_label_at(
+    q: (f32, f32),
+    centre: (f32, f32),
+    text: &str,
+    style: Style,
+    taken: &[Bounds],
+    area: &Bounds,
+    cost: impl Fn(&Bounds) -> usize,
+) -> (f32, f32, Align) {
+    let (dx, dy) = (q.0 - centre.0, q.1 - centre.1);
+    let len = (dx * dx + dy * dy).sqrt().max(1e-3);
+    let u = (dx / len, dy / len);
+    let place = |angle: f32, r: f32| {
+        let (sin, cos) = angle.to_radians().sin_cos();
+        let d = (u.0 * cos - u.1 * sin, u.0 * sin + u.1 * cos);
+        let align = if d.0 < -0.35 {
+            Align::Right
+        } else if d.0 > 0.35 {
+            Align::Left
+        } else {
+            Align::Centre
+        };
+        (q.0 + d.0 * r, q.1 + d.1 * r, align)
+    };
+    let mut places = Vec::new();
+    for angle in [0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0, 120.0, -120.0, 150.0, -150.0, 180.0] {
+        for r in [30.0, 50.0, 70.0] {
+            places.push(place(angle, r));
+        }
+    }
+    let boxes: Vec<Bounds> = places.iter().map(|p| label_bounds(text, p.0, p.1, p.2, style)).collect();
+    if let Some(i) = place::best(&boxes, taken, area, cost) {
+        return places[i];
+    }
+    let at = (q.0 + u.0 * 40.0, q.1 + u.1 * 30.0);
+    let tw = crate::draw::text::width(text, style);
+    let left = if dx < -1.0 {
+        at.0 - tw
+    } else if dx > 1.0 {
+        at.0
+    } else {
+        at.0 - tw / 2.0
+    };
+    (left.clamp(8.0, 880.0 - tw), at.1, Align::Left)
+}
+
 /// Draws a shaded polygon's trace: its pixels, its vertices' values, one span taken apart.
 pub fn draw_polygon(c: &mut Canvas, scene: &Scene, steps: &[Step], method: Method) {
     let s = seen(steps);
@@ -186,47 +239,73 @@ pub fn draw_polygon(c: &mut Canvas, scene: &Scene, steps: &[Step], method: Metho
     let n = pts.len() as f32;
     let centre = (pts.iter().map(|q| q.0).sum::<f32>() / n, pts.iter().map(|q| q.1).sum::<f32>() / n);
     let normals = p.normals.clone().unwrap_or_default();
+    // What the vertex labels keep clear of: the axis numbers, the vertices' dots, the span's
+    // A and B and (Phong) the normals' arrows; and what they would rather not hide: the
+    // shaded cells and the outline.
+    let mut taken = g.index_bounds(SMALL - 8.0);
+    taken.extend(pts.iter().map(|q| Bounds::around(*q, 8.0)));
+    let ab_style = Style::new(SMALL - 4.0, ACCENT).bold();
+    let ab: Vec<((f32, f32), &str)> = chosen
+        .map(|sp| {
+            let yc = sp.row as f64 + 0.5;
+            vec![(at(sp.a.0, yc), "A"), (at(sp.b.0, yc), "B")]
+        })
+        .unwrap_or_default();
+    for (pt, name) in &ab {
+        taken.push(Bounds::around(*pt, 8.0));
+        taken.push(label_bounds(name, pt.0, pt.1 - 22.0, Align::Centre, ab_style));
+    }
     for (k, q) in pts.iter().enumerate() {
         c.disc(*q, 6.0, INK);
-        let (dx, dy) = (q.0 - centre.0, q.1 - centre.1);
-        let len = (dx * dx + dy * dy).sqrt().max(1e-3);
-        let label_at = (q.0 + dx / len * 40.0, q.1 + dy / len * 30.0);
+        if method != Method::Gouraud {
+            // The unit vertex normal, its screen x and y drawn as an arrow.
+            let nv = normals.get(k).map(|n| n.normalize_or_zero()).unwrap_or_default();
+            let tip = (q.0 + nv.x as f32 * 70.0, q.1 + nv.y as f32 * 70.0);
+            c.arrow(*q, tip, NORMAL, 4.0, 14.0);
+            taken.extend(place::along(*q, tip, 8.0).into_iter().map(|p| Bounds::around(p, 8.0)));
+        }
+    }
+    let shaded: Vec<Bounds> = s
+        .spans
+        .iter()
+        .flat_map(|sp| {
+            sp.pixels
+                .iter()
+                .map(|(x, _, _)| {
+                    let (x, y, side) = g.rect(*x as usize, sp.row as usize);
+                    Bounds::new(x as f32, y as f32, (x + side as i32) as f32, (y + side as i32) as f32)
+                })
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    let outline: Vec<(f32, f32)> =
+        (0..pts.len()).flat_map(|i| place::along(pts[i], pts[(i + 1) % pts.len()], 6.0)).collect();
+    let area = g.bounds();
+    let style = Style::new(SMALL - 2.0, INK).bold();
+    for (k, q) in pts.iter().enumerate() {
         let text = match method {
             Method::Gouraud => s
                 .vertices
                 .iter()
                 .find(|v| v.0 == k)
                 .map_or(format!("V{}", sub(k)), |v| format!("I{} = {}", sub(k), num(v.2[0], 3))),
-            _ => {
-                // The unit vertex normal, its screen x and y drawn as an arrow.
-                let nv = normals.get(k).map(|n| n.normalize_or_zero()).unwrap_or_default();
-                let tip = (q.0 + nv.x as f32 * 70.0, q.1 + nv.y as f32 * 70.0);
-                c.arrow(*q, tip, NORMAL, 4.0, 14.0);
-                format!("N{}", sub(k))
-            }
+            _ => format!("N{}", sub(k)),
         };
-        // Beside the vertex, away from the middle, kept on the canvas and left of the notes.
-        let style = Style::new(SMALL - 2.0, INK).bold();
-        let tw = crate::draw::text::width(&text, style);
-        let left = if dx < -1.0 {
-            label_at.0 - tw
-        } else if dx > 1.0 {
-            label_at.0
-        } else {
-            label_at.0 - tw / 2.0
-        };
-        let left = left.clamp(8.0, 880.0 - tw);
-        c.label_boxed(&text, left, label_at.1, Align::Left, style);
+        let (x, y, align) = vertex_label_at(*q, centre, &text, style, &taken, &area, |b| {
+            // The shaded area hidden, in pixels, and the outline: 50 pixels a point (one
+            // every 6 pixels), so 30 pixels of outline weigh less than a tenth of a cell.
+            shaded.iter().map(|cell| b.overlap_area(cell)).sum::<f32>() as usize
+                + 50 * outline.iter().filter(|p| b.contains(**p)).count()
+        });
+        taken.push(c.label_boxed(&text, x, y, align, style));
     }
     // The chosen span's crossings A and B on the row's centre line.
-    if let Some(sp) = chosen {
-        let yc = sp.row as f64 + 0.5;
-        let (pa, pb) = (at(sp.a.0, yc), at(sp.b.0, yc));
-        c.line(pa, pb, ACCENT, 2.0);
-        for (pt, name) in [(pa, "A"), (pb, "B")] {
-            c.disc(pt, 7.0, ACCENT);
-            c.label_boxed(name, pt.0, pt.1 - 22.0, Align::Centre, Style::new(SMALL - 4.0, ACCENT).bold());
-        }
+    if let [(pa, _), (pb, _)] = ab.as_slice() {
+        c.line(*pa, *pb, ACCENT, 2.0);
+    }
+    for (pt, name) in &ab {
+        c.disc(*pt, 7.0, ACCENT);
+        c.label_boxed(name, pt.0, pt.1 - 22.0, Align::Centre, ab_style);
     }
 
     // The steps, in words and numbers.
@@ -837,6 +916,36 @@ mod tests {
                 let d = span.pixels[1].1[0] - span.pixels[0].1[0];
                 assert!((d - span.gradient[0]).abs() < 1e-12, "one gradient per pixel");
             }
+        }
+    }
+
+    #[test]
+    fn the_vertex_labels_leave_the_axis_numbers_whole() {
+        for method in [Method::Gouraud, Method::Phong] {
+            let (scene, steps) = trace_builtin(method);
+            let mut c = Canvas::new(1600, 1000);
+            draw_polygon(&mut c, &scene, &steps, method);
+            let g = polygon_grid(scene.viewport.width, scene.viewport.height);
+            // The numbers alone: every pixel of their ink is the same in the figure.
+            let mut alone = Canvas::new(1600, 1000);
+            g.index_labels(&mut alone, SMALL - 8.0);
+            let mut inked = 0;
+            for (k, b) in g.index_bounds(SMALL - 8.0).iter().enumerate() {
+                for y in b.y0 as u32..b.y1.ceil() as u32 + 2 {
+                    for x in b.x0 as u32..b.x1.ceil() as u32 {
+                        let want = alone.pixel(x, y);
+                        if want != WHITE {
+                            inked += 1;
+                            assert_eq!(
+                                c.pixel(x, y),
+                                want,
+                                "{method:?}: axis number {k} covered at ({x}, {y})"
+                            );
+                        }
+                    }
+                }
+            }
+            assert!(inked > 100, "{inked} pixels of ink compared");
         }
     }
 
