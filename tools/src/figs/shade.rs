@@ -886,14 +886,19 @@ pub fn draw_vertex_normal(
 mod tests {
     use super::*;
 
+    /// The built-in triangle shaded by `method`: its trace, its figure and its grid.
+    fn builtin_drawn(method: Method) -> (Vec<Step>, Canvas, Grid) {
+        let (scene, steps) = trace_builtin(method);
+        let mut c = Canvas::new(1600, 1000);
+        draw_polygon(&mut c, &scene, &steps, method);
+        (steps, c, polygon_grid(scene.viewport.width, scene.viewport.height))
+    }
+
     #[test]
     fn the_triangles_pixels_have_the_shade_the_trace_gives_them() {
         for method in [Method::Gouraud, Method::Phong] {
-            let (scene, steps) = trace_builtin(method);
-            let mut c = Canvas::new(1600, 1000);
-            draw_polygon(&mut c, &scene, &steps, method);
+            let (steps, c, g) = builtin_drawn(method);
             let s = seen(&steps);
-            let g = polygon_grid(scene.viewport.width, scene.viewport.height);
             let mut checked = 0;
             for span in s.spans.iter().filter(|sp| sp.row != ROW) {
                 for (x, v, _) in &span.pixels {
@@ -922,10 +927,7 @@ mod tests {
     #[test]
     fn the_vertex_labels_leave_the_axis_numbers_whole() {
         for method in [Method::Gouraud, Method::Phong] {
-            let (scene, steps) = trace_builtin(method);
-            let mut c = Canvas::new(1600, 1000);
-            draw_polygon(&mut c, &scene, &steps, method);
-            let g = polygon_grid(scene.viewport.width, scene.viewport.height);
+            let (_, c, g) = builtin_drawn(method);
             // The numbers alone: every pixel of their ink is the same in the figure.
             let mut alone = Canvas::new(1600, 1000);
             g.index_labels(&mut alone, SMALL - 8.0);
