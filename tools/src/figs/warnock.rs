@@ -13,10 +13,12 @@ use anyhow::{Result, bail};
 use chiaro::scene::Scene;
 use chiaro::trace::{Decision, Relation, Step, WarnockStep};
 
+use crate::draw::canvas::{label_bounds, text_mid_bounds};
 use crate::draw::cells::{Cell, Grid};
 use crate::draw::frame::{SMALL, TOP};
 use crate::draw::legend::{self, Entry, Swatch};
 use crate::draw::palette::{ACCENT, INK, MUTED, Rgb, WHITE, series};
+use crate::draw::place::Bounds;
 use crate::draw::text::{self, Style};
 use crate::draw::view::clip_segment;
 use crate::draw::{Align, Canvas};
@@ -220,46 +222,60 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>) -
     }
     // What each pixel of a decided leaf shows: the polygon's id, where the cells have room
     // (the picture is the library's own, `hidden::warnock` untraced, on the same scene).
+    let letter = Style::new((g.cell as f32 * 0.3).clamp(12.0, 30.0), INK).bold();
+    let mut letters: Vec<Bounds> = Vec::new();
     if g.cell >= 24 {
         let ids = chiaro::hidden::warnock::warnock(scene, &mut chiaro::trace::NoTrace).ids;
-        let size = (g.cell as f32 * 0.3).clamp(12.0, 30.0);
         for a in all.iter().filter(|a| a.is_leaf()) {
             for j in a.y..(a.y + a.h).min(h) {
                 for i in a.x..(a.x + a.w).min(w) {
                     if let Some(p) = ids[(j * w + i) as usize] {
                         let (cx, cy) = g.centre(i as usize, j as usize);
-                        c.text_mid(
-                            &scene.polygons[p].id,
-                            cx,
-                            cy,
-                            Align::Centre,
-                            Style::new(size, INK).bold(),
-                        );
+                        let id = &scene.polygons[p].id;
+                        c.text_mid(id, cx, cy, Align::Centre, letter);
+                        letters.push(text_mid_bounds(id, cx, cy, Align::Centre, letter));
                     }
                 }
             }
         }
     }
-    // The chosen level: framed, and its classifications written in when they fit.
+    // The chosen level: framed, and its classifications written in when they fit: stacked at
+    // its top left, or when that would cover a pixel's letter, a line on each boundary
+    // between its rows of pixels (between the rows of letters).
     let chosen: Vec<&Area> = all.iter().filter(|a| a.level == level).collect();
+    let style = Style::new(SMALL - 6.0, INK);
     for a in &chosen {
         let (x, y, aw, ah) = rect(a);
         c.stroke_rect(x + 3.0, y + 3.0, aw - 6.0, ah - 6.0, ACCENT, 3.0);
-        let size = SMALL - 6.0;
         let lines: Vec<String> =
             a.classes.iter().map(|(p, r)| format!("{p} {}", relation_word(*r))).collect();
-        let widest = lines.iter().map(|l| text::width(l, Style::new(size, INK))).fold(0.0, f32::max);
-        let tall = (lines.len() as f32 + 0.5) * size * 1.3;
-        if widest + 16.0 <= aw && tall + 8.0 <= ah {
-            for (k, l) in lines.iter().enumerate() {
-                c.label_boxed(
-                    l,
-                    x + 10.0,
-                    y + 8.0 + size * 1.3 * (k as f32 + 0.8),
-                    Align::Left,
-                    Style::new(size, INK),
-                );
-            }
+        let widest = lines.iter().map(|l| text::width(l, style)).fold(0.0, f32::max);
+        let tall = (lines.len() as f32 + 0.5) * style.size * 1.3;
+        if widest + 16.0 > aw {
+            continue;
+        }
+        let stacked: Vec<f32> =
+            (0..lines.len()).map(|k| y + 8.0 + style.size * 1.3 * (k as f32 + 0.8)).collect();
+        let boundaries: Vec<f32> = (1..a.h).map(|k| y + (k * g.cell) as f32).take(lines.len()).collect();
+        let clear = |ys: &[f32]| {
+            lines.iter().zip(ys).all(|(l, ly)| {
+                let b = label_bounds(l, x + 10.0, *ly, Align::Left, style);
+                !letters.iter().any(|t| t.overlaps(&b))
+            })
+        };
+        let ys = if tall + 8.0 <= ah && clear(&stacked) {
+            stacked
+        } else if boundaries.len() == lines.len() && clear(&boundaries) {
+            boundaries
+        } else if tall + 8.0 <= ah {
+            // Over the letters of the first rows: the relations matter more here, and the
+            // story lists them too.
+            stacked
+        } else {
+            continue;
+        };
+        for (l, ly) in lines.iter().zip(ys) {
+            c.label_boxed(l, x + 10.0, ly, Align::Left, style);
         }
     }
 
@@ -450,6 +466,47 @@ mod tests {
             let steps = case.trace().unwrap();
             let c = crate::figs::draw_case(&case, None).unwrap();
             assert_leaves(&c, &scene, &steps, &path.display().to_string());
+        }
+    }
+
+    #[test]
+    fn the_relations_written_in_cover_no_pixels_letter() {
+        let (scene, steps) = traced();
+        let four = load_case(
+            &crate::replay::corpus_root().join("hidden/warnock/four-relations-surrounding-in-front.ron"),
+        )
+        .unwrap();
+        let Case::Warnock(wc) = &four else { panic!("a Warnock case") };
+        let four_scene = Scene::from_spec(&wc.scene).unwrap();
+        for (scene, steps, name) in
+            [(scene, steps, "built-in"), (four_scene, four.trace().unwrap(), "four relations")]
+        {
+            let mut c = Canvas::new(1600, 1000);
+            draw(&mut c, &scene, &steps, None).unwrap();
+            let (w, h) = (scene.viewport.width, scene.viewport.height);
+            let g = grid(w, h);
+            let letter = Style::new((g.cell as f32 * 0.3).clamp(12.0, 30.0), INK).bold();
+            let ids = chiaro::hidden::warnock::warnock(&scene, &mut chiaro::trace::NoTrace).ids;
+            let mut lettered = 0;
+            for j in 0..h as usize {
+                for i in 0..w as usize {
+                    let Some(p) = ids[j * w as usize + i] else { continue };
+                    // The fills are never white: a white pixel on a letter is a label's box.
+                    let (cx, cy) = g.centre(i, j);
+                    let b = text_mid_bounds(&scene.polygons[p].id, cx, cy, Align::Centre, letter);
+                    for y in b.y0 as u32..b.y1 as u32 {
+                        for x in b.x0 as u32..b.x1 as u32 {
+                            assert_ne!(
+                                c.pixel(x, y),
+                                WHITE,
+                                "{name}: the letter of pixel ({i}, {j}) is covered"
+                            );
+                        }
+                    }
+                    lettered += 1;
+                }
+            }
+            assert!(lettered >= 64, "{name}: {lettered} letters");
         }
     }
 
