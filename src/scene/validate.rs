@@ -3,8 +3,9 @@
 use glam::DVec3;
 
 use super::spec::{PolygonSpec, SceneSpec};
-use super::{Polygon, Scene, camera};
+use super::{Polygon, Scene, Viewport, camera};
 use crate::geom::{Plane, bounds};
+use crate::light::Material;
 use crate::value::{Value, to_value};
 
 /// The largest viewport side, in pixels.
@@ -53,8 +54,12 @@ pub enum SceneError {
 
 /// Validates a spec into a screen-space scene.
 pub fn validate(spec: &SceneSpec) -> Result<Scene, SceneError> {
-    // Non-finite numbers anywhere, found on the serialised tree so every field is covered.
-    if let Some(field) = first_non_finite(&to_value(spec), spec) {
+    // Non-finite numbers anywhere: a quick walk of the typed spec, then, only when it finds
+    // one, the serialised tree to name its field (building that tree for every scene took
+    // half the loading time of a 100 000-polygon scene).
+    if has_non_finite(spec)
+        && let Some(field) = first_non_finite(&to_value(spec), spec)
+    {
         return Err(SceneError::NonFinite { field });
     }
     for (field, value) in [("width", spec.viewport.width), ("height", spec.viewport.height)] {
@@ -62,7 +67,7 @@ pub fn validate(spec: &SceneSpec) -> Result<Scene, SceneError> {
             return Err(SceneError::Viewport { field, value });
         }
     }
-    check_colour("background", spec.background)?;
+    check_colour(spec.background, || "background".to_owned())?;
     let viewer = spec.viewer.try_normalize().ok_or(SceneError::ZeroViewer)?;
     if spec.polygons.is_empty() {
         return Err(SceneError::NoPolygons);
@@ -114,8 +119,10 @@ fn validate_polygon(p: &PolygonSpec) -> Result<Polygon, SceneError> {
         return Err(SceneError::Count { id: id(), field: "colours", got: colours.len(), want: n });
     }
     for (k, c) in colours.iter().enumerate() {
-        let field = if p.colour.is_some() { "colour".to_owned() } else { format!("colours[{k}]") };
-        check_colour(&format!("polygon {:?}: {field}", p.id), *c)?;
+        check_colour(*c, || match p.colour {
+            Some(_) => format!("polygon {:?}: colour", p.id),
+            None => format!("polygon {:?}: colours[{k}]", p.id),
+        })?;
     }
     if let Some(normals) = &p.normals {
         if normals.len() != n {
@@ -156,11 +163,44 @@ pub(super) fn check_planar(id: &str, vertices: &[DVec3], plane: &Plane) -> Resul
     Ok(())
 }
 
-fn check_colour(field: &str, c: DVec3) -> Result<(), SceneError> {
+/// Checks that each component of `c` is in [0, 1]; `field` names it, formatted only for an error.
+fn check_colour(c: DVec3, field: impl FnOnce() -> String) -> Result<(), SceneError> {
     match c.to_array().into_iter().find(|v| !(0.0..=1.0).contains(v)) {
-        Some(value) => Err(SceneError::ColourRange { field: field.to_owned(), value }),
+        Some(value) => Err(SceneError::ColourRange { field: field(), value }),
         None => Ok(()),
     }
+}
+
+/// Whether any number in the spec is NaN or infinite. The polygons, the bulk of a large scene,
+/// are walked as typed values (destructured in full, so a new field does not compile until it
+/// is checked here); the few lights and the camera through their serialised trees.
+fn has_non_finite(spec: &SceneSpec) -> bool {
+    let SceneSpec {
+        viewport: Viewport { width: _, height: _ },
+        background,
+        depth: _,
+        viewer,
+        lights,
+        camera,
+        polygons,
+    } = spec;
+    !background.is_finite()
+        || !viewer.is_finite()
+        || find_non_finite(&to_value(lights)).is_some()
+        || find_non_finite(&to_value(camera)).is_some()
+        || polygons.iter().any(polygon_has_non_finite)
+}
+
+fn polygon_has_non_finite(p: &PolygonSpec) -> bool {
+    let PolygonSpec { id: _, colour, colours, vertices, normals, material } = p;
+    let any = |vs: &[DVec3]| vs.iter().any(|v| !v.is_finite());
+    any(vertices)
+        || any(colour.as_slice())
+        || colours.as_deref().is_some_and(any)
+        || normals.as_deref().is_some_and(any)
+        || material.is_some_and(|Material { ka, kd, ks, n }| {
+            ![ka.unwrap_or(0.0), kd, ks, n].iter().all(|x| x.is_finite())
+        })
 }
 
 /// The path of the first non-finite number in a serialised spec, with `polygons[i]` written as
@@ -260,6 +300,111 @@ mod tests {
             error(&format!("(id: \"H\", material: (kd: -0.5), {tri})")),
             "polygon \"H\": material.kd: -0.5 is negative"
         );
+    }
+
+    /// A scene that gives every field that holds a number, each float written with a point.
+    const FULL: &str = r#"(
+        viewport: (width: 8, height: 8),
+        background: (0.1, 0.2, 0.3),
+        depth: NearIsSmall,
+        viewer: (0.0, 0.0, -1.0),
+        lights: [
+            Ambient(intensity: 0.2),
+            Directional(to_light: (0.0, 0.0, -1.0), intensity: (0.5, 0.5, 0.5)),
+            Point(position: (1.0, 2.0, -3.0), intensity: 0.5),
+            Warn(position: (1.0, 2.0, -3.0), direction: (0.0, 0.0, 1.0), exponent: 2.0,
+                intensity: 1.0, cone: 30.0, flaps: (x: (0.0, 4.0), y: (0.0, 4.0), z: (0.0, 4.0))),
+            Distributed(emitter: Rectangle(corner: (0.0, 0.0, -5.0), u: (1.0, 0.0, 0.0),
+                v: (0.0, 1.0, 0.0), samples: (2, 2)), intensity: 0.5),
+            Distributed(emitter: Disc(centre: (0.0, 0.0, -5.0), normal: (0.0, 0.0, 1.0),
+                radius: 1.0, samples: (2, 4)), intensity: 0.5),
+        ],
+        camera: (eye: (0.0, 0.0, -10.0), look_at: (0.0, 0.0, 0.0), up: (0.0, 1.0, 0.0),
+            projection: Perspective(fov_y: 60.0, near: 1.0, far: 100.0)),
+        polygons: [
+            (id: "A", colour: (0.5, 0.5, 0.5),
+                vertices: [(0.0, 0.0, 1.0), (4.0, 0.0, 1.0), (0.0, 4.0, 1.0)],
+                normals: [(0.0, 0.0, -1.0), (0.0, 0.1, -1.0), (0.1, 0.0, -1.0)],
+                material: (ka: 0.1, kd: 0.5, ks: 0.3, n: 8.0)),
+            (id: "B", colours: [(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)],
+                vertices: [(0.0, 0.0, 2.0), (4.0, 0.0, 2.0), (0.0, 4.0, 2.0)]),
+        ],
+    )"#;
+
+    /// The byte ranges of the floats in RON text that writes every float with a point.
+    fn floats(text: &str) -> Vec<std::ops::Range<usize>> {
+        let b = text.as_bytes();
+        let number = |c: u8| c.is_ascii_digit() || c == b'.' || c == b'-';
+        let mut found = Vec::new();
+        let mut i = 0;
+        while i < b.len() {
+            if number(b[i]) && (i == 0 || !(b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'_')) {
+                let start = i;
+                while i < b.len() && number(b[i]) {
+                    i += 1;
+                }
+                if text[start..i].contains('.') {
+                    found.push(start..i);
+                }
+            } else {
+                i += 1;
+            }
+        }
+        found
+    }
+
+    /// Every number of a scene, made NaN or infinite in turn, is refused as non-finite, by the
+    /// path to it (a polygon by its id): the quick check on the typed spec misses none.
+    #[test]
+    fn every_non_finite_number_is_found_and_named() {
+        let spec: super::SceneSpec = crate::ron_io::parse_ron(FULL, Path::new("s.ron")).unwrap();
+        let mut leaves = 0;
+        fn count(v: &crate::value::Value, n: &mut usize) {
+            use crate::value::Value;
+            match v {
+                Value::Float(_) => *n += 1,
+                Value::Some(v) | Value::Variant(_, v) => count(v, n),
+                Value::Seq(items) => items.iter().for_each(|v| count(v, n)),
+                Value::Fields(fields) => fields.iter().for_each(|(_, v)| count(v, n)),
+                _ => {}
+            }
+        }
+        count(&crate::value::to_value(&spec), &mut leaves);
+        let spans = floats(FULL);
+        assert_eq!(spans.len(), leaves, "the scan finds every float of the scene");
+        let mut named = Vec::new();
+        for (k, span) in spans.into_iter().enumerate() {
+            let bad = if k % 2 == 0 { "NaN" } else { "-inf" };
+            let text = format!("{}{bad}{}", &FULL[..span.start], &FULL[span.end..]);
+            match Scene::from_ron(&text, Path::new("s.ron")) {
+                Err(SceneFileError::Invalid { error: super::SceneError::NonFinite { field }, .. }) => {
+                    named.push(field)
+                }
+                other => panic!("float {k} at {span:?} made {bad}: {other:?}"),
+            }
+        }
+        for want in [
+            "background[2]",
+            "viewer[0]",
+            "lights[0].intensity",
+            "lights[1].intensity[2]",
+            "lights[3].flaps.x[1]",
+            "lights[5].emitter.radius",
+            "camera.projection.fov_y",
+            "polygon \"A\": colour[0]",
+            "polygon \"A\": vertices[2][1]",
+            "polygon \"A\": normals[1][1]",
+            "polygon \"A\": material.ka",
+            "polygon \"A\": material.n",
+            "polygon \"B\": colours[1][0]",
+            "polygon \"B\": vertices[0][2]",
+        ] {
+            assert!(named.iter().any(|f| f == want), "{want:?} not among {named:?}");
+        }
+        let mut distinct = named.clone();
+        distinct.sort();
+        distinct.dedup();
+        assert_eq!(distinct.len(), named.len(), "each float named by its own path: {named:?}");
     }
 
     #[test]
