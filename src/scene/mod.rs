@@ -91,7 +91,7 @@ impl Scene {
     /// Parses and validates RON scene text; `path` is used in errors only.
     pub fn from_ron(text: &str, path: &Path) -> Result<Scene, SceneFileError> {
         let spec: SceneSpec = parse_ron(text, path)?;
-        Scene::from_spec(&spec)
+        validate::validate_owned(spec)
             .map_err(|error| SceneFileError::Invalid { path: path.display().to_string(), error })
     }
 

@@ -54,6 +54,21 @@ pub enum SceneError {
 
 /// Validates a spec into a screen-space scene.
 pub fn validate(spec: &SceneSpec) -> Result<Scene, SceneError> {
+    let (viewer, planes) = check(spec)?;
+    assemble(spec, viewer, spec.polygons.iter().cloned().zip(planes))
+}
+
+/// [`validate`] for a spec the caller no longer needs (a file just parsed): its polygons'
+/// ids and vertices move into the scene instead of being copied.
+pub fn validate_owned(mut spec: SceneSpec) -> Result<Scene, SceneError> {
+    let (viewer, planes) = check(&spec)?;
+    let polygons = std::mem::take(&mut spec.polygons);
+    assemble(&spec, viewer, polygons.into_iter().zip(planes))
+}
+
+/// Every check, in the order the errors are reported; on success, the unit viewer and each
+/// polygon's plane.
+fn check(spec: &SceneSpec) -> Result<(DVec3, Vec<Plane>), SceneError> {
     // Non-finite numbers anywhere: a quick walk of the typed spec, then, only when it finds
     // one, the serialised tree to name its field (building that tree for every scene took
     // half the loading time of a 100 000-polygon scene).
@@ -72,7 +87,7 @@ pub fn validate(spec: &SceneSpec) -> Result<Scene, SceneError> {
     if spec.polygons.is_empty() {
         return Err(SceneError::NoPolygons);
     }
-    let mut polygons = Vec::with_capacity(spec.polygons.len());
+    let mut planes = Vec::with_capacity(spec.polygons.len());
     // A set, not a scan of the earlier polygons: a 100 000-polygon scene loads in well under a second.
     let mut seen = std::collections::HashSet::with_capacity(spec.polygons.len());
     for (i, p) in spec.polygons.iter().enumerate() {
@@ -82,8 +97,17 @@ pub fn validate(spec: &SceneSpec) -> Result<Scene, SceneError> {
         if !seen.insert(p.id.as_str()) {
             return Err(SceneError::DuplicateId { id: p.id.clone() });
         }
-        polygons.push(validate_polygon(p)?);
+        planes.push(check_polygon(p)?);
     }
+    Ok((viewer, planes))
+}
+
+/// The scene of a checked spec: `polygons` are its polygons (owned) with their planes.
+fn assemble(
+    spec: &SceneSpec,
+    viewer: DVec3,
+    polygons: impl Iterator<Item = (PolygonSpec, Plane)>,
+) -> Result<Scene, SceneError> {
     let mut scene = Scene {
         viewport: spec.viewport,
         background: spec.background,
@@ -91,7 +115,7 @@ pub fn validate(spec: &SceneSpec) -> Result<Scene, SceneError> {
         viewer,
         lights: spec.lights.clone(),
         camera: spec.camera.clone(),
-        polygons,
+        polygons: polygons.map(|(p, plane)| polygon(p, plane)).collect(),
     };
     if let Some(cam) = &spec.camera {
         camera::project(&mut scene, cam)?;
@@ -99,7 +123,8 @@ pub fn validate(spec: &SceneSpec) -> Result<Scene, SceneError> {
     Ok(scene)
 }
 
-fn validate_polygon(p: &PolygonSpec) -> Result<Polygon, SceneError> {
+/// Checks one polygon; its plane (Newell) when it is valid.
+fn check_polygon(p: &PolygonSpec) -> Result<Plane, SceneError> {
     let id = || p.id.clone();
     let n = p.vertices.len();
     let distinct = p.vertices.iter().enumerate().filter(|(i, v)| !p.vertices[..*i].contains(v)).count();
@@ -109,20 +134,18 @@ fn validate_polygon(p: &PolygonSpec) -> Result<Polygon, SceneError> {
     let plane = Plane::newell(&p.vertices).ok_or_else(|| SceneError::Collinear { id: id() })?;
     check_planar(&p.id, &p.vertices, &plane)?;
 
-    let colours = match (&p.colour, &p.colours) {
+    match (&p.colour, &p.colours) {
         (Some(_), Some(_)) => return Err(SceneError::TwoColours { id: id() }),
-        (Some(c), None) => vec![*c; n],
-        (None, Some(cs)) => cs.clone(),
-        (None, None) => vec![DVec3::ONE; n],
-    };
-    if colours.len() != n {
-        return Err(SceneError::Count { id: id(), field: "colours", got: colours.len(), want: n });
-    }
-    for (k, c) in colours.iter().enumerate() {
-        check_colour(*c, || match p.colour {
-            Some(_) => format!("polygon {:?}: colour", p.id),
-            None => format!("polygon {:?}: colours[{k}]", p.id),
-        })?;
+        (Some(c), None) => check_colour(*c, || format!("polygon {:?}: colour", p.id))?,
+        (None, Some(cs)) => {
+            if cs.len() != n {
+                return Err(SceneError::Count { id: id(), field: "colours", got: cs.len(), want: n });
+            }
+            for (k, c) in cs.iter().enumerate() {
+                check_colour(*c, || format!("polygon {:?}: colours[{k}]", p.id))?;
+            }
+        }
+        (None, None) => {}
     }
     if let Some(normals) = &p.normals {
         if normals.len() != n {
@@ -139,15 +162,26 @@ fn validate_polygon(p: &PolygonSpec) -> Result<Polygon, SceneError> {
             }
         }
     }
-    Ok(Polygon {
-        id: p.id.clone(),
-        vertices: p.vertices.clone(),
-        colours,
-        normals: p.normals.clone(),
-        material: p.material,
+    Ok(plane)
+}
+
+/// A checked polygon with its defaults filled: one colour per vertex (the polygon's colour,
+/// or white when it gives none).
+fn polygon(p: PolygonSpec, plane: Plane) -> Polygon {
+    let n = p.vertices.len();
+    Polygon {
+        colours: match (p.colour, p.colours) {
+            (Some(c), _) => vec![c; n],
+            (None, Some(cs)) => cs,
+            (None, None) => vec![DVec3::ONE; n],
+        },
         world: p.vertices.clone(),
+        id: p.id,
+        vertices: p.vertices,
+        normals: p.normals,
+        material: p.material,
         plane,
-    })
+    }
 }
 
 /// Checks that every vertex lies on the plane within [`PLANARITY_TOLERANCE`].
