@@ -52,6 +52,11 @@ fn each_validation_error_exits_2_naming_the_polygon_and_the_field() {
         "polygon \"I\": vertices[0][2]: not a finite number",
     );
     fails(
+        "nan-normal",
+        &one(&format!("(id: \"J\", normals: [(0.0, 0.0, -1.0), (0.0, 0.0, -1.0), (NaN, 0.0, -1.0)], {TRI})")),
+        "polygon \"J\": normals[2][0]: not a finite number",
+    );
+    fails(
         "dup",
         &one(&format!("(id: \"E\", {TRI}), (id: \"E\", {TRI})")),
         "polygon \"E\": id: used by an earlier polygon",
