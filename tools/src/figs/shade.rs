@@ -26,7 +26,7 @@ use crate::draw::frame::{self, LABEL, SMALL, TOP};
 use crate::draw::legend::{self, Entry, Swatch};
 use crate::draw::palette::{ACCENT, INK, MUTED, NORMAL, RULE, Rgb, WHITE, series};
 use crate::draw::place::{self, Bounds};
-use crate::draw::text::Style;
+use crate::draw::text::{self, Style};
 use crate::draw::{Align, Canvas};
 use crate::figs::num;
 
@@ -481,18 +481,23 @@ fn span_plot(
     let cell_top = chart.top + chart.height + 12.0;
     let cell_h = (h * 0.3).min(70.0);
     let px = |v: f64| chart.map(v, ylo).map_or(0.0, |p| p.0);
+    let cell_x = |s: &Sample| (px(s.pixel as f64).round(), px(s.pixel as f64 + 1.0).round());
     for s in samples {
-        let (x0, x1) = (px(s.pixel as f64).round(), px(s.pixel as f64 + 1.0).round());
+        let (x0, x1) = cell_x(s);
         c.cell(x0 as i32, cell_top as i32, (x1 - x0).max(1.0) as u32, cell_h as u32, s.fill);
         c.stroke_rect(x0, cell_top, x1 - x0, cell_h, RULE, 1.0);
-        let size = ((x1 - x0) * 0.32).clamp(10.0, 20.0);
-        c.text_mid(
-            &s.label,
-            (x0 + x1) / 2.0,
-            cell_top + cell_h / 2.0,
-            Align::Centre,
-            Style::new(size, s.fill.ink_on()),
-        );
+    }
+    // The crossings' x, dashed down through the strip: drawn before the labels and the
+    // strip's values, which are placed clear of them or boxed over them.
+    let dashes = [px(a_x), px(b_x)];
+    for xx in dashes {
+        c.dashed((xx, chart.top), (xx, cell_top + cell_h), ACCENT, 1.5, 6.0);
+    }
+    for s in samples {
+        let (x0, x1) = cell_x(s);
+        let style = Style::new(((x1 - x0) * 0.32).clamp(10.0, 20.0), s.fill.ink_on());
+        let vx = value_x(&s.label, style, (x0, x1), &dashes);
+        c.text_mid(&s.label, vx, cell_top + cell_h / 2.0, Align::Centre, style);
         c.text(
             &s.pixel.to_string(),
             (x0 + x1) / 2.0,
@@ -516,19 +521,35 @@ fn span_plot(
                 Style::new(SMALL - 8.0, ACCENT),
             );
         }
-        // The crossing's x down to the strip.
-        let xx = px(v);
-        c.dashed((xx, chart.top), (xx, cell_top + cell_h), ACCENT, 1.5, 6.0);
     }
     for s in samples {
         if let Some(p) = chart.map(s.at, s.value) {
             c.disc(p, 5.0, INK);
             if plotted_is_length {
-                c.text(&num(s.value, 3), p.0, p.1 - 10.0, Align::Centre, Style::new(SMALL - 10.0, INK));
+                let style = Style::new(SMALL - 10.0, INK);
+                c.label_boxed(
+                    &num(s.value, 3),
+                    p.0,
+                    p.1 - 10.0 - text::cap_height(style) / 2.0,
+                    Align::Centre,
+                    style,
+                );
             }
         }
     }
     chart
+}
+
+/// Where a pixel's value goes in its cell [`x0`, `x1`) of the strip: the middle, or when a
+/// crossing's dash runs through the text there, the middle of the wider side of the dash if
+/// the text fits in it (else the middle all the same).
+fn value_x(label: &str, style: Style, (x0, x1): (f32, f32), dashes: &[f32]) -> f32 {
+    let mid = (x0 + x1) / 2.0;
+    let half = text::width(label, style) / 2.0 + 3.0;
+    let Some(&d) = dashes.iter().find(|d| (mid - half..mid + half).contains(*d)) else { return mid };
+    let (left, right) = (d - x0, x1 - d);
+    let (side, room) = if left >= right { ((x0 + d) / 2.0, left) } else { ((d + x1) / 2.0, right) };
+    if room >= 2.0 * half { side } else { mid }
 }
 
 /// Draws a `GouraudSpan` case: A, B, the line, the samples, the pixels.
@@ -949,6 +970,21 @@ mod tests {
             }
             assert!(inked > 100, "{inked} pixels of ink compared");
         }
+    }
+
+    #[test]
+    fn a_pixels_value_moves_off_a_dash_through_its_middle() {
+        let style = Style::new(20.0, INK);
+        let half = text::width("0.4", style) / 2.0;
+        // No dash near the middle: the middle.
+        assert_eq!(value_x("0.4", style, (100.0, 200.0), &[101.0, 199.0]), 150.0);
+        // A dash through the middle, right of it: the middle of the wider, left side.
+        let x = value_x("0.4", style, (100.0, 200.0), &[160.0]);
+        assert_eq!(x, 130.0);
+        assert!(x + half < 160.0 && x - half > 100.0, "the text clear of the dash and in its cell");
+        assert_eq!(value_x("0.4", style, (100.0, 200.0), &[140.0]), 170.0);
+        // No side wide enough: the middle all the same.
+        assert_eq!(value_x("0.4", style, (100.0, 130.0), &[115.0]), 115.0);
     }
 
     fn case(path: &str) -> chiaro::corpus::Case {
