@@ -304,7 +304,8 @@ pub fn hsv_section(c: &mut Canvas) {
 /// with the Tektronix angles.
 pub fn hls_double(c: &mut Canvas) {
     // Side view: red (Tektronix 120°) to the right, cyan (300°) to the left.
-    let (cx, top, bottom, half) = (360.0f32, TOP + 110.0, 900.0f32, 260.0f32);
+    // The bottom leaves the label under the black apex clear of the caption.
+    let (cx, top, bottom, half) = (360.0f32, TOP + 110.0, 880.0f32, 260.0f32);
     let mid = (top + bottom) / 2.0;
     c.shade((cx - half) as i32 - 1, top as i32, (cx + half) as i32 + 2, bottom as i32 + 1, |x, y| {
         let l = ((bottom - y) / (bottom - top)) as f64;

@@ -154,11 +154,12 @@ pub fn warn_falloff(c: &mut Canvas) {
     chart.line(c, &curve(&coned), series(7), 4.0, Some(14.0));
     entries.push(Entry::new(series(7), Swatch::Dashed, format!("n = 1, cone {WARN_CONE}°")));
     chart.legend(c, &entries);
+    // Under the axis title: inside the plot it crossed the curves' tails and the cone's cut.
     c.text(
         "larger n: the light is more concentrated about the central direction",
-        chart.left + 20.0,
-        chart.top + chart.height - 24.0,
-        Align::Left,
+        chart.left + chart.width / 2.0,
+        chart.top + chart.height + 115.0,
+        Align::Centre,
         Style::new(SMALL, MUTED),
     );
 }
