@@ -244,7 +244,14 @@ pub fn hsv_top(c: &mut Canvas) {
     c.arc(centre, 90.0, 0.0, a, INK, 3.0);
     c.label_boxed("H", centre.0 + 70.0, centre.1 - 90.0, Align::Centre, Style::new(LABEL, INK).bold());
     c.disc(centre, 8.0, INK);
-    c.label_boxed("White (S = 0, V = 1)", centre.0, centre.1 - 36.0, Align::Centre, Style::new(SMALL, INK));
+    // Below and right of the centre: above it, it hid the arrow's foot and the arc.
+    c.label_boxed(
+        "White (S = 0, V = 1)",
+        centre.0 + 20.0,
+        centre.1 + 64.0,
+        Align::Left,
+        Style::new(SMALL, INK),
+    );
     c.text(
         "the top of the hexcone: the RGB cube seen along its diagonal from white to black",
         c.width() as f32 / 2.0,
