@@ -1,8 +1,10 @@
 //! The z-buffer at 1920×1080, tracing off: 100 000 small triangles (about 50 px each), 1 000
 //! large ones (about 100 000 px each), and a terrain of 40 000 triangles from a spade
 //! triangulation of random points. Side by side in one run:
-//! - `fast/1 thread` and `fast/2 bands`: the fast path (`hidden::zbuffer::fast`), preparation
-//!   (snapping, planes) included;
+//! - `fast/1 thread` and `fast/2 bands`: the fast path (`hidden::zbuffer::fast`) writing an
+//!   RGBA8 colour image (what llvmpipe writes), depths and ids, preparation (snapping, planes,
+//!   binning) included in `1 thread`; `prepared` without it, and `f64 colour` with the
+//!   reference's f64 RGB colour image instead of RGBA8;
 //! - `tiny-skia fill`: tiny-skia filling the same triangles (anti-aliasing off, paths built
 //!   beforehand), a raw fill-rate reference with no depth test;
 //! - `reference NoTrace` against `reference untraced copy`: the traced reference path with
@@ -16,7 +18,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use chiaro::hidden::zbuffer::{Frame, Options, OwnColour, fast, initial_depth, render};
+use chiaro::hidden::zbuffer::{Frame, Options, OwnColour, Rgba8, fast, initial_depth, render};
 use chiaro::raster::{DepthPlane, Outline, for_each_span};
 use chiaro::scene::{PolygonSpec, Scene, SceneSpec, Viewport, default_viewer};
 use chiaro::trace::NoTrace;
@@ -161,13 +163,20 @@ fn bench_scene(c: &mut Criterion, name: &str, tris: &[[DVec3; 3]], reference: bo
     g.sample_size(10);
     g.throughput(Throughput::Elements(tris.len() as u64));
     let mut frame = prepared.render();
+    let mut frame8: Frame<Rgba8> = Frame::new(0, 0, [0; 4], 0.0);
     g.bench_function("fast/1 thread", |b| {
         b.iter(|| {
-            fast::Prepared::new(black_box(&scene), &options).render_into(&mut frame);
-            black_box(frame.ids[0])
+            fast::Prepared::new(black_box(&scene), &options).render_into(&mut frame8);
+            black_box(frame8.ids[0])
         })
     });
     g.bench_function("fast/1 thread, prepared", |b| {
+        b.iter(|| {
+            prepared.render_into(&mut frame8);
+            black_box(frame8.ids[0])
+        })
+    });
+    g.bench_function("fast/1 thread, prepared, f64 colour", |b| {
         b.iter(|| {
             prepared.render_into(&mut frame);
             black_box(frame.ids[0])
@@ -175,8 +184,8 @@ fn bench_scene(c: &mut Criterion, name: &str, tris: &[[DVec3; 3]], reference: bo
     });
     g.bench_function("fast/2 bands", |b| {
         b.iter(|| {
-            prepared.render_bands_into(2, &mut frame);
-            black_box(frame.ids[0])
+            prepared.render_bands_into(2, &mut frame8);
+            black_box(frame8.ids[0])
         })
     });
     let mut pixmap = tiny_skia::Pixmap::new(W, H).unwrap();
@@ -231,8 +240,9 @@ fn zbuffer(c: &mut Criterion) {
         start.elapsed().as_secs_f64()
     );
     black_box(loaded);
-    // The fixed cost of a frame: clearing the depths and ids and looking up the colours of
-    // 1920 × 1080 pixels (36 bytes each: f64 depth, u32 id, f64 RGB), with one tiny triangle.
+    // The fixed cost of a frame: clearing the depths and ids of 1920 × 1080 pixels and
+    // looking up their colours (8 + 4 bytes, and 4 for RGBA8 or 24 for f64 RGB), with one tiny
+    // triangle.
     let tiny = Scene::from_spec(&spec(&[[
         DVec3::new(1.0, 1.0, 1.0),
         DVec3::new(3.0, 1.0, 1.0),
@@ -241,7 +251,14 @@ fn zbuffer(c: &mut Criterion) {
     .expect("a valid scene");
     let prepared = fast::Prepared::new(&tiny, &Options::default());
     let mut frame = prepared.render();
-    c.bench_function("frame only (clear and colour lookup)", |b| {
+    let mut frame8: Frame<Rgba8> = Frame::new(0, 0, [0; 4], 0.0);
+    c.bench_function("frame only, RGBA8", |b| {
+        b.iter(|| {
+            prepared.render_into(&mut frame8);
+            black_box(frame8.ids[0])
+        })
+    });
+    c.bench_function("frame only, f64 colour", |b| {
         b.iter(|| {
             prepared.render_into(&mut frame);
             black_box(frame.ids[0])

@@ -67,15 +67,16 @@ pub struct Stats {
 }
 
 /// The outputs of a z-buffer render: the colour image, the polygon-id buffer and the depth
-/// buffer, row-major from the top row.
+/// buffer, row-major from the top row. The colour is f64 RGB ([`DVec3`]) unless asked for
+/// otherwise: the fast path also writes [`Rgba8`], an 8-bit image as a display or PNG holds it.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Frame {
+pub struct Frame<C = DVec3> {
     /// The width in pixels.
     pub width: u32,
     /// The height in pixels.
     pub height: u32,
     /// The colour of each pixel.
-    pub colour: Vec<DVec3>,
+    pub colour: Vec<C>,
     /// The index of the visible polygon at each pixel, [`BACKGROUND`] where there is none.
     pub ids: Vec<u32>,
     /// The stored depth (the initial ±∞ where no polygon covers the pixel).
@@ -84,9 +85,20 @@ pub struct Frame {
     pub stats: Stats,
 }
 
-impl Frame {
+/// An 8-bit colour, red, green, blue and alpha (always 255), as [`rgba8`] stores it.
+pub type Rgba8 = [u8; 4];
+
+/// The 8-bit colour of `c`: each channel round(255 · clamp(c, 0, 1)), halves away from zero
+/// (NaN, which no validated scene has, gives 0); alpha 255. What the PNG writer stores.
+#[inline]
+pub fn rgba8(c: DVec3) -> Rgba8 {
+    let q = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
+    [q(c.x), q(c.y), q(c.z), 255]
+}
+
+impl<C: Copy> Frame<C> {
     /// The background frame: colour `background`, no ids, depth `depth` everywhere.
-    pub fn new(width: u32, height: u32, background: DVec3, depth: f64) -> Frame {
+    pub fn new(width: u32, height: u32, background: C, depth: f64) -> Frame<C> {
         let n = width as usize * height as usize;
         Frame {
             width,
@@ -238,5 +250,19 @@ pub(crate) fn shade_spans<S: Shader, T: Tracer>(
     for span in &spans {
         shader.begin_span(scene, span, t);
         pixels(span, shader, t);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rgba8_rounds_half_away_and_clamps() {
+        // 0.5 · 255 = 127.5 rounds up to 128; 0.2 · 255 = 51 exactly; out of range clamps.
+        assert_eq!(rgba8(DVec3::new(0.0, 0.5, 1.0)), [0, 128, 255, 255]);
+        assert_eq!(rgba8(DVec3::new(-1.0, 2.0, 0.2)), [0, 255, 51, 255]);
+        // Just under a half step: 0.498/255 · 255 = 0.498 rounds down.
+        assert_eq!(rgba8(DVec3::splat(0.498 / 255.0)), [0, 0, 0, 255]);
     }
 }

@@ -3,7 +3,7 @@
 //! on mirrored depths; the fast path gives the reference path's id buffer.
 
 use chiaro::corpus::{Case, discover, load_case};
-use chiaro::hidden::zbuffer::{Options, OwnColour, fast, render};
+use chiaro::hidden::zbuffer::{Frame, Options, OwnColour, Rgba8, fast, render, rgba8};
 use chiaro::scene::{DepthConvention, Scene, SceneSpec};
 use chiaro::trace::{DepthVerdict, NoTrace, Recorder, Step, ZStep};
 use glam::{DMat3, DVec3};
@@ -157,9 +157,18 @@ proptest! {
         for (a, b) in reference.depth.iter().zip(&fast.depth) {
             prop_assert!(a == b || (a - b).abs() <= 1e-9 * a.abs().max(1.0), "{} vs {}", a, b);
         }
-        let bands = fast::Prepared::new(&scene, &options).render_bands(3);
+        let prepared = fast::Prepared::new(&scene, &options);
+        let bands = prepared.render_bands(3);
         prop_assert_eq!(&fast.ids, &bands.ids);
         prop_assert_eq!(fast.stats, bands.stats);
+        // The 8-bit frame: the same ids and depths, each colour the f64 one stored in 8 bits.
+        let mut eight: Frame<Rgba8> = Frame::new(0, 0, [0; 4], 0.0);
+        prepared.render_bands_into(2, &mut eight);
+        prop_assert_eq!(&fast.ids, &eight.ids);
+        prop_assert_eq!(&fast.depth, &eight.depth);
+        prop_assert_eq!(fast.stats, eight.stats);
+        let stored: Vec<Rgba8> = fast.colour.iter().map(|&c| rgba8(c)).collect();
+        prop_assert_eq!(stored, eight.colour);
     }
 }
 

@@ -40,7 +40,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
-use chiaro::hidden::zbuffer::{self, BACKGROUND, Frame, Options, OwnColour, fast};
+use chiaro::hidden::zbuffer::{self, BACKGROUND, Frame, Options, OwnColour, fast, rgba8};
 use chiaro::hidden::{auto, painter, warnock};
 use chiaro::light::Overflow;
 use chiaro::raster::DepthPlane;
@@ -431,12 +431,15 @@ fn write_json(path: &Path, value: &serde_json::Value) -> Result<()> {
     })
 }
 
-/// The frame's colour image, 8-bit RGB: each channel `round(255·clamp(c, 0, 1))`.
+/// The frame's colour image, 8-bit RGB: each channel `round(255·clamp(c, 0, 1))` ([`rgba8`]).
 pub fn frame_image(frame: &Frame) -> Result<image::RgbImage> {
     let data: Vec<u8> = frame
         .colour
         .iter()
-        .flat_map(|c| c.to_array().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8))
+        .flat_map(|&c| {
+            let [r, g, b, _] = rgba8(c);
+            [r, g, b]
+        })
         .collect();
     image::RgbImage::from_raw(frame.width, frame.height, data).context("the image buffer")
 }

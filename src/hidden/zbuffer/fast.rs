@@ -28,10 +28,10 @@
 
 use glam::DVec3;
 
-use super::{BACKGROUND, Frame, Options, Stats, initial_depth};
+use super::{BACKGROUND, Frame, Options, Rgba8, Stats, initial_depth, rgba8};
 use crate::hidden::backface;
 use crate::raster::outline::{HALF, ONE};
-use crate::raster::{DepthPlane, Outline, for_each_span, for_each_span_in, snap};
+use crate::raster::{DepthPlane, Outline, for_each_span_in, snap};
 use crate::scene::{DepthConvention, Scene};
 use crate::trace::{Facing, NoTrace};
 
@@ -40,34 +40,26 @@ use crate::trace::{Facing, NoTrace};
 /// streaming the whole frame through memory.
 const TILE_ROWS: u32 = 64;
 
-/// The guard band of the integer triangle path, in pixels: i64 products of coordinates up to
-/// 2^23 fixed-point units cannot overflow.
+/// The guard band of the integer triangle path, in pixels: snapped coordinates below 2^23
+/// fixed-point units fit i32, and i64 products of them cannot overflow.
 const GUARD: f64 = 32768.0;
 
-/// A polygon ready for the fast path.
-#[derive(Debug, Clone)]
-enum Shape {
-    /// Three snapped vertices.
-    Triangle([[i64; 2]; 3]),
-    /// Anything else: the general outline.
-    General(Outline),
-}
-
 /// A polygon as a tile holds it: a copy, so that a tile's polygons lie side by side in
-/// memory (walking a tile's indices into the scene-wide list missed the cache on every
-/// polygon: a third of the 100 000 small triangles' time).
+/// memory (walking a tile's indices into a scene-wide list missed the cache on every
+/// polygon: a third of the 100 000 small triangles' time). 56 bytes.
 #[derive(Debug, Clone, Copy)]
 struct TileEntry {
-    id: u32,
-    shape: TileShape,
     plane: DepthPlane,
+    shape: TileShape,
+    /// The polygon's index in the scene.
+    id: u32,
 }
 
 #[derive(Debug, Clone, Copy)]
 enum TileShape {
-    /// Three snapped vertices.
-    Triangle([[i64; 2]; 3]),
-    /// A general polygon: its index in `Prepared::polygons`, whose outline it is.
+    /// Three snapped vertices, sorted from the top down (by y).
+    Triangle([[i32; 2]; 3]),
+    /// A general polygon: its index in `Prepared::outlines`.
     General(u32),
 }
 
@@ -78,12 +70,35 @@ pub struct Prepared {
     height: u32,
     convention: DepthConvention,
     background: DVec3,
-    /// (polygon index, its shape, its depth plane), in scene order.
-    polygons: Vec<(u32, Shape, DepthPlane)>,
-    /// For each tile of [`TILE_ROWS`] rows, the polygons whose rows reach it, in order.
+    /// For each tile of [`TILE_ROWS`] rows, the polygons whose rows reach it, in the
+    /// prepared order (scene order, or the order given to [`ordered`](Self::ordered)).
     tiles: Vec<Vec<TileEntry>>,
+    /// The outlines of the polygons that are not triangles in the guard band.
+    outlines: Vec<Outline>,
+    /// Each scene polygon's own colour, f64 and 8-bit (the two palettes a frame's colour is
+    /// looked up in).
     colours: Vec<DVec3>,
+    colours8: Vec<Rgba8>,
     stats: Stats,
+}
+
+/// The colour types a fast frame can hold: [`DVec3`] (f64 RGB, the reference's) or [`Rgba8`]
+/// (8-bit, as a display or PNG holds it: a quarter of the bytes to write per pixel).
+pub trait Pixel: Copy + Send + Sync + 'static {
+    /// The prepared scene's palette (each polygon's own colour) and background, in this type.
+    fn palette(prepared: &Prepared) -> (&[Self], Self);
+}
+
+impl Pixel for DVec3 {
+    fn palette(prepared: &Prepared) -> (&[DVec3], DVec3) {
+        (&prepared.colours, prepared.background)
+    }
+}
+
+impl Pixel for Rgba8 {
+    fn palette(prepared: &Prepared) -> (&[Rgba8], Rgba8) {
+        (&prepared.colours8, rgba8(prepared.background))
+    }
 }
 
 /// A copy of [`Prepared::band`] compiled with a target feature (its body is inlined whole).
@@ -107,68 +122,77 @@ macro_rules! wider_band {
 impl Prepared {
     /// Prepares `scene`: back faces removed when asked, edge-on polygons dropped.
     pub fn new(scene: &Scene, options: &Options) -> Prepared {
-        let mut stats = Stats { polygons: scene.polygons.len() as u64, ..Stats::default() };
-        let mut polygons = Vec::with_capacity(scene.polygons.len());
-        for (i, p) in scene.polygons.iter().enumerate() {
+        let stats = Stats { polygons: scene.polygons.len() as u64, ..Stats::default() };
+        let mut prepared = Prepared::empty(scene, stats);
+        for i in 0..scene.polygons.len() {
             if options.cull_back_faces && backface::facing(scene, i, &mut NoTrace) == Facing::Back {
-                stats.culled += 1;
-                continue;
+                prepared.stats.culled += 1;
+            } else if !prepared.add(scene, i) {
+                prepared.stats.edge_on += 1;
             }
-            let Some((shape, plane)) = shape(&p.vertices) else {
-                stats.edge_on += 1;
-                continue;
-            };
-            polygons.push((i as u32, shape, plane));
         }
-        Prepared::with(scene, polygons, stats)
+        prepared
     }
 
     /// Prepares the polygons `order` (scene indices, none edge-on) in that order, for
     /// [`paint_into`](Self::paint_into); `stats` are the counts reported (`hidden::auto`'s).
     pub fn ordered(scene: &Scene, order: &[usize], stats: Stats) -> Prepared {
-        let polygons = order
-            .iter()
-            .filter_map(|&i| shape(&scene.polygons[i].vertices).map(|(s, p)| (i as u32, s, p)))
-            .collect();
-        Prepared::with(scene, polygons, stats)
+        let mut prepared = Prepared::empty(scene, stats);
+        for &i in order {
+            prepared.add(scene, i);
+        }
+        prepared
     }
 
-    fn with(scene: &Scene, polygons: Vec<(u32, Shape, DepthPlane)>, stats: Stats) -> Prepared {
+    /// No polygon yet, the tiles reserved for an even share of the scene's.
+    fn empty(scene: &Scene, stats: Stats) -> Prepared {
         let height = scene.viewport.height;
-        let mut tiles = vec![Vec::new(); height.div_ceil(TILE_ROWS) as usize];
-        for (k, (i, shape, plane)) in polygons.iter().enumerate() {
-            let shape = match shape {
-                Shape::Triangle(v) => TileShape::Triangle(*v),
-                Shape::General(_) => TileShape::General(k as u32),
-            };
-            let entry = TileEntry { id: *i, shape, plane: *plane };
-            // Conservative rows: a centre y + ½ within the vertices' y range.
-            let (lo, hi) = scene.polygons[*i as usize]
-                .vertices
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v.y), hi.max(v.y)));
-            let first = (lo - 0.5).floor().clamp(0.0, f64::from(height)) as u32;
-            let end = (hi + 0.5).ceil().clamp(0.0, f64::from(height)) as u32;
-            if first < end {
-                for tile in &mut tiles[(first / TILE_ROWS) as usize..=((end - 1) / TILE_ROWS) as usize] {
-                    tile.push(entry);
-                }
-            }
-        }
+        let count = height.div_ceil(TILE_ROWS) as usize;
+        let share = scene.polygons.len() / count.max(1);
         Prepared {
-            tiles,
             width: scene.viewport.width,
-            height: scene.viewport.height,
+            height,
             convention: scene.depth,
             background: scene.background,
-            polygons,
+            tiles: (0..count).map(|_| Vec::with_capacity(share + share / 4)).collect(),
+            outlines: Vec::new(),
             colours: scene.polygons.iter().map(|p| p.colours[0]).collect(),
+            colours8: scene.polygons.iter().map(|p| rgba8(p.colours[0])).collect(),
             stats,
         }
     }
 
+    /// Adds polygon `i` of `scene` to the tiles its rows reach; false when it is edge-on.
+    fn add(&mut self, scene: &Scene, i: usize) -> bool {
+        let vertices = &scene.polygons[i].vertices;
+        let Some(plane) = DepthPlane::from_vertices(vertices) else {
+            return false;
+        };
+        let inside = vertices.iter().all(|v| v.x.abs() < GUARD && v.y.abs() < GUARD);
+        let (shape, rows) = if vertices.len() == 3 && inside {
+            let mut v = [0, 1, 2].map(|k| [snap(vertices[k].x) as i32, snap(vertices[k].y) as i32]);
+            v.sort_unstable_by_key(|p| p[1]);
+            let clip = |j: i64| j.clamp(0, i64::from(self.height)) as u32;
+            let rows = clip(first_row(v[0][1].into()))..clip(first_row(v[2][1].into()));
+            (TileShape::Triangle(v), rows)
+        } else {
+            let outline = Outline::new(vertices);
+            let rows = outline.rows(self.height);
+            self.outlines.push(outline);
+            (TileShape::General(self.outlines.len() as u32 - 1), rows)
+        };
+        if !rows.is_empty() {
+            let entry = TileEntry { plane, shape, id: i as u32 };
+            let tiles = (rows.start / TILE_ROWS) as usize..=((rows.end - 1) / TILE_ROWS) as usize;
+            for tile in &mut self.tiles[tiles] {
+                tile.push(entry);
+            }
+        }
+        true
+    }
+
     /// Renders into `frame` (resized to this scene; its buffers are reused).
-    pub fn render_into(&self, frame: &mut Frame) {
+    pub fn render_into<C: Pixel>(&self, frame: &mut Frame<C>) {
         self.render_bands_into(1, frame);
     }
 
@@ -183,42 +207,53 @@ impl Prepared {
         frame.ids.clear();
         frame.ids.resize(self.width as usize * self.height as usize, BACKGROUND);
         let w = self.width as usize;
-        let ids = &mut frame.ids;
         let mut written = 0u64;
-        let mut fill = |y: u32, x_first: u32, x_end: u32, id: u32| {
-            let row = y as usize * w;
-            let pixels = &mut ids[row + x_first as usize..row + x_end as usize];
-            if keep_first {
-                for i in pixels.iter_mut().filter(|i| **i == BACKGROUND) {
-                    *i = id;
-                    written += 1;
-                }
-            } else {
-                pixels.fill(id);
-                written += pixels.len() as u64;
-            }
-        };
-        for (id, shape, _) in &self.polygons {
-            match shape {
-                Shape::Triangle(v) => {
-                    triangle_spans(*v, self.width, 0, self.height, |y, a, b| fill(y, a, b, *id))
-                }
-                Shape::General(outline) => {
-                    for_each_span(outline, self.width, self.height, &mut NoTrace, |s| {
-                        fill(s.y, s.x_first, s.x_last + 1, *id)
-                    })
+        let mut spans = Vec::new();
+        // Tile by tile: a pixel's polygons are in one tile, in the prepared order.
+        for (t, slots) in self.tiles.iter().enumerate() {
+            let y0 = t as u32 * TILE_ROWS;
+            let rows = y0..(y0 + TILE_ROWS).min(self.height);
+            for entry in slots {
+                self.spans(entry, rows.clone(), &mut spans);
+                for &[y, x_first, x_end] in &spans {
+                    let row = y as usize * w;
+                    let pixels = &mut frame.ids[row + x_first as usize..row + x_end as usize];
+                    if keep_first {
+                        for i in pixels.iter_mut().filter(|i| **i == BACKGROUND) {
+                            *i = entry.id;
+                            written += 1;
+                        }
+                    } else {
+                        pixels.fill(entry.id);
+                        written += pixels.len() as u64;
+                    }
                 }
             }
         }
         frame.stats = Stats { depth_tests: 0, pixels_written: written, ..self.stats };
-        self.resolve(frame);
+        frame.colour.resize(frame.ids.len(), self.background);
+        self.colours_into(&frame.ids, &mut frame.colour);
+    }
+
+    /// The spans `[y, x_first, x_end]` of a tile's polygon in the rows `rows`, in place of
+    /// `spans`'s.
+    fn spans(&self, entry: &TileEntry, rows: std::ops::Range<u32>, spans: &mut Vec<[u32; 3]>) {
+        spans.clear();
+        match entry.shape {
+            TileShape::Triangle(v) => {
+                triangle_spans(v, self.width, rows.start, rows.end, |y, a, b| spans.push([y, a, b]))
+            }
+            TileShape::General(k) => {
+                for_each_span_in(&self.outlines[k as usize], self.width, rows, &mut NoTrace, |s| {
+                    spans.push([s.y, s.x_first, s.x_last + 1])
+                })
+            }
+        }
     }
 
     /// Renders a new frame.
     pub fn render(&self) -> Frame {
-        let mut frame = Frame::new(0, 0, self.background, 0.0);
-        self.render_into(&mut frame);
-        frame
+        self.render_bands(1)
     }
 
     /// Renders with the rows split into `threads` horizontal bands, one thread each.
@@ -230,14 +265,15 @@ impl Prepared {
 
     /// Renders into `frame` (resized to this scene; its buffers are reused) with the tiles
     /// split into `threads` bands of whole tiles, one thread each.
-    pub fn render_bands_into(&self, threads: usize, frame: &mut Frame) {
+    pub fn render_bands_into<C: Pixel>(&self, threads: usize, frame: &mut Frame<C>) {
+        let (palette, background) = C::palette(self);
         frame.width = self.width;
         frame.height = self.height;
         let n = self.width as usize * self.height as usize;
         // Sized here, cleared tile by tile in `tiles_into` while each tile is in cache.
         frame.depth.resize(n, 0.0);
         frame.ids.resize(n, BACKGROUND);
-        frame.colour.resize(n, self.background);
+        frame.colour.resize(n, background);
         let threads = threads.clamp(1, self.tiles.len().max(1));
         let tiles_per = self.tiles.len().div_ceil(threads);
         let chunk = tiles_per * TILE_ROWS as usize * self.width as usize;
@@ -247,19 +283,18 @@ impl Prepared {
             .chunks_mut(chunk)
             .zip(frame.ids.chunks_mut(chunk))
             .zip(frame.colour.chunks_mut(chunk));
+        let band = |k: usize, ((depth, ids), colour): ((&mut [f64], &mut [u32]), &mut [C])| {
+            self.tiles_into(k * tiles_per, depth, ids, (colour, palette, background))
+        };
         if threads == 1 {
-            for (k, ((depth, ids), colour)) in bands.enumerate() {
-                let (a, b) = self.tiles_into(k * tiles_per, depth, ids, colour);
+            for (k, buffers) in bands.enumerate() {
+                let (a, b) = band(k, buffers);
                 totals = (totals.0 + a, totals.1 + b);
             }
         } else {
             std::thread::scope(|s| {
-                let handles: Vec<_> = bands
-                    .enumerate()
-                    .map(|(k, ((depth, ids), colour))| {
-                        s.spawn(move || self.tiles_into(k * tiles_per, depth, ids, colour))
-                    })
-                    .collect();
+                let handles: Vec<_> =
+                    bands.enumerate().map(|(k, buffers)| s.spawn(move || band(k, buffers))).collect();
                 for h in handles {
                     let (a, b) = h.join().expect("a band thread does not panic");
                     totals = (totals.0 + a, totals.1 + b);
@@ -269,29 +304,22 @@ impl Prepared {
         frame.stats = Stats { depth_tests: totals.0, pixels_written: totals.1, ..self.stats };
     }
 
-    /// The colour of each pixel from its id.
-    fn resolve(&self, frame: &mut Frame) {
-        frame.colour.resize(frame.ids.len(), self.background);
-        self.colours_into(&frame.ids, &mut frame.colour);
-    }
-
     /// Each pixel's colour from its id: the polygon's own, or the background.
     fn colours_into(&self, ids: &[u32], colour: &mut [DVec3]) {
-        for (c, &id) in colour.iter_mut().zip(ids) {
-            *c = if id == BACKGROUND { self.background } else { self.colours[id as usize] };
-        }
+        look_up(ids, (colour, &self.colours, self.background));
     }
 
     /// Renders the tiles from `first` on into buffers that start at its first row and hold
     /// whole tiles (the last may be cut by the viewport), a tile at a time: the tile's depths
     /// and ids are cleared, every polygon that reaches it is drawn, and its colours are looked
-    /// up from the ids, all while its rows are in cache. Returns (depth tests, pixels written).
-    fn tiles_into(
+    /// up from the ids in `palette`, all while its rows are in cache. Returns (depth tests,
+    /// pixels written).
+    fn tiles_into<C: Pixel>(
         &self,
         first: usize,
         depth: &mut [f64],
         ids: &mut [u32],
-        colour: &mut [DVec3],
+        (colour, palette, background): (&mut [C], &[C], C),
     ) -> (u64, u64) {
         let w = self.width as usize;
         let tile = TILE_ROWS as usize * w;
@@ -308,7 +336,7 @@ impl Prepared {
                 DepthConvention::NearIsLarge => self.band_dispatch::<false>(y0, y1, depth, ids, slots),
             };
             totals = (totals.0 + a, totals.1 + b);
-            self.colours_into(ids, colour);
+            look_up(ids, (colour, palette, background));
         }
         totals
     }
@@ -362,17 +390,15 @@ impl Prepared {
             tests += u64::from(x_end - x_first);
             written += span::<NEAR_SMALL>(&mut depth[a..b], &mut ids[a..b], plane, y, x_first, id);
         };
-        for TileEntry { id, shape, plane } in slots {
+        for TileEntry { plane, shape, id } in slots {
             match shape {
                 TileShape::Triangle(v) => {
                     triangle_spans(*v, self.width, y0, y1, |y, a, b| fill(y, a, b, plane, *id))
                 }
                 TileShape::General(k) => {
-                    if let Shape::General(outline) = &self.polygons[*k as usize].1 {
-                        for_each_span_in(outline, self.width, y0..y1, &mut NoTrace, |s| {
-                            fill(s.y, s.x_first, s.x_last + 1, plane, *id)
-                        });
-                    }
+                    for_each_span_in(&self.outlines[*k as usize], self.width, y0..y1, &mut NoTrace, |s| {
+                        fill(s.y, s.x_first, s.x_last + 1, plane, *id)
+                    })
                 }
             }
         }
@@ -380,16 +406,12 @@ impl Prepared {
     }
 }
 
-/// A polygon's shape for the fast path and its depth plane; `None` edge-on.
-fn shape(vertices: &[DVec3]) -> Option<(Shape, DepthPlane)> {
-    let plane = DepthPlane::from_vertices(vertices)?;
-    let inside = vertices.iter().all(|v| v.x.abs() < GUARD && v.y.abs() < GUARD);
-    let shape = if vertices.len() == 3 && inside {
-        Shape::Triangle([0, 1, 2].map(|k| [snap(vertices[k].x), snap(vertices[k].y)]))
-    } else {
-        Shape::General(Outline::new(vertices))
-    };
-    Some((shape, plane))
+/// Each pixel's colour from its id in `palette`, or `background`.
+#[inline(always)]
+fn look_up<C: Copy>(ids: &[u32], (colour, palette, background): (&mut [C], &[C], C)) {
+    for (c, &id) in colour.iter_mut().zip(ids) {
+        *c = if id == BACKGROUND { background } else { palette[id as usize] };
+    }
 }
 
 /// Renders `scene` by the fast path on one thread.
@@ -475,11 +497,11 @@ fn first_row(y: i64) -> i64 {
 }
 
 /// Calls `f(y, x_first, x_end)` for the non-empty span of each row `y0 <= y < y1` of the
-/// snapped triangle `v`, clipped to `0..width`: the same pixels as the general spans.
+/// snapped triangle `v` (its vertices sorted by y), clipped to `0..width`: the same pixels as
+/// the general spans.
 #[inline(always)]
-fn triangle_spans(mut v: [[i64; 2]; 3], width: u32, y0: u32, y1: u32, mut f: impl FnMut(u32, u32, u32)) {
-    v.sort_unstable_by_key(|p| p[1]);
-    let [top, mid, bottom] = v;
+fn triangle_spans(v: [[i32; 2]; 3], width: u32, y0: u32, y1: u32, mut f: impl FnMut(u32, u32, u32)) {
+    let [top, mid, bottom] = v.map(|p| p.map(i64::from));
     let clip = |j: i64| j.clamp(i64::from(y0), i64::from(y1));
     let (j0, j1, j2) = (clip(first_row(top[1])), clip(first_row(mid[1])), clip(first_row(bottom[1])));
     if j0 >= j2 {
