@@ -37,6 +37,7 @@ pub mod fast;
 use glam::DVec3;
 
 use crate::hidden::backface;
+use crate::raster::outline::round_half_away;
 use crate::raster::{DepthPlane, Outline, Span, for_each_span};
 use crate::scene::{DepthConvention, Scene};
 use crate::trace::{DepthVerdict, Step, Tracer, ZStep};
@@ -92,7 +93,7 @@ pub type Rgba8 = [u8; 4];
 /// (NaN, which no validated scene has, gives 0); alpha 255. What the PNG writer stores.
 #[inline]
 pub fn rgba8(c: DVec3) -> Rgba8 {
-    let q = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
+    let q = |v: f64| round_half_away(v.clamp(0.0, 1.0) * 255.0) as u8;
     [q(c.x), q(c.y), q(c.z), 255]
 }
 

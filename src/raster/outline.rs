@@ -16,7 +16,17 @@ const LIMIT: f64 = (1u64 << 40) as f64;
 /// zero), clamped to ±2^32 pixels. Total on finite input (a non-finite one gives the clamp or 0).
 #[inline]
 pub fn snap(v: f64) -> i64 {
-    (v * ONE as f64).round().clamp(-LIMIT, LIMIT) as i64
+    round_half_away((v * ONE as f64).clamp(-LIMIT, LIMIT))
+}
+
+/// `x.round() as i64` (halves away from zero; NaN gives 0) for |x| <= 2^52, without the library
+/// call that `f64::round` is on baseline x86-64: the truncation is one instruction, and the
+/// fraction x − trunc(x) is exact below 2^52, so the comparison with ½ decides as `round` does.
+#[inline]
+pub(crate) fn round_half_away(x: f64) -> i64 {
+    let t = x as i64;
+    let fraction = x - t as f64;
+    t + i64::from(fraction >= 0.5) - i64::from(fraction <= -0.5)
 }
 
 /// `ceil(a / b)` for `b > 0`.
@@ -124,5 +134,33 @@ impl Outline {
         // Pixel x lies in a span [p_2k, p_2k+1) exactly when an odd number of crossings start
         // at or before it.
         crossings.iter().filter(|c| c.p <= x).count() % 2 == 1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_half_away_is_round() {
+        let cases = [
+            0.0,
+            0.5,
+            -0.5,
+            1.5,
+            -1.5,
+            2.4999999999999996,
+            0.49999999999999994,
+            -0.49999999999999994,
+            127.5,
+            254.99999999999997,
+            4503599627370495.5,
+            -4503599627370495.5,
+            1e15 + 0.5,
+            f64::NAN,
+        ];
+        for x in cases {
+            assert_eq!(round_half_away(x), x.round() as i64, "{x}");
+        }
     }
 }

@@ -124,7 +124,11 @@ impl Prepared {
     pub fn new(scene: &Scene, options: &Options) -> Prepared {
         let stats = Stats { polygons: scene.polygons.len() as u64, ..Stats::default() };
         let mut prepared = Prepared::empty(scene, stats);
-        for i in 0..scene.polygons.len() {
+        for (i, p) in scene.polygons.iter().enumerate() {
+            // The palettes are filled in the same pass (a second walk over the scene's
+            // polygons missed the cache on each one's colours).
+            prepared.colours.push(p.colours[0]);
+            prepared.colours8.push(rgba8(p.colours[0]));
             if options.cull_back_faces && backface::facing(scene, i, &mut NoTrace) == Facing::Back {
                 prepared.stats.culled += 1;
             } else if !prepared.add(scene, i) {
@@ -138,13 +142,15 @@ impl Prepared {
     /// [`paint_into`](Self::paint_into); `stats` are the counts reported (`hidden::auto`'s).
     pub fn ordered(scene: &Scene, order: &[usize], stats: Stats) -> Prepared {
         let mut prepared = Prepared::empty(scene, stats);
+        prepared.colours = scene.polygons.iter().map(|p| p.colours[0]).collect();
+        prepared.colours8 = prepared.colours.iter().map(|&c| rgba8(c)).collect();
         for &i in order {
             prepared.add(scene, i);
         }
         prepared
     }
 
-    /// No polygon yet, the tiles reserved for an even share of the scene's.
+    /// No polygon and no palette yet, the tiles reserved for an even share of the scene's.
     fn empty(scene: &Scene, stats: Stats) -> Prepared {
         let height = scene.viewport.height;
         let count = height.div_ceil(TILE_ROWS) as usize;
@@ -156,8 +162,8 @@ impl Prepared {
             background: scene.background,
             tiles: (0..count).map(|_| Vec::with_capacity(share + share / 4)).collect(),
             outlines: Vec::new(),
-            colours: scene.polygons.iter().map(|p| p.colours[0]).collect(),
-            colours8: scene.polygons.iter().map(|p| rgba8(p.colours[0])).collect(),
+            colours: Vec::with_capacity(scene.polygons.len()),
+            colours8: Vec::with_capacity(scene.polygons.len()),
             stats,
         }
     }
@@ -170,7 +176,9 @@ impl Prepared {
         };
         let inside = vertices.iter().all(|v| v.x.abs() < GUARD && v.y.abs() < GUARD);
         let (shape, rows) = if vertices.len() == 3 && inside {
-            let mut v = [0, 1, 2].map(|k| [snap(vertices[k].x) as i32, snap(vertices[k].y) as i32]);
+            // Within the guard band a snapped coordinate is below 2^23: i32 holds it.
+            let at = |k: usize| [snap(vertices[k].x) as i32, snap(vertices[k].y) as i32];
+            let mut v = [at(0), at(1), at(2)];
             v.sort_unstable_by_key(|p| p[1]);
             let clip = |j: i64| j.clamp(0, i64::from(self.height)) as u32;
             let rows = clip(first_row(v[0][1].into()))..clip(first_row(v[2][1].into()));
