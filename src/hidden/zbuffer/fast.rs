@@ -18,11 +18,13 @@
 //! - **a runtime-dispatched wider-vector copy** of the same safe code (AVX-512F, else AVX2,
 //!   else the baseline), chosen once per tile by `is_x86_feature_detected!`: the same bits,
 //!   since Rust never contracts a multiply and an add;
-//! - **bands**: [`render_bands`] splits the tiles into horizontal bands, one per thread; a
+//! - **bands**: [`Prepared::render_bands`] splits the tiles into horizontal bands, one per thread; a
 //!   pixel belongs to exactly one band, so the result is the same as on one thread.
 //!
-//! The colour image is resolved after the depth tests from the id buffer (each pixel the
-//! visible polygon's own colour), which is what the reference path gives without lights.
+//! The colour image is looked up after a tile's depth tests from its id buffer (each pixel the
+//! visible polygon's own colour, which is what the reference path gives without lights), in
+//! the frame's colour type ([`Pixel`]): the reference's f64 RGB, or RGBA8 as a display holds it
+//! (4 bytes a pixel to write instead of 24: the frame's fixed cost 8.6 → 2.0 ms at 1920×1080).
 //! Triangles with a vertex beyond ±2^15 pixels take the general span path (whose i128
 //! arithmetic cannot overflow); the coverage is the same either way.
 
