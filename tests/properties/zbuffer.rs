@@ -187,3 +187,43 @@ fn the_fast_path_gives_the_reference_ids_on_every_corpus_case() {
         assert_eq!(reference.stats, fast.stats, "{}", file.display());
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(cases(16)))]
+
+    /// Many small triangles over several 64-row tiles, both conventions: the fast path's short
+    /// spans (one or two masked vector steps), long spans and tile seams give the reference's
+    /// ids, counts and depths.
+    #[test]
+    fn the_fast_path_gives_the_reference_over_many_tiles(
+        tris in proptest::collection::vec(
+            (0.0f64..45.0, -4.0f64..150.0, 0.0f64..10.0, 0.5f64..20.0, 0.5f64..20.0, -0.3f64..0.3),
+            1..80,
+        ),
+        large in any::<bool>(),
+    ) {
+        let depth = if large { DepthConvention::NearIsLarge } else { DepthConvention::NearIsSmall };
+        let polygons: Vec<Vec<DVec3>> = tris
+            .iter()
+            .map(|&(x, y, z, w, h, slope)| {
+                let at = |px: f64, py: f64| DVec3::new(px, py, z + slope * (px - x));
+                vec![at(x, y), at(x, y + h), at(x + w, y + h * 0.5)]
+            })
+            .collect();
+        let Ok(scene) = Scene::from_spec(&SceneSpec::from_polygons(41, 150, depth, polygons)) else {
+            return Ok(());
+        };
+        let options = Options::default();
+        let reference = render(&scene, &options, &mut OwnColour, &mut NoTrace);
+        let fast = fast::render(&scene, &options);
+        prop_assert_eq!(&reference.ids, &fast.ids);
+        prop_assert_eq!(reference.stats, fast.stats);
+        for (a, b) in reference.depth.iter().zip(&fast.depth) {
+            prop_assert!(a == b || (a - b).abs() <= 1e-9 * a.abs().max(1.0), "{} vs {}", a, b);
+        }
+        let mut eight: Frame<Rgba8> = Frame::new(0, 0, [0; 4], 0.0);
+        fast::Prepared::new(&scene, &options).render_bands_into(2, &mut eight);
+        prop_assert_eq!(&fast.ids, &eight.ids);
+        prop_assert_eq!(fast.stats, eight.stats);
+    }
+}

@@ -250,9 +250,8 @@ impl Prepared {
     fn spans(&self, entry: &TileEntry, rows: std::ops::Range<u32>, spans: &mut Vec<[u32; 3]>) {
         spans.clear();
         match entry.shape {
-            TileShape::Triangle(v) => {
-                triangle_spans(v, self.width, rows.start, rows.end, |y, a, b| spans.push([y, a, b]))
-            }
+            TileShape::Triangle(v) => spans
+                .extend(TriangleSpans::new(v, self.width, rows.start, rows.end).map(|(y, a, b)| [y, a, b])),
             TileShape::General(k) => {
                 for_each_span_in(&self.outlines[k as usize], self.width, rows, &mut NoTrace, |s| {
                     spans.push([s.y, s.x_first, s.x_last + 1])
@@ -391,28 +390,56 @@ impl Prepared {
         ids: &mut [u32],
         slots: &[TileEntry],
     ) -> (u64, u64) {
-        let w = self.width as usize;
-        let mut tests = 0u64;
-        let mut written = 0u64;
-        let mut fill = |y: u32, x_first: u32, x_end: u32, plane: &DepthPlane, id: u32| {
-            let row = (y - y0) as usize * w;
-            let (a, b) = (row + x_first as usize, row + x_end as usize);
-            tests += u64::from(x_end - x_first);
-            written += span::<NEAR_SMALL>(&mut depth[a..b], &mut ids[a..b], plane, y, x_first, id);
-        };
+        let mut tile =
+            Tile { depth, ids, y0, width: self.width as usize, tests: 0, written: 0, counts: [0; LANES] };
         for TileEntry { plane, shape, id } in slots {
             match shape {
                 TileShape::Triangle(v) => {
-                    triangle_spans(*v, self.width, y0, y1, |y, a, b| fill(y, a, b, plane, *id))
+                    for (y, a, b) in TriangleSpans::new(*v, self.width, y0, y1) {
+                        tile.span::<NEAR_SMALL>(y, a, b, plane, *id)
+                    }
                 }
                 TileShape::General(k) => {
                     for_each_span_in(&self.outlines[*k as usize], self.width, y0..y1, &mut NoTrace, |s| {
-                        fill(s.y, s.x_first, s.x_last + 1, plane, *id)
+                        tile.span::<NEAR_SMALL>(s.y, s.x_first, s.x_last + 1, plane, *id)
                     })
                 }
             }
         }
-        (tests, written)
+        (tile.tests, tile.written + tile.counts.iter().sum::<u64>())
+    }
+}
+
+/// A tile's buffers (rows `y0..`, `width` pixels each) and its counts while it is drawn.
+struct Tile<'a> {
+    depth: &'a mut [f64],
+    ids: &'a mut [u32],
+    y0: u32,
+    width: usize,
+    tests: u64,
+    written: u64,
+    /// Replacements counted per lane by the short spans.
+    counts: [u64; LANES],
+}
+
+impl Tile<'_> {
+    /// The depth test along pixels `x_first..x_end` of row `y`. A method, not a closure, so
+    /// that it is inlined into each caller (a closure called from two places was kept out of
+    /// line, compiled without the dispatched copy's wider vectors).
+    #[inline(always)]
+    fn span<const NEAR_SMALL: bool>(
+        &mut self,
+        y: u32,
+        x_first: u32,
+        x_end: u32,
+        plane: &DepthPlane,
+        id: u32,
+    ) {
+        let row = (y - self.y0) as usize * self.width;
+        let (a, b) = (row + x_first as usize, row + x_end as usize);
+        self.tests += u64::from(x_end - x_first);
+        self.written +=
+            span::<NEAR_SMALL>(self.depth, self.ids, (a, b), plane, y, x_first, id, &mut self.counts);
     }
 }
 
@@ -429,35 +456,93 @@ pub fn render(scene: &Scene, options: &Options) -> Frame {
     Prepared::new(scene, options).render()
 }
 
-/// The depth test along one span: z evaluated on the plane at each centre, depth and id
-/// selected without a branch. Returns the number of pixels replaced.
+/// The pixels a short span's depth test takes together: eight f64, one AVX-512 register (two
+/// AVX2, four SSE2).
+const LANES: usize = 8;
+
+/// The depth test along the span `a..b` of the buffers (row `y`, first column `x_first`): z
+/// evaluated on the plane at each centre, depth and id selected without a branch. Returns the
+/// number of pixels replaced, or adds them to `counts`, one count per lane (summed once per
+/// tile, not per span).
+///
+/// A span of at most 2 × [`LANES`] pixels (nearly every span of a small triangle) is one or two
+/// vector steps of [`LANES`] pixels from its first, the lanes past its end masked off
+/// ([`lanes`]); a masked lane keeps its depth and id, so the result is the pixel-at-a-time
+/// loop's, bit for bit. The loop over a longer span the compiler vectorises itself; its scalar
+/// remainder was where the 100 000 small triangles spent most of their time.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn span<const NEAR_SMALL: bool>(
     depth: &mut [f64],
     ids: &mut [u32],
+    (a, b): (usize, usize),
     plane: &DepthPlane,
     y: u32,
     x_first: u32,
     id: u32,
+    counts: &mut [u64; LANES],
 ) -> u64 {
     let row = plane.row(f64::from(y) + 0.5);
     let dz = plane.dz_dx;
-    let mut written = 0u64;
     // Columns are below 16384 (the viewport's limit), so i32 holds them, and i32 → f64 is one
     // vector instruction where u32 → f64 is not; the value is the same exact integer.
     let x0 = x_first as i32;
-    for (k, (d, i)) in depth.iter_mut().zip(ids.iter_mut()).enumerate() {
+    let n = b - a;
+    if n <= 2 * LANES && a + 2 * LANES <= depth.len().min(ids.len()) {
+        let x_end = f64::from(x_first) + n as f64;
+        let z = (row, dz, x_end);
+        lanes::<NEAR_SMALL>(depth, ids, a, x0, z, id, counts);
+        if n > LANES {
+            lanes::<NEAR_SMALL>(depth, ids, a + LANES, x0 + LANES as i32, z, id, counts);
+        }
+        return 0;
+    }
+    let mut written = 0u64;
+    for (k, (d, i)) in depth[a..b].iter_mut().zip(&mut ids[a..b]).enumerate() {
         let z = row + dz * (f64::from(x0 + k as i32) + 0.5);
-        let nearer = if NEAR_SMALL { z < *d } else { z > *d };
-        *d = std::hint::select_unpredictable(nearer, z, *d);
-        *i = std::hint::select_unpredictable(nearer, id, *i);
-        written += u64::from(nearer);
+        let take = if NEAR_SMALL { z < *d } else { z > *d };
+        *d = std::hint::select_unpredictable(take, z, *d);
+        *i = std::hint::select_unpredictable(take, id, *i);
+        written += u64::from(take);
     }
     written
 }
 
+/// The depth test of the [`LANES`] pixels from `at` (lane 0 at column `x0`) whose centres are
+/// left of `x_end`, z = row + dz·x: the rest keep their depths and ids.
+#[inline(always)]
+fn lanes<const NEAR_SMALL: bool>(
+    depth: &mut [f64],
+    ids: &mut [u32],
+    at: usize,
+    x0: i32,
+    (row, dz, x_end): (f64, f64, f64),
+    id: u32,
+    counts: &mut [u64; LANES],
+) {
+    let d: &mut [f64; LANES] = (&mut depth[at..at + LANES]).try_into().expect("LANES long");
+    let i: &mut [u32; LANES] = (&mut ids[at..at + LANES]).try_into().expect("LANES long");
+    // Every load before every store, into local arrays: the compiler then needs no proof that
+    // the depths and ids do not overlap to make each array one vector (it kept them scalar).
+    let (stored, stored_ids) = (*d, *i);
+    let (mut new, mut new_ids) = ([0.0; LANES], [0u32; LANES]);
+    for k in 0..LANES {
+        let x = f64::from(x0 + k as i32) + 0.5;
+        let z = row + dz * x;
+        let nearer = if NEAR_SMALL { z < stored[k] } else { z > stored[k] };
+        // In the span when the centre is left of its end: one vector compare on the centres z
+        // needs anyway (a compare of lane numbers the compiler built bit by bit).
+        let take = (x < x_end) & nearer;
+        new[k] = std::hint::select_unpredictable(take, z, stored[k]);
+        new_ids[k] = std::hint::select_unpredictable(take, id, stored_ids[k]);
+        counts[k] += u64::from(take);
+    }
+    (*d, *i) = (new, new_ids);
+}
+
 /// One edge walked down the rows: the first pixel at or right of its crossing with each row's
 /// centre line, exactly, carried as quotient and remainder.
+#[derive(Debug, Clone, Copy)]
 struct EdgeWalk {
     /// ceil((x_e − ½)): the crossing's first pixel on the current row.
     p: i64,
@@ -469,6 +554,9 @@ struct EdgeWalk {
 }
 
 impl EdgeWalk {
+    /// No edge: the walk of a triangle with no row in the tile.
+    const EMPTY: EdgeWalk = EdgeWalk { p: 0, rem: 0, den: 1, step_q: 0, step_r: 0 };
+
     /// The edge from `a` down to `b` (b below a) at row `j`.
     #[inline]
     fn new(a: [i64; 2], b: [i64; 2], j: i64) -> EdgeWalk {
@@ -506,39 +594,71 @@ fn first_row(y: i64) -> i64 {
     ceil_div64(y - HALF, ONE)
 }
 
-/// Calls `f(y, x_first, x_end)` for the non-empty span of each row `y0 <= y < y1` of the
-/// snapped triangle `v` (its vertices sorted by y), clipped to `0..width`: the same pixels as
-/// the general spans.
-#[inline(always)]
-fn triangle_spans(v: [[i32; 2]; 3], width: u32, y0: u32, y1: u32, mut f: impl FnMut(u32, u32, u32)) {
-    let [top, mid, bottom] = v.map(|p| p.map(i64::from));
-    let clip = |j: i64| j.clamp(i64::from(y0), i64::from(y1));
-    let (j0, j1, j2) = (clip(first_row(top[1])), clip(first_row(mid[1])), clip(first_row(bottom[1])));
-    if j0 >= j2 {
-        return;
+/// The non-empty span `(y, x_first, x_end)` of each row `y0 <= y < y1` of a snapped triangle
+/// (its vertices sorted by y), clipped to `0..width`: the same pixels as the general spans.
+/// An iterator, not a function taking a closure: its caller's loop body is then inlined in
+/// the dispatched copy for certain (a closure the compiler may keep out of line, compiled
+/// without the wider vectors).
+struct TriangleSpans {
+    long: EdgeWalk,
+    /// The short side: top to middle until row `switch`, then middle to bottom.
+    short: EdgeWalk,
+    j: i64,
+    switch: i64,
+    end: i64,
+    mid: [i64; 2],
+    bottom: [i64; 2],
+    width: i64,
+}
+
+impl TriangleSpans {
+    #[inline(always)]
+    fn new(v: [[i32; 2]; 3], width: u32, y0: u32, y1: u32) -> TriangleSpans {
+        let at = |k: usize| [i64::from(v[k][0]), i64::from(v[k][1])];
+        let (top, mid, bottom) = (at(0), at(1), at(2));
+        let clip = |j: i64| j.clamp(i64::from(y0), i64::from(y1));
+        let (j0, j1, j2) = (clip(first_row(top[1])), clip(first_row(mid[1])), clip(first_row(bottom[1])));
+        let mut spans = TriangleSpans {
+            long: EdgeWalk::EMPTY,
+            short: EdgeWalk::EMPTY,
+            j: j0,
+            switch: j2,
+            end: j2,
+            mid,
+            bottom,
+            width: i64::from(width),
+        };
+        if j0 < j2 {
+            spans.long = EdgeWalk::new(top, bottom, j0);
+            // With no row above the middle here, the lower part from j0 (its dy > 0 then).
+            if j0 < j1 {
+                (spans.short, spans.switch) = (EdgeWalk::new(top, mid, j0), j1);
+            } else {
+                spans.short = EdgeWalk::new(mid, bottom, j0);
+            }
+        }
+        spans
     }
-    let w = i64::from(width);
-    let mut long = EdgeWalk::new(top, bottom, j0);
-    let mut emit = |j: i64, a: i64, b: i64| {
-        let (l, r) = (a.min(b).max(0), a.max(b).min(w));
-        if l < r {
-            f(j as u32, l as u32, r as u32);
+}
+
+impl Iterator for TriangleSpans {
+    type Item = (u32, u32, u32);
+
+    #[inline(always)]
+    fn next(&mut self) -> Option<(u32, u32, u32)> {
+        while self.j < self.end {
+            if self.j == self.switch {
+                self.short = EdgeWalk::new(self.mid, self.bottom, self.j);
+            }
+            let (j, long, short) = (self.j, self.long.p, self.short.p);
+            self.long.advance();
+            self.short.advance();
+            self.j += 1;
+            let (l, r) = (long.min(short).max(0), long.max(short).min(self.width));
+            if l < r {
+                return Some((j as u32, l as u32, r as u32));
+            }
         }
-    };
-    if j0 < j1 {
-        let mut short = EdgeWalk::new(top, mid, j0);
-        for j in j0..j1 {
-            emit(j, long.p, short.p);
-            long.advance();
-            short.advance();
-        }
-    }
-    if j1 < j2 {
-        let mut short = EdgeWalk::new(mid, bottom, j1.max(j0));
-        for j in j1.max(j0)..j2 {
-            emit(j, long.p, short.p);
-            long.advance();
-            short.advance();
-        }
+        None
     }
 }
