@@ -7,7 +7,8 @@
 use glam::{DVec2, DVec3};
 
 use super::{Table, sci};
-use crate::hidden::accuracy::ids_u32;
+// The same deterministic generator as the hidden-surface chart, so the tables are the same on every run.
+use crate::hidden::accuracy::{Lcg, ids_u32};
 use crate::hidden::zbuffer::{BACKGROUND, Options, fast};
 use crate::hidden::{painter, warnock};
 use crate::scene::{DepthConvention, Scene, SceneError, SceneSpec};
@@ -16,16 +17,6 @@ use crate::trace::{Decision, NoTrace};
 /// The test scene's size in pixels.
 const WIDTH: u32 = 96;
 const HEIGHT: u32 = 72;
-
-/// A small deterministic generator (64-bit LCG), so the table is the same on every run.
-struct Lcg(u64);
-
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 /// Twenty overlapping, some interpenetrating, triangles over the viewport, each vertex moved
 /// by `eps` (a fraction of the viewport's diagonal) in a fixed pseudo-random direction.
@@ -38,8 +29,10 @@ pub fn jitter_scene(eps: f64) -> Scene {
         .map(|_| {
             (0..3)
                 .map(|_| {
-                    let p = DVec3::new(shape.next() * w, shape.next() * h, 1.0 + 9.0 * shape.next());
-                    let d = DVec3::new(jitter.next() - 0.5, jitter.next() - 0.5, jitter.next() - 0.5);
+                    let p =
+                        DVec3::new(shape.next_f64() * w, shape.next_f64() * h, 1.0 + 9.0 * shape.next_f64());
+                    let d =
+                        DVec3::new(jitter.next_f64() - 0.5, jitter.next_f64() - 0.5, jitter.next_f64() - 0.5);
                     p + d.normalize_or_zero() * eps * diagonal
                 })
                 .collect()
@@ -330,12 +323,12 @@ pub fn small_polygons(n: usize, size: f64, seed: u64) -> Result<Scene, SceneErro
     let (w, h) = (f64::from(WIDTH), f64::from(HEIGHT));
     let triangles: Vec<Vec<DVec3>> = (0..n)
         .map(|_| {
-            let c = DVec2::new(rng.next() * w, rng.next() * h);
-            let a0 = rng.next() * std::f64::consts::TAU;
+            let c = DVec2::new(rng.next_f64() * w, rng.next_f64() * h);
+            let a0 = rng.next_f64() * std::f64::consts::TAU;
             (0..3)
                 .map(|k| {
                     let a = a0 + std::f64::consts::TAU * k as f64 / 3.0;
-                    DVec3::new(c.x + size * a.cos(), c.y + size * a.sin(), 1.0 + 9.0 * rng.next())
+                    DVec3::new(c.x + size * a.cos(), c.y + size * a.sin(), 1.0 + 9.0 * rng.next_f64())
                 })
                 .collect()
         })
