@@ -225,5 +225,8 @@ proptest! {
         fast::Prepared::new(&scene, &options).render_bands_into(2, &mut eight);
         prop_assert_eq!(&fast.ids, &eight.ids);
         prop_assert_eq!(fast.stats, eight.stats);
+        // The baseline copy of the tile loop (no wider vectors): the same frame, bit for bit.
+        let baseline = fast::Prepared::new(&scene, &options).with_vectors(fast::Vectors::Baseline).render();
+        prop_assert_eq!(&fast, &baseline);
     }
 }

@@ -82,6 +82,19 @@ pub struct Prepared {
     colours: Vec<DVec3>,
     colours8: Vec<Rgba8>,
     stats: Stats,
+    vectors: Vectors,
+}
+
+/// Which compiled copy of the tile loop a render runs.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Vectors {
+    /// The widest the processor has, chosen at run time: AVX-512F, else AVX2, else the
+    /// baseline.
+    #[default]
+    Widest,
+    /// The baseline build's own code (SSE2 on x86-64): what a plain release build runs without
+    /// the dispatched copies. The same pixels; for comparison.
+    Baseline,
 }
 
 /// The colour types a fast frame can hold: [`DVec3`] (f64 RGB, the reference's) or [`Rgba8`]
@@ -167,7 +180,13 @@ impl Prepared {
             colours: Vec::with_capacity(scene.polygons.len()),
             colours8: Vec::with_capacity(scene.polygons.len()),
             stats,
+            vectors: Vectors::Widest,
         }
+    }
+
+    /// The same prepared scene, rendered by the copy of the tile loop `vectors` names.
+    pub fn with_vectors(self, vectors: Vectors) -> Prepared {
+        Prepared { vectors, ..self }
     }
 
     /// Adds polygon `i` of `scene` to the tiles its rows reach; false when it is edge-on.
@@ -362,7 +381,7 @@ impl Prepared {
         slots: &[TileEntry],
     ) -> (u64, u64) {
         #[cfg(target_arch = "x86_64")]
-        {
+        if self.vectors == Vectors::Widest {
             if std::arch::is_x86_feature_detected!("avx512f") {
                 // SAFETY: the processor has AVX-512F, checked just above.
                 return unsafe { self.band_avx512::<NEAR_SMALL>(y0, y1, depth, ids, slots) };
