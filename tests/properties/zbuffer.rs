@@ -230,3 +230,40 @@ proptest! {
         prop_assert_eq!(&fast, &baseline);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(cases(16)))]
+
+    /// Large overlapping triangles (spans across many 64-pixel blocks, most depth tests failing),
+    /// both conventions: the fast path's skipping of blocks by their farthest depth gives the
+    /// reference's ids, counts and depths.
+    #[test]
+    fn the_fast_path_skips_only_hidden_blocks(
+        tris in proptest::collection::vec(
+            ((-20.0f64..280.0, -10.0f64..100.0), (-20.0f64..280.0, -10.0f64..100.0),
+             (-20.0f64..280.0, -10.0f64..100.0), 0.0f64..10.0, -0.05f64..0.05, -0.05f64..0.05),
+            1..24,
+        ),
+        large in any::<bool>(),
+    ) {
+        let depth = if large { DepthConvention::NearIsLarge } else { DepthConvention::NearIsSmall };
+        let polygons: Vec<Vec<DVec3>> = tris
+            .iter()
+            .map(|&(a, b, c, z, sx, sy)| {
+                let at = |(x, y): (f64, f64)| DVec3::new(x, y, z + sx * x + sy * y);
+                vec![at(a), at(b), at(c)]
+            })
+            .collect();
+        let Ok(scene) = Scene::from_spec(&SceneSpec::from_polygons(260, 90, depth, polygons)) else {
+            return Ok(());
+        };
+        let options = Options::default();
+        let reference = render(&scene, &options, &mut OwnColour, &mut NoTrace);
+        let fast = fast::render(&scene, &options);
+        prop_assert_eq!(&reference.ids, &fast.ids);
+        prop_assert_eq!(reference.stats, fast.stats);
+        for (a, b) in reference.depth.iter().zip(&fast.depth) {
+            prop_assert!(a == b || (a - b).abs() <= 1e-9 * a.abs().max(1.0), "{} vs {}", a, b);
+        }
+    }
+}

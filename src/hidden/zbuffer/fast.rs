@@ -42,6 +42,9 @@ use crate::trace::{Facing, NoTrace};
 /// streaming the whole frame through memory.
 const TILE_ROWS: u32 = 64;
 
+/// The pixels of a row block of the tile's farthest depths ([`Tile::span`]).
+const BLOCK: usize = 64;
+
 /// The guard band of the integer triangle path, in pixels: snapped coordinates below 2^23
 /// fixed-point units fit i32, and i64 products of them cannot overflow.
 const GUARD: f64 = 32768.0;
@@ -127,9 +130,10 @@ macro_rules! wider_band {
             y1: u32,
             depth: &mut [f64],
             ids: &mut [u32],
+            farthest: &mut [f64],
             slots: &[TileEntry],
         ) -> (u64, u64) {
-            self.band::<NEAR_SMALL>(y0, y1, depth, ids, slots)
+            self.band::<NEAR_SMALL>(y0, y1, depth, ids, farthest, slots)
         }
     };
 }
@@ -353,15 +357,18 @@ impl Prepared {
         let tile = TILE_ROWS as usize * w;
         let mut totals = (0, 0);
         let tiles = depth.chunks_mut(tile).zip(ids.chunks_mut(tile)).zip(colour.chunks_mut(tile));
+        let init = initial_depth(self.convention);
+        let mut farthest = vec![init; TILE_ROWS as usize * w.div_ceil(BLOCK)];
         for (k, ((depth, ids), colour)) in tiles.enumerate() {
-            depth.fill(initial_depth(self.convention));
+            depth.fill(init);
             ids.fill(BACKGROUND);
+            farthest.fill(init);
             let y0 = ((first + k) * TILE_ROWS as usize) as u32;
             let y1 = y0 + (depth.len() / w) as u32;
-            let slots = &self.tiles[first + k];
+            let (slots, far) = (&self.tiles[first + k], &mut farthest[..]);
             let (a, b) = match self.convention {
-                DepthConvention::NearIsSmall => self.band_dispatch::<true>(y0, y1, depth, ids, slots),
-                DepthConvention::NearIsLarge => self.band_dispatch::<false>(y0, y1, depth, ids, slots),
+                DepthConvention::NearIsSmall => self.band_dispatch::<true>(y0, y1, depth, ids, far, slots),
+                DepthConvention::NearIsLarge => self.band_dispatch::<false>(y0, y1, depth, ids, far, slots),
             };
             totals = (totals.0 + a, totals.1 + b);
             look_up(ids, (colour, palette, background));
@@ -378,20 +385,21 @@ impl Prepared {
         y1: u32,
         depth: &mut [f64],
         ids: &mut [u32],
+        farthest: &mut [f64],
         slots: &[TileEntry],
     ) -> (u64, u64) {
         #[cfg(target_arch = "x86_64")]
         if self.vectors == Vectors::Widest {
             if std::arch::is_x86_feature_detected!("avx512f") {
                 // SAFETY: the processor has AVX-512F, checked just above.
-                return unsafe { self.band_avx512::<NEAR_SMALL>(y0, y1, depth, ids, slots) };
+                return unsafe { self.band_avx512::<NEAR_SMALL>(y0, y1, depth, ids, farthest, slots) };
             }
             if std::arch::is_x86_feature_detected!("avx2") {
                 // SAFETY: the processor has AVX2, checked just above.
-                return unsafe { self.band_avx2::<NEAR_SMALL>(y0, y1, depth, ids, slots) };
+                return unsafe { self.band_avx2::<NEAR_SMALL>(y0, y1, depth, ids, farthest, slots) };
             }
         }
-        self.band::<NEAR_SMALL>(y0, y1, depth, ids, slots)
+        self.band::<NEAR_SMALL>(y0, y1, depth, ids, farthest, slots)
     }
 
     wider_band!(band_avx512, "avx512f");
@@ -407,10 +415,13 @@ impl Prepared {
         y1: u32,
         depth: &mut [f64],
         ids: &mut [u32],
+        farthest: &mut [f64],
         slots: &[TileEntry],
     ) -> (u64, u64) {
+        let width = self.width as usize;
+        let blocks = width.div_ceil(BLOCK);
         let mut tile =
-            Tile { depth, ids, y0, width: self.width as usize, tests: 0, written: 0, counts: [0; LANES] };
+            Tile { depth, ids, farthest, blocks, y0, width, tests: 0, written: 0, counts: [0; LANES] };
         for TileEntry { plane, shape, id } in slots {
             match shape {
                 TileShape::Triangle(v) => {
@@ -433,6 +444,11 @@ impl Prepared {
 struct Tile<'a> {
     depth: &'a mut [f64],
     ids: &'a mut [u32],
+    /// For each row and each [`BLOCK`] of its pixels, a depth no nearer than any stored in
+    /// the block: the farthest, or farther.
+    farthest: &'a mut [f64],
+    /// Blocks per row.
+    blocks: usize,
     y0: u32,
     width: usize,
     tests: u64,
@@ -445,6 +461,15 @@ impl Tile<'_> {
     /// The depth test along pixels `x_first..x_end` of row `y`. A method, not a closure, so
     /// that it is inlined into each caller (a closure called from two places was kept out of
     /// line, compiled without the dispatched copy's wider vectors).
+    ///
+    /// A span longer than 2 × [`LANES`] goes block by block, and a block where the span's
+    /// depth is at both ends no nearer than the block's farthest stored depth is skipped
+    /// whole: z is monotone along a row (each step rounds a linear function of an exact
+    /// centre), so every pixel there would fail the strict test. A span that covers a whole
+    /// block leaves every depth there no farther than its own z, so the block's farthest
+    /// becomes at most the span's farther end. (Hierarchical z, Greene, Kass and Miller 1993,
+    /// reduced to one level of 64-pixel row blocks: most of the large triangles' 100 million
+    /// depth tests fail, and these are skipped by the block.)
     #[inline(always)]
     fn span<const NEAR_SMALL: bool>(
         &mut self,
@@ -454,11 +479,36 @@ impl Tile<'_> {
         plane: &DepthPlane,
         id: u32,
     ) {
-        let row = (y - self.y0) as usize * self.width;
-        let (a, b) = (row + x_first as usize, row + x_end as usize);
+        let r = (y - self.y0) as usize;
+        let row = r * self.width;
         self.tests += u64::from(x_end - x_first);
-        self.written +=
-            span::<NEAR_SMALL>(self.depth, self.ids, (a, b), plane, y, x_first, id, &mut self.counts);
+        if x_end - x_first <= 2 * LANES as u32 {
+            let (a, b) = (row + x_first as usize, row + x_end as usize);
+            self.written +=
+                span::<NEAR_SMALL>(self.depth, self.ids, (a, b), plane, y, x_first, id, &mut self.counts);
+            return;
+        }
+        let z_row = plane.row(f64::from(y) + 0.5);
+        let z_at = |x: u32| z_row + plane.dz_dx * (f64::from(x) + 0.5);
+        let hidden = |z: f64, far: f64| if NEAR_SMALL { z >= far } else { z <= far };
+        let mut x = x_first;
+        while x < x_end {
+            let start = x / BLOCK as u32 * BLOCK as u32;
+            let block_end = (start + BLOCK as u32).min(self.width as u32);
+            let end = block_end.min(x_end);
+            let (za, zb) = (z_at(x), z_at(end - 1));
+            let slot = r * self.blocks + x as usize / BLOCK;
+            let far = self.farthest[slot];
+            if !(hidden(za, far) && hidden(zb, far)) {
+                let (a, b) = (row + x as usize, row + end as usize);
+                self.written +=
+                    span::<NEAR_SMALL>(self.depth, self.ids, (a, b), plane, y, x, id, &mut self.counts);
+                if x == start && end == block_end && !(za.is_nan() || zb.is_nan()) {
+                    self.farthest[slot] = if NEAR_SMALL { far.min(za.max(zb)) } else { far.max(za.min(zb)) };
+                }
+            }
+            x = end;
+        }
     }
 }
 
