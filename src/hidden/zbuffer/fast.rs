@@ -15,6 +15,10 @@
 //!   drawn whole (every polygon that reaches it, in scene order) while its depths and ids stay
 //!   in the core's L2 cache; a large polygon no longer streams the whole frame through memory
 //!   (the 1 000 large triangles: 5× faster);
+//! - **short spans as masked vector steps** and **hidden blocks skipped**: a span of up to 16
+//!   pixels is one or two 8-lane steps (`span`); a longer one goes by 64-pixel blocks, each
+//!   with a farthest stored depth, and skips a block it cannot be nearer in anywhere
+//!   (`Tile::span`: one level of hierarchical z);
 //! - **a runtime-dispatched wider-vector copy** of the same safe code (AVX-512F, else AVX2,
 //!   else the baseline), chosen once per tile by `is_x86_feature_detected!`: the same bits,
 //!   since Rust never contracts a multiply and an add;
