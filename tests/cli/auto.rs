@@ -214,10 +214,6 @@ fn a_bad_tolerance_exits_2_naming_it_and_writes_nothing() {
         let mut all = vec!["render", "scene.ron", "--method", "auto", "-o", "out.png", "--ids", "ids.json"];
         all.extend_from_slice(args);
         let out = chiaro_in(&dir, &all);
-        let err = stderr(&out);
-        assert_eq!(code(&out), 2, "{name}: {err}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{name}: {err}");
-        assert!(err.contains("--tolerance"), "{name}: {err}");
-        assert_eq!(files_in(&dir), ["scene.ron"], "{name}");
+        assert_clean_failure(&out, "--tolerance", &dir, &["scene.ron"]);
     }
 }

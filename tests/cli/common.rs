@@ -61,6 +61,16 @@ pub fn files_in(dir: &Path) -> Vec<String> {
 
 /// Runs `chiaro` with `args` and checks the bad-input contract: exit 2, nothing on stdout, one
 /// line on stderr that contains `needle`.
+/// A run that failed cleanly: exit 2, one line on stderr containing `needle`, and in `dir`
+/// exactly the files `keep` (nothing half-written left behind).
+pub fn assert_clean_failure(out: &std::process::Output, needle: &str, dir: &Path, keep: &[&str]) {
+    let err = stderr(out);
+    assert_eq!(code(out), 2, "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "not one line: {err:?}");
+    assert!(err.contains(needle), "{err:?} does not name {needle:?}");
+    assert_eq!(files_in(dir), keep, "nothing else left behind");
+}
+
 pub fn assert_bad_input(args: &[&str], needle: &str) {
     let out = chiaro(args);
     assert_eq!(code(&out), 2, "{args:?}: {}", stderr(&out));

@@ -86,11 +86,8 @@ fn draw_with_a_step_beyond_the_trace_is_exit_2_and_writes_nothing() {
     let dir = scratch("draw-step");
     let case = repo_root().join("corpus/light/model/two-lights-one-behind.ron");
     let out = chiaro_in(&dir, &["draw", case.to_str().unwrap(), "-o", "x.png", "--step", "99"]);
-    assert_eq!(code(&out), 2);
-    let err = stderr(&out);
-    assert!(err.contains("--step 99") && err.contains("5 steps"), "{err}");
-    assert_eq!(err.lines().count(), 1, "one line: {err}");
-    assert!(files_in(&dir).is_empty(), "{:?}", files_in(&dir));
+    assert_clean_failure(&out, "--step 99", &dir, &[]);
+    assert!(stderr(&out).contains("5 steps"), "{}", stderr(&out));
 }
 
 #[test]
@@ -133,9 +130,6 @@ fn draw_of_a_case_whose_family_has_no_figure_is_exit_2_and_writes_nothing() {
     let dir = scratch("draw-family");
     let case = repo_root().join("corpus/colour/hsv/blue-rgb-has-hue-240.ron");
     let out = chiaro_in(&dir, &["draw", case.to_str().unwrap(), "-o", "x.png"]);
-    assert_eq!(code(&out), 2);
-    let err = stderr(&out);
-    assert!(err.contains("blue-rgb-has-hue-240.ron") && err.contains("has no figure"), "{err}");
-    assert_eq!(err.lines().count(), 1, "one line: {err}");
-    assert!(files_in(&dir).is_empty(), "{:?}", files_in(&dir));
+    assert_clean_failure(&out, "has no figure", &dir, &[]);
+    assert!(stderr(&out).contains("blue-rgb-has-hue-240.ron"), "{}", stderr(&out));
 }

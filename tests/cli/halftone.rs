@@ -13,14 +13,6 @@ fn read_png(path: &Path) -> image::GrayImage {
 }
 
 /// One line on stderr naming `what`, exit 2, and the folder holds only `keep`.
-fn assert_bad_input(out: &std::process::Output, what: &str, dir: &Path, keep: &[&str]) {
-    let err = stderr(out);
-    assert_eq!(code(out), 2, "{err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err:?}");
-    assert!(err.contains(what), "{err:?} should name {what:?}");
-    assert_eq!(files_in(dir), keep, "nothing else left behind");
-}
-
 #[test]
 fn three_by_three_patterns_grow_the_image_and_draw_level_8_for_0_8() {
     let dir = scratch("ht-3x3");
@@ -64,14 +56,14 @@ fn a_file_that_is_not_an_image_is_bad_input_and_leaves_no_output() {
     let dir = scratch("ht-notimage");
     std::fs::write(dir.join("in.png"), "this is not a PNG").unwrap();
     let out = chiaro_in(&dir, &["halftone", "in.png", "--method", "2x2", "-o", "out.png"]);
-    assert_bad_input(&out, "in.png: not an image", &dir, &["in.png"]);
+    assert_clean_failure(&out, "in.png: not an image", &dir, &["in.png"]);
 }
 
 #[test]
 fn a_missing_input_is_bad_input_and_leaves_no_output() {
     let dir = scratch("ht-missing");
     let out = chiaro_in(&dir, &["halftone", "absent.png", "--method", "2x2", "-o", "out.png"]);
-    assert_bad_input(&out, "absent.png: cannot read", &dir, &[]);
+    assert_clean_failure(&out, "absent.png: cannot read", &dir, &[]);
 }
 
 #[test]
@@ -80,7 +72,7 @@ fn an_image_over_the_size_limit_is_bad_input_and_leaves_no_output() {
     // 2100 × 2100 = 4 410 000 pixels, over the 2048 × 2048 limit.
     write_png(&dir.join("big.png"), 2100, 2100, |_, _| 0);
     let out = chiaro_in(&dir, &["halftone", "big.png", "--method", "bayer4", "-o", "out.png"]);
-    assert_bad_input(&out, "over the limit of 4194304 pixels", &dir, &["big.png"]);
+    assert_clean_failure(&out, "over the limit of 4194304 pixels", &dir, &["big.png"]);
 }
 
 #[test]
@@ -88,7 +80,7 @@ fn an_unknown_method_is_bad_input_and_leaves_no_output() {
     let dir = scratch("ht-method");
     write_png(&dir.join("in.png"), 2, 2, |_, _| 128);
     let out = chiaro_in(&dir, &["halftone", "in.png", "--method", "4x4", "-o", "out.png"]);
-    assert_bad_input(&out, "unknown halftone method \"4x4\"", &dir, &["in.png"]);
+    assert_clean_failure(&out, "unknown halftone method \"4x4\"", &dir, &["in.png"]);
 }
 
 #[test]
@@ -110,7 +102,7 @@ fn a_folder_given_as_the_input_cannot_be_read_and_leaves_no_output() {
     let dir = scratch("ht-folder");
     std::fs::create_dir(dir.join("in.png")).unwrap();
     let out = chiaro_in(&dir, &["halftone", "in.png", "--method", "3x3", "-o", "out.png"]);
-    assert_bad_input(&out, "in.png: cannot read", &dir, &["in.png"]);
+    assert_clean_failure(&out, "in.png: cannot read", &dir, &["in.png"]);
 }
 
 #[test]
@@ -123,7 +115,7 @@ fn a_truncated_png_is_bad_input_and_an_existing_output_is_left_as_it_was() {
     std::fs::remove_file(dir.join("whole.png")).unwrap();
     std::fs::write(dir.join("out.png"), "the previous output").unwrap();
     let out = chiaro_in(&dir, &["halftone", "in.png", "--method", "floyd-steinberg", "-o", "out.png"]);
-    assert_bad_input(&out, "in.png: not an image", &dir, &["in.png", "out.png"]);
+    assert_clean_failure(&out, "in.png: not an image", &dir, &["in.png", "out.png"]);
     assert_eq!(std::fs::read_to_string(dir.join("out.png")).unwrap(), "the previous output");
 }
 
@@ -134,7 +126,12 @@ fn same_size_with_a_dither_method_is_a_usage_error_and_leaves_no_output() {
     for method in ["bayer2", "bayer4", "bayer8", "floyd-steinberg"] {
         let out =
             chiaro_in(&dir, &["halftone", "in.png", "--method", method, "--same-size", "-o", "out.png"]);
-        assert_bad_input(&out, "--same-size: applies to the patterns 2x2 and 3x3 only", &dir, &["in.png"]);
+        assert_clean_failure(
+            &out,
+            "--same-size: applies to the patterns 2x2 and 3x3 only",
+            &dir,
+            &["in.png"],
+        );
         assert!(stderr(&out).contains(method), "{method}: {}", stderr(&out));
     }
 }
@@ -162,7 +159,7 @@ fn an_image_over_the_side_limit_is_bad_input_even_with_few_pixels() {
     // 16385 × 1: 16 385 pixels, far under the pixel limit, but one side over 16384.
     write_png(&dir.join("long.png"), 16385, 1, |_, _| 0);
     let out = chiaro_in(&dir, &["halftone", "long.png", "--method", "2x2", "-o", "out.png"]);
-    assert_bad_input(&out, "long.png: the image is 16385×1", &dir, &["long.png"]);
+    assert_clean_failure(&out, "long.png: the image is 16385×1", &dir, &["long.png"]);
     assert!(stderr(&out).contains("16384 per side"), "{}", stderr(&out));
 }
 

@@ -16,11 +16,7 @@ fn fails(name: &str, text: &str, want: &str) {
     let dir = scratch(name);
     let s = scene(&dir, text);
     let out = chiaro_in(&dir, &["render", &s, "--method", "zbuffer", "-o", "out.png", "--ids", "ids.json"]);
-    let err = stderr(&out);
-    assert_eq!(code(&out), 2, "{name}: {err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{name}: one line: {err}");
-    assert!(err.contains(want), "{name}: {err:?} should contain {want:?}");
-    assert_eq!(files_in(&dir), ["scene.ron"], "{name}: nothing else written");
+    assert_clean_failure(&out, want, &dir, &["scene.ron"]);
 }
 
 #[test]
@@ -246,9 +242,5 @@ fn an_unknown_halftone_method_is_a_usage_error_and_writes_nothing() {
     let dir = scratch("render-halftone-bad");
     let s = scene(&dir, &format!("(viewport: (width: 4, height: 4), polygons: [(id: \"A\", {TRI})])"));
     let out = chiaro_in(&dir, &["render", &s, "--method", "zbuffer", "--halftone", "5x5", "-o", "out.png"]);
-    let err = stderr(&out);
-    assert_eq!(code(&out), 2, "{err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
-    assert!(err.contains("--halftone: unknown halftone method \"5x5\""), "{err}");
-    assert_eq!(files_in(&dir), ["scene.ron"]);
+    assert_clean_failure(&out, "--halftone: unknown halftone method \"5x5\"", &dir, &["scene.ron"]);
 }
