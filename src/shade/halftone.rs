@@ -268,13 +268,17 @@ pub fn halftone<T: Tracer>(image: &GreyImage, cell: CellSize, layout: Layout, t:
             for y0 in (0..h).step_by(n) {
                 for x0 in (0..w).step_by(n) {
                     let (cw, ch) = (n.min(w - x0), n.min(h - y0));
+                    // The mean about the cell's first pixel: a uniform cell's mean is then its
+                    // value exactly (nine 0.8s summed are 7.199999999999999, whose ninth falls
+                    // below the 0.8 boundary and shows level 7).
+                    let first = image.get(x0, y0);
                     let mut sum = 0.0;
                     for y in y0..y0 + ch {
                         for x in x0..x0 + cw {
-                            sum += image.get(x, y);
+                            sum += image.get(x, y) - first;
                         }
                     }
-                    let intensity = sum / (cw * ch) as f64;
+                    let intensity = first + sum / (cw * ch) as f64;
                     let k = level(intensity, cell);
                     draw(&mut out, cell, k, x0, y0, cw, ch);
                     // Step: Cell.
@@ -403,5 +407,18 @@ mod tests {
         assert_eq!(level(2.0, CellSize::Three), 9);
         assert_eq!(level(f64::NAN, CellSize::Two), 0);
         assert_eq!(level(f64::INFINITY, CellSize::Two), 4);
+    }
+
+    #[test]
+    fn a_uniform_same_size_cell_shows_its_own_level() {
+        // Nine pixels of 204/255 = 0.8: level 8, eight of the nine on (summed plainly their
+        // mean is 0.7999999999999999, level 7).
+        let grey = GreyImage::from_fn(3, 3, |_, _| 204.0 / 255.0).unwrap();
+        let out = halftone(&grey, CellSize::Three, Layout::SameSize, &mut crate::trace::NoTrace);
+        assert_eq!(out.count_on(), 8);
+        // 2×2 at 0.6 exactly: level 3 of 4 (0.6 ≤ I < 0.8).
+        let grey = GreyImage::from_fn(2, 2, |_, _| 0.6).unwrap();
+        let out = halftone(&grey, CellSize::Two, Layout::SameSize, &mut crate::trace::NoTrace);
+        assert_eq!(out.count_on(), 3);
     }
 }

@@ -238,6 +238,42 @@ fn halftone_3x3_turns_the_render_into_a_bilevel_image_three_times_larger() {
 }
 
 #[test]
+fn halftone_3x3_same_size_keeps_the_render_size_one_cell_per_3x3_pixels() {
+    let dir = scratch("render-halftone-same");
+    // A 6×3 viewport: white on the left 3×3 (mean 255: level 9, all on), the 0.8 grey background
+    // on the right 3×3 (mean 204: level 8, ["###", "###", "#.#"]).
+    let s = scene(
+        &dir,
+        "(viewport: (width: 6, height: 3), background: (0.8, 0.8, 0.8), polygons: [
+            (id: \"W\", colour: (1.0, 1.0, 1.0), vertices: [(0.0, 0.0, 1.0), (0.0, 3.0, 1.0), (3.0, 3.0, 1.0), (3.0, 0.0, 1.0)]),
+        ])",
+    );
+    let args = ["render", &s, "--method", "zbuffer", "--halftone", "3x3", "--same-size", "-o", "out.png"];
+    let out = chiaro_in(&dir, &args);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let png = image::open(dir.join("out.png")).unwrap().to_luma8();
+    assert_eq!(png.dimensions(), (6, 3));
+    let rows: Vec<String> = (0..3)
+        .map(|y| (0..6).map(|x| if png.get_pixel(x, y).0[0] == 255 { '#' } else { '.' }).collect())
+        .collect();
+    assert_eq!(rows, ["######", "######", "####.#"]);
+}
+
+#[test]
+fn same_size_with_a_dither_method_or_without_halftone_is_exit_2_and_writes_nothing() {
+    let dir = scratch("render-same-size-bad");
+    let s = scene(&dir, &format!("(viewport: (width: 4, height: 4), polygons: [(id: \"A\", {TRI})])"));
+    let args = ["render", &s, "--method", "zbuffer", "--halftone", "bayer4", "--same-size", "-o", "out.png"];
+    let out = chiaro_in(&dir, &args);
+    assert_clean_failure(&out, "--same-size: applies to the patterns 2x2 and 3x3 only", &dir, &["scene.ron"]);
+    // Without --halftone: a usage error from the argument parser.
+    let out = chiaro_in(&dir, &["render", &s, "--method", "zbuffer", "--same-size", "-o", "out.png"]);
+    assert_eq!(code(&out), 2, "{}", stderr(&out));
+    assert!(stderr(&out).contains("--halftone"), "{}", stderr(&out));
+    assert_eq!(files_in(&dir), ["scene.ron"]);
+}
+
+#[test]
 fn an_unknown_halftone_method_is_a_usage_error_and_writes_nothing() {
     let dir = scratch("render-halftone-bad");
     let s = scene(&dir, &format!("(viewport: (width: 4, height: 4), polygons: [(id: \"A\", {TRI})])"));

@@ -74,18 +74,24 @@ pub fn run(args: HalftoneArgs) -> Result<ExitCode> {
         bail!("--method: give one of 2x2, 3x3, bayer2, bayer4, bayer8, floyd-steinberg")
     };
     let method: BilevelMethod = name.parse().context("--method")?;
-    if args.same_size && method.scale(Layout::Grow) == 1 {
+    let layout = layout(method, args.same_size)?;
+    let Some(out_path) = args.output.as_deref() else { bail!("-o/--output: give the PNG to write") };
+    let grey = read_grey(input)?;
+    let bilevel = method.apply(&grey, layout, &mut NoTrace);
+    write_bilevel_png(out_path, &bilevel)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The layout `--same-size` asks for: the patterns grow the image unless it is given, and it
+/// is a usage error with a dither method, which always keeps the size.
+pub fn layout(method: BilevelMethod, same_size: bool) -> Result<Layout> {
+    if same_size && method.scale(Layout::Grow) == 1 {
         bail!(
             "--same-size: applies to the patterns 2x2 and 3x3 only; {method} always keeps the \
              image's size"
         );
     }
-    let Some(out_path) = args.output.as_deref() else { bail!("-o/--output: give the PNG to write") };
-    let grey = read_grey(input)?;
-    let layout = if args.same_size { Layout::SameSize } else { Layout::Grow };
-    let bilevel = method.apply(&grey, layout, &mut NoTrace);
-    write_bilevel_png(out_path, &bilevel)?;
-    Ok(ExitCode::SUCCESS)
+    Ok(if same_size { Layout::SameSize } else { Layout::Grow })
 }
 
 /// Reads an image file as grey intensities, checking its size from the header first.

@@ -1,5 +1,5 @@
 //! `chiaro render SCENE.ron --method zbuffer|painter|warnock|auto [--cull-back-faces]
-//! [--shading flat|gouraud|phong|auto [--tolerance E]] [--halftone METHOD] -o IMAGE.png
+//! [--shading flat|gouraud|phong|auto [--tolerance E]] [--halftone METHOD [--same-size]] -o IMAGE.png
 //! [--ids IDS.json] [--depth-out DEPTH.json] [--stats] [--repeat N]`: render a scene file.
 //!
 //! - `--method auto` analyses the scene once (`chiaro::hidden::auto`: back faces alone for one
@@ -140,6 +140,11 @@ pub struct RenderArgs {
     /// floyd-steinberg. The PNG is then 8-bit grey, 0 or 255.
     #[arg(long)]
     pub halftone: Option<String>,
+    /// With `--halftone 2x2|3x3`: lay the patterns over an image of the render's size, each
+    /// cell the mean of its n×n pixels (as `chiaro halftone --same-size`; a usage error with a
+    /// dither method, which always keeps the size).
+    #[arg(long, requires = "halftone")]
+    pub same_size: bool,
 }
 
 /// What the shading stage was given: the preparation and, for `--shading auto`, the choices.
@@ -162,6 +167,8 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
     }
     let halftone =
         args.halftone.as_deref().map(str::parse::<BilevelMethod>).transpose().context("--halftone")?;
+    let halftone =
+        halftone.map(|m| crate::halftone::layout(m, args.same_size).map(|l| (m, l))).transpose()?;
     let scene = Scene::load(&args.scene)?;
     let options = Options { cull_back_faces: args.cull_back_faces };
     let name = || args.scene.display().to_string();
@@ -445,10 +452,10 @@ pub fn frame_image(frame: &Frame) -> Result<image::RgbImage> {
 }
 
 /// The frame's colour image as PNG (halftoned when asked).
-fn write_png(path: &Path, frame: &Frame, halftone: Option<BilevelMethod>) -> Result<()> {
+fn write_png(path: &Path, frame: &Frame, halftone: Option<(BilevelMethod, Layout)>) -> Result<()> {
     let image: image::DynamicImage = match halftone {
-        Some(method) => {
-            crate::halftone::halftone_image(&frame_image(frame)?.into(), method, Layout::Grow)?.into()
+        Some((method, layout)) => {
+            crate::halftone::halftone_image(&frame_image(frame)?.into(), method, layout)?.into()
         }
         None => frame_image(frame)?.into(),
     };
