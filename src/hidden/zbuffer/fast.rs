@@ -128,16 +128,8 @@ macro_rules! wider_band {
     ($name:ident, $feature:literal) => {
         #[cfg(target_arch = "x86_64")]
         #[target_feature(enable = $feature)]
-        fn $name<const NEAR_SMALL: bool>(
-            &self,
-            y0: u32,
-            y1: u32,
-            depth: &mut [f64],
-            ids: &mut [u32],
-            farthest: &mut [f64],
-            slots: &[TileEntry],
-        ) -> (u64, u64) {
-            self.band::<NEAR_SMALL>(y0, y1, depth, ids, farthest, slots)
+        fn $name<const NEAR_SMALL: bool>(&self, tile: Tile<'_>, y1: u32, slots: &[TileEntry]) -> (u64, u64) {
+            self.band::<NEAR_SMALL>(tile, y1, slots)
         }
     };
 }
@@ -150,8 +142,7 @@ impl Prepared {
         for (i, p) in scene.polygons.iter().enumerate() {
             // The palettes are filled in the same pass (a second walk over the scene's
             // polygons missed the cache on each one's colours).
-            prepared.colours.push(p.colours[0]);
-            prepared.colours8.push(rgba8(p.colours[0]));
+            prepared.push_palette(p.colours[0]);
             if options.cull_back_faces && backface::facing(scene, i, &mut NoTrace) == Facing::Back {
                 prepared.stats.culled += 1;
             } else if !prepared.add(scene, i) {
@@ -165,8 +156,9 @@ impl Prepared {
     /// [`paint_into`](Self::paint_into); `stats` are the counts reported (`hidden::auto`'s).
     pub fn ordered(scene: &Scene, order: &[usize], stats: Stats) -> Prepared {
         let mut prepared = Prepared::empty(scene, stats);
-        prepared.colours = scene.polygons.iter().map(|p| p.colours[0]).collect();
-        prepared.colours8 = prepared.colours.iter().map(|&c| rgba8(c)).collect();
+        for p in &scene.polygons {
+            prepared.push_palette(p.colours[0]);
+        }
         for &i in order {
             prepared.add(scene, i);
         }
@@ -190,6 +182,12 @@ impl Prepared {
             stats,
             vectors: Vectors::Widest,
         }
+    }
+
+    /// The next scene polygon's own colour, into both palettes.
+    fn push_palette(&mut self, colour: DVec3) {
+        self.colours.push(colour);
+        self.colours8.push(rgba8(colour));
     }
 
     /// The same prepared scene, rendered by the copy of the tile loop `vectors` names.
@@ -369,10 +367,11 @@ impl Prepared {
             farthest.fill(init);
             let y0 = ((first + k) * TILE_ROWS as usize) as u32;
             let y1 = y0 + (depth.len() / w) as u32;
-            let (slots, far) = (&self.tiles[first + k], &mut farthest[..]);
+            let slots = &self.tiles[first + k];
+            let tile = Tile::new(depth, ids, &mut farthest, y0, w);
             let (a, b) = match self.convention {
-                DepthConvention::NearIsSmall => self.band_dispatch::<true>(y0, y1, depth, ids, far, slots),
-                DepthConvention::NearIsLarge => self.band_dispatch::<false>(y0, y1, depth, ids, far, slots),
+                DepthConvention::NearIsSmall => self.band_dispatch::<true>(tile, y1, slots),
+                DepthConvention::NearIsLarge => self.band_dispatch::<false>(tile, y1, slots),
             };
             totals = (totals.0 + a, totals.1 + b);
             look_up(ids, (colour, palette, background));
@@ -385,47 +384,32 @@ impl Prepared {
     /// no instruction set changes a depth).
     fn band_dispatch<const NEAR_SMALL: bool>(
         &self,
-        y0: u32,
+        tile: Tile<'_>,
         y1: u32,
-        depth: &mut [f64],
-        ids: &mut [u32],
-        farthest: &mut [f64],
         slots: &[TileEntry],
     ) -> (u64, u64) {
         #[cfg(target_arch = "x86_64")]
         if self.vectors == Vectors::Widest {
             if std::arch::is_x86_feature_detected!("avx512f") {
                 // SAFETY: the processor has AVX-512F, checked just above.
-                return unsafe { self.band_avx512::<NEAR_SMALL>(y0, y1, depth, ids, farthest, slots) };
+                return unsafe { self.band_avx512::<NEAR_SMALL>(tile, y1, slots) };
             }
             if std::arch::is_x86_feature_detected!("avx2") {
                 // SAFETY: the processor has AVX2, checked just above.
-                return unsafe { self.band_avx2::<NEAR_SMALL>(y0, y1, depth, ids, farthest, slots) };
+                return unsafe { self.band_avx2::<NEAR_SMALL>(tile, y1, slots) };
             }
         }
-        self.band::<NEAR_SMALL>(y0, y1, depth, ids, farthest, slots)
+        self.band::<NEAR_SMALL>(tile, y1, slots)
     }
 
     wider_band!(band_avx512, "avx512f");
     wider_band!(band_avx2, "avx2");
 
-    /// Renders the polygons `slots` over rows `y0..y1` into buffers that hold exactly those
-    /// rows; returns (depth tests, pixels written). Inlined whole into each of the dispatched
-    /// copies.
+    /// Renders the polygons `slots` over the tile's rows `tile.y0..y1`; returns (depth tests,
+    /// pixels written). Inlined whole into each of the dispatched copies.
     #[inline(always)]
-    fn band<const NEAR_SMALL: bool>(
-        &self,
-        y0: u32,
-        y1: u32,
-        depth: &mut [f64],
-        ids: &mut [u32],
-        farthest: &mut [f64],
-        slots: &[TileEntry],
-    ) -> (u64, u64) {
-        let width = self.width as usize;
-        let blocks = width.div_ceil(BLOCK);
-        let mut tile =
-            Tile { depth, ids, farthest, blocks, y0, width, tests: 0, written: 0, counts: [0; LANES] };
+    fn band<const NEAR_SMALL: bool>(&self, mut tile: Tile<'_>, y1: u32, slots: &[TileEntry]) -> (u64, u64) {
+        let y0 = tile.y0;
         for TileEntry { plane, shape, id } in slots {
             match shape {
                 TileShape::Triangle(v) => {
@@ -461,7 +445,19 @@ struct Tile<'a> {
     counts: [u64; LANES],
 }
 
-impl Tile<'_> {
+impl<'a> Tile<'a> {
+    /// The tile whose first row is `y0`, its buffers `width` pixels a row; no count yet.
+    fn new(
+        depth: &'a mut [f64],
+        ids: &'a mut [u32],
+        farthest: &'a mut [f64],
+        y0: u32,
+        width: usize,
+    ) -> Tile<'a> {
+        let blocks = width.div_ceil(BLOCK);
+        Tile { depth, ids, farthest, blocks, y0, width, tests: 0, written: 0, counts: [0; LANES] }
+    }
+
     /// The depth test along pixels `x_first..x_end` of row `y`. A method, not a closure, so
     /// that it is inlined into each caller (a closure called from two places was kept out of
     /// line, compiled without the dispatched copy's wider vectors).
@@ -492,15 +488,14 @@ impl Tile<'_> {
                 span::<NEAR_SMALL>(self.depth, self.ids, (a, b), plane, y, x_first, id, &mut self.counts);
             return;
         }
-        let z_row = plane.row(f64::from(y) + 0.5);
-        let z_at = |x: u32| z_row + plane.dz_dx * (f64::from(x) + 0.5);
         let hidden = |z: f64, far: f64| if NEAR_SMALL { z >= far } else { z <= far };
         let mut x = x_first;
         while x < x_end {
             let start = x / BLOCK as u32 * BLOCK as u32;
             let block_end = (start + BLOCK as u32).min(self.width as u32);
             let end = block_end.min(x_end);
-            let (za, zb) = (z_at(x), z_at(end - 1));
+            // The depths `span` computes at the ends (the same expression, the same bits).
+            let (za, zb) = (plane.at_pixel(x, y), plane.at_pixel(end - 1, y));
             let slot = r * self.blocks + x as usize / BLOCK;
             let far = self.farthest[slot];
             if !(hidden(za, far) && hidden(zb, far)) {
