@@ -79,3 +79,11 @@ pub fn assert_bad_input(args: &[&str], needle: &str) {
     assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: not one line: {err}");
     assert!(err.contains(needle), "{args:?}: {err:?} does not name {needle:?}");
 }
+
+/// A bilevel PNG's rows, `#` for on (255) and `.` for off.
+pub fn bilevel_rows(path: &Path) -> Vec<String> {
+    let img = image::open(path).expect("a PNG").to_luma8();
+    (0..img.height())
+        .map(|y| (0..img.width()).map(|x| if img.get_pixel(x, y).0[0] == 255 { '#' } else { '.' }).collect())
+        .collect()
+}

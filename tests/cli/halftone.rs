@@ -22,9 +22,7 @@ fn three_by_three_patterns_grow_the_image_and_draw_level_8_for_0_8() {
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     let img = read_png(&dir.join("out.png"));
     assert_eq!(img.dimensions(), (6, 3));
-    let rows: Vec<String> = (0..3)
-        .map(|y| (0..6).map(|x| if img.get_pixel(x, y).0[0] == 255 { '#' } else { '.' }).collect())
-        .collect();
+    let rows = bilevel_rows(&dir.join("out.png"));
     assert_eq!(rows, ["###...", "###...", "#.#..."]);
 }
 
@@ -147,9 +145,7 @@ fn same_size_2x2_shows_each_cells_mean_with_its_pattern() {
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     let img = read_png(&dir.join("out.png"));
     assert_eq!(img.dimensions(), (4, 2));
-    let rows: Vec<String> = (0..2)
-        .map(|y| (0..4).map(|x| if img.get_pixel(x, y).0[0] == 255 { '#' } else { '.' }).collect())
-        .collect();
+    let rows = bilevel_rows(&dir.join("out.png"));
     assert_eq!(rows, [".###", "#.##"]);
 }
 

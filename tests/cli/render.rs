@@ -230,9 +230,7 @@ fn halftone_3x3_turns_the_render_into_a_bilevel_image_three_times_larger() {
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     let png = image::open(dir.join("out.png")).unwrap().to_luma8();
     assert_eq!(png.dimensions(), (6, 3));
-    let rows: Vec<String> = (0..3)
-        .map(|y| (0..6).map(|x| if png.get_pixel(x, y).0[0] == 255 { '#' } else { '.' }).collect())
-        .collect();
+    let rows = bilevel_rows(&dir.join("out.png"));
     // Level 8 of the 3×3 patterns is ["###", "###", "#.#"].
     assert_eq!(rows, ["######", "######", "####.#"]);
 }
@@ -253,9 +251,7 @@ fn halftone_3x3_same_size_keeps_the_render_size_one_cell_per_3x3_pixels() {
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     let png = image::open(dir.join("out.png")).unwrap().to_luma8();
     assert_eq!(png.dimensions(), (6, 3));
-    let rows: Vec<String> = (0..3)
-        .map(|y| (0..6).map(|x| if png.get_pixel(x, y).0[0] == 255 { '#' } else { '.' }).collect())
-        .collect();
+    let rows = bilevel_rows(&dir.join("out.png"));
     assert_eq!(rows, ["######", "######", "####.#"]);
 }
 

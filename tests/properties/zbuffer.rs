@@ -34,6 +34,20 @@ fn polygon() -> impl Strategy<Value = Vec<DVec3>> {
     ]
 }
 
+/// The fast path's frame, checked against the traced reference's: the same ids, colours and
+/// counts, and depths equal or within 1e-9 relative (the reference carries them incrementally).
+fn fast_matches_the_reference(scene: &Scene, options: &Options) -> Result<Frame, TestCaseError> {
+    let reference = render(scene, options, &mut OwnColour, &mut NoTrace);
+    let fast = fast::render(scene, options);
+    prop_assert_eq!(&reference.ids, &fast.ids);
+    prop_assert_eq!(&reference.colour, &fast.colour);
+    prop_assert_eq!(reference.stats, fast.stats);
+    for (a, b) in reference.depth.iter().zip(&fast.depth) {
+        prop_assert!(a == b || (a - b).abs() <= 1e-9 * a.abs().max(1.0), "{} vs {}", a, b);
+    }
+    Ok(fast)
+}
+
 fn scene_of(polygons: &[Vec<DVec3>], depth: DepthConvention) -> Option<Scene> {
     Scene::from_spec(&spec(polygons, depth)).ok()
 }
@@ -149,14 +163,7 @@ proptest! {
         let depth = if large { DepthConvention::NearIsLarge } else { DepthConvention::NearIsSmall };
         let Some(scene) = scene_of(&polys, depth) else { return Ok(()) };
         let options = Options { cull_back_faces: cull };
-        let reference = render(&scene, &options, &mut OwnColour, &mut NoTrace);
-        let fast = fast::render(&scene, &options);
-        prop_assert_eq!(&reference.ids, &fast.ids);
-        prop_assert_eq!(&reference.colour, &fast.colour);
-        prop_assert_eq!(reference.stats, fast.stats);
-        for (a, b) in reference.depth.iter().zip(&fast.depth) {
-            prop_assert!(a == b || (a - b).abs() <= 1e-9 * a.abs().max(1.0), "{} vs {}", a, b);
-        }
+        let fast = fast_matches_the_reference(&scene, &options)?;
         let prepared = fast::Prepared::new(&scene, &options);
         let bands = prepared.render_bands(3);
         prop_assert_eq!(&fast.ids, &bands.ids);
@@ -214,13 +221,7 @@ proptest! {
             return Ok(());
         };
         let options = Options::default();
-        let reference = render(&scene, &options, &mut OwnColour, &mut NoTrace);
-        let fast = fast::render(&scene, &options);
-        prop_assert_eq!(&reference.ids, &fast.ids);
-        prop_assert_eq!(reference.stats, fast.stats);
-        for (a, b) in reference.depth.iter().zip(&fast.depth) {
-            prop_assert!(a == b || (a - b).abs() <= 1e-9 * a.abs().max(1.0), "{} vs {}", a, b);
-        }
+        let fast = fast_matches_the_reference(&scene, &options)?;
         let mut eight: Frame<Rgba8> = Frame::new(0, 0, [0; 4], 0.0);
         fast::Prepared::new(&scene, &options).render_bands_into(2, &mut eight);
         prop_assert_eq!(&fast.ids, &eight.ids);
@@ -258,12 +259,6 @@ proptest! {
             return Ok(());
         };
         let options = Options::default();
-        let reference = render(&scene, &options, &mut OwnColour, &mut NoTrace);
-        let fast = fast::render(&scene, &options);
-        prop_assert_eq!(&reference.ids, &fast.ids);
-        prop_assert_eq!(reference.stats, fast.stats);
-        for (a, b) in reference.depth.iter().zip(&fast.depth) {
-            prop_assert!(a == b || (a - b).abs() <= 1e-9 * a.abs().max(1.0), "{} vs {}", a, b);
-        }
+        fast_matches_the_reference(&scene, &options)?;
     }
 }
