@@ -267,7 +267,7 @@ impl Prepared {
         }
         frame.stats = Stats { depth_tests: 0, pixels_written: written, ..self.stats };
         frame.colour.resize(frame.ids.len(), self.background);
-        self.colours_into(&frame.ids, &mut frame.colour);
+        look_up(&frame.ids, (&mut frame.colour, &self.colours, self.background));
     }
 
     /// The spans `[y, x_first, x_end]` of a tile's polygon in the rows `rows`, in place of
@@ -336,11 +336,6 @@ impl Prepared {
             });
         }
         frame.stats = Stats { depth_tests: totals.0, pixels_written: totals.1, ..self.stats };
-    }
-
-    /// Each pixel's colour from its id: the polygon's own, or the background.
-    fn colours_into(&self, ids: &[u32], colour: &mut [DVec3]) {
-        look_up(ids, (colour, &self.colours, self.background));
     }
 
     /// Renders the tiles from `first` on into buffers that start at its first row and hold
