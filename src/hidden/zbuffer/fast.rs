@@ -85,7 +85,8 @@ pub struct Prepared {
     /// The outlines of the polygons that are not triangles in the guard band.
     outlines: Vec<Outline>,
     /// Each scene polygon's own colour, f64 and 8-bit (the two palettes a frame's colour is
-    /// looked up in).
+    /// looked up in), then the background's: the background id clamped to the last entry
+    /// finds it without a branch ([`look_up`]).
     colours: Vec<DVec3>,
     colours8: Vec<Rgba8>,
     stats: Stats,
@@ -107,19 +108,20 @@ pub enum Vectors {
 /// The colour types a fast frame can hold: [`DVec3`] (f64 RGB, the reference's) or [`Rgba8`]
 /// (8-bit, as a display or PNG holds it: a quarter of the bytes to write per pixel).
 pub trait Pixel: Copy + Send + Sync + 'static {
-    /// The prepared scene's palette (each polygon's own colour) and background, in this type.
-    fn palette(prepared: &Prepared) -> (&[Self], Self);
+    /// The prepared scene's palette in this type: each polygon's own colour, then the
+    /// background.
+    fn palette(prepared: &Prepared) -> &[Self];
 }
 
 impl Pixel for DVec3 {
-    fn palette(prepared: &Prepared) -> (&[DVec3], DVec3) {
-        (&prepared.colours, prepared.background)
+    fn palette(prepared: &Prepared) -> &[DVec3] {
+        &prepared.colours
     }
 }
 
 impl Pixel for Rgba8 {
-    fn palette(prepared: &Prepared) -> (&[Rgba8], Rgba8) {
-        (&prepared.colours8, rgba8(prepared.background))
+    fn palette(prepared: &Prepared) -> &[Rgba8] {
+        &prepared.colours8
     }
 }
 
@@ -149,6 +151,7 @@ impl Prepared {
                 prepared.stats.edge_on += 1;
             }
         }
+        prepared.push_palette(scene.background);
         prepared
     }
 
@@ -159,6 +162,7 @@ impl Prepared {
         for p in &scene.polygons {
             prepared.push_palette(p.colours[0]);
         }
+        prepared.push_palette(scene.background);
         for &i in order {
             prepared.add(scene, i);
         }
@@ -177,8 +181,8 @@ impl Prepared {
             background: scene.background,
             tiles: (0..count).map(|_| Vec::with_capacity(share + share / 4)).collect(),
             outlines: Vec::new(),
-            colours: Vec::with_capacity(scene.polygons.len()),
-            colours8: Vec::with_capacity(scene.polygons.len()),
+            colours: Vec::with_capacity(scene.polygons.len() + 1),
+            colours8: Vec::with_capacity(scene.polygons.len() + 1),
             stats,
             vectors: Vectors::Widest,
         }
@@ -267,7 +271,7 @@ impl Prepared {
         }
         frame.stats = Stats { depth_tests: 0, pixels_written: written, ..self.stats };
         frame.colour.resize(frame.ids.len(), self.background);
-        look_up(&frame.ids, (&mut frame.colour, &self.colours, self.background));
+        look_up(&frame.ids, &mut frame.colour, &self.colours);
     }
 
     /// The spans `[y, x_first, x_end]` of a tile's polygon in the rows `rows`, in place of
@@ -277,12 +281,15 @@ impl Prepared {
         match entry.shape {
             TileShape::Triangle(v) => spans
                 .extend(TriangleSpans::new(v, self.width, rows.start, rows.end).map(|(y, a, b)| [y, a, b])),
-            TileShape::General(k) => {
-                for_each_span_in(&self.outlines[k as usize], self.width, rows, &mut NoTrace, |s| {
-                    spans.push([s.y, s.x_first, s.x_last + 1])
-                })
-            }
+            TileShape::General(k) => self.outline_spans(k, rows, spans),
         }
+    }
+
+    /// The spans `[y, x_first, x_end]` of outline `k` in the rows `rows`, added to `spans`.
+    fn outline_spans(&self, k: u32, rows: std::ops::Range<u32>, spans: &mut Vec<[u32; 3]>) {
+        for_each_span_in(&self.outlines[k as usize], self.width, rows, &mut NoTrace, |s| {
+            spans.push([s.y, s.x_first, s.x_last + 1])
+        })
     }
 
     /// Renders a new frame.
@@ -300,7 +307,8 @@ impl Prepared {
     /// Renders into `frame` (resized to this scene; its buffers are reused) with the tiles
     /// split into `threads` bands of whole tiles, one thread each.
     pub fn render_bands_into<C: Pixel>(&self, threads: usize, frame: &mut Frame<C>) {
-        let (palette, background) = C::palette(self);
+        let palette = C::palette(self);
+        let background = palette[palette.len() - 1];
         frame.width = self.width;
         frame.height = self.height;
         let n = self.width as usize * self.height as usize;
@@ -318,7 +326,7 @@ impl Prepared {
             .zip(frame.ids.chunks_mut(chunk))
             .zip(frame.colour.chunks_mut(chunk));
         let band = |k: usize, ((depth, ids), colour): ((&mut [f64], &mut [u32]), &mut [C])| {
-            self.tiles_into(k * tiles_per, depth, ids, (colour, palette, background))
+            self.tiles_into(k * tiles_per, depth, ids, colour, palette)
         };
         if threads == 1 {
             for (k, buffers) in bands.enumerate() {
@@ -348,7 +356,8 @@ impl Prepared {
         first: usize,
         depth: &mut [f64],
         ids: &mut [u32],
-        (colour, palette, background): (&mut [C], &[C], C),
+        colour: &mut [C],
+        palette: &[C],
     ) -> (u64, u64) {
         let w = self.width as usize;
         let tile = TILE_ROWS as usize * w;
@@ -369,7 +378,7 @@ impl Prepared {
                 DepthConvention::NearIsLarge => self.band_dispatch::<false>(tile, y1, slots),
             };
             totals = (totals.0 + a, totals.1 + b);
-            look_up(ids, (colour, palette, background));
+            look_up(ids, colour, palette);
         }
         totals
     }
@@ -405,6 +414,10 @@ impl Prepared {
     #[inline(always)]
     fn band<const NEAR_SMALL: bool>(&self, mut tile: Tile<'_>, y1: u32, slots: &[TileEntry]) -> (u64, u64) {
         let y0 = tile.y0;
+        // A general polygon's spans are collected first: a closure drawing them would take
+        // the tile's address, and its counts would then live in memory, not in registers
+        // (each short span loaded and stored them: a chain through memory).
+        let mut spans = Vec::new();
         for TileEntry { plane, shape, id } in slots {
             match shape {
                 TileShape::Triangle(v) => {
@@ -413,9 +426,11 @@ impl Prepared {
                     }
                 }
                 TileShape::General(k) => {
-                    for_each_span_in(&self.outlines[*k as usize], self.width, y0..y1, &mut NoTrace, |s| {
-                        tile.span::<NEAR_SMALL>(s.y, s.x_first, s.x_last + 1, plane, *id)
-                    })
+                    spans.clear();
+                    self.outline_spans(*k, y0..y1, &mut spans);
+                    for &[y, a, b] in &spans {
+                        tile.span::<NEAR_SMALL>(y, a, b, plane, *id)
+                    }
                 }
             }
         }
@@ -506,11 +521,14 @@ impl<'a> Tile<'a> {
     }
 }
 
-/// Each pixel's colour from its id in `palette`, or `background`.
-#[inline(always)]
-fn look_up<C: Copy>(ids: &[u32], (colour, palette, background): (&mut [C], &[C], C)) {
+/// Each pixel's colour from its id in `palette`, whose last entry is the background's: the
+/// background id ([`BACKGROUND`], the largest) clamped to that entry. No branch: with small
+/// polygons, a branch on the background mispredicted at every edge (a quarter of the 100 000
+/// small triangles' time).
+fn look_up<C: Copy>(ids: &[u32], colour: &mut [C], palette: &[C]) {
+    let last = palette.len().checked_sub(1).expect("a palette holds the background");
     for (c, &id) in colour.iter_mut().zip(ids) {
-        *c = if id == BACKGROUND { background } else { palette[id as usize] };
+        *c = palette[(id as usize).min(last)];
     }
 }
 
