@@ -262,3 +262,41 @@ proptest! {
         fast_matches_the_reference(&scene, &options)?;
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(cases(64)))]
+
+    /// Triangles with their vertices on the half-pixel grid, so that pixel centres lie exactly
+    /// on their edges and vertices: horizontal, vertical and sloped edges, both windings, small
+    /// (drawn by their edge functions) and not, clipped at every side of a viewport whose width
+    /// is no multiple of the vector lanes. Both conventions: the fast path gives the
+    /// reference's pixels (the top-left rule at every tie), counts and depths.
+    #[test]
+    fn triangles_on_the_half_pixel_grid_give_the_reference_at_every_tie(
+        tris in proptest::collection::vec(
+            ((-8i32..90, -8i32..80), (-24i32..24, -24i32..24), (-24i32..24, -24i32..24), 0.0f64..10.0, -0.2f64..0.2),
+            1..40,
+        ),
+        large in any::<bool>(),
+    ) {
+        let depth = if large { DepthConvention::NearIsLarge } else { DepthConvention::NearIsSmall };
+        let polygons: Vec<Vec<DVec3>> = tris
+            .iter()
+            // Collinear vertices are a validation error, not a triangle.
+            .filter(|&&(_, (ax, ay), (bx, by), _, _)| ax * by - ay * bx != 0)
+            .map(|&((x, y), (ax, ay), (bx, by), z, slope)| {
+                let at = |hx: i32, hy: i32| {
+                    let (px, py) = (f64::from(x + hx) / 2.0, f64::from(y + hy) / 2.0);
+                    DVec3::new(px, py, z + slope * px)
+                };
+                vec![at(0, 0), at(ax, ay), at(bx, by)]
+            })
+            .collect();
+        let Ok(scene) = Scene::from_spec(&SceneSpec::from_polygons(37, 35, depth, polygons)) else {
+            return Ok(());
+        };
+        let fast = fast_matches_the_reference(&scene, &Options::default())?;
+        let baseline = fast::Prepared::new(&scene, &Options::default()).with_vectors(fast::Vectors::Baseline).render();
+        prop_assert_eq!(&fast, &baseline);
+    }
+}

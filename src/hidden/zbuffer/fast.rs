@@ -13,8 +13,13 @@
 //!   sub-slices of the depth and id buffers, walked with `zip`;
 //! - **tiles of 64 rows**: the polygons are binned by the rows they reach, and each tile is
 //!   drawn whole (every polygon that reaches it, in scene order) while its depths and ids stay
-//!   in the core's L2 cache; a large polygon no longer streams the whole frame through memory
+//!   in cache; a large polygon no longer streams the whole frame through memory
 //!   (the 1 000 large triangles: 5× faster);
+//! - **small triangles by their edge functions**: a triangle at most 16 pixels wide and 128
+//!   tall is tested at 16 column centres a row, three integer edge functions in vector lanes
+//!   stepped down the rows (`Tile::small_triangle`; half-space rasterisation, Pineda 1988):
+//!   no edge walk, no division and no branch per row, and the top-left rule at every tie
+//!   (the 100 000 small triangles drawn 18.9 → 15.7 ms);
 //! - **short spans as masked vector steps** and **hidden blocks skipped**: a span of up to 16
 //!   pixels is one or two 8-lane steps (`span`); a longer one goes by 64-pixel blocks, each
 //!   with a farthest stored depth, and skips a block it cannot be nearer in anywhere
@@ -41,10 +46,14 @@ use crate::raster::{DepthPlane, Outline, for_each_span_in, snap};
 use crate::scene::{DepthConvention, Scene};
 use crate::trace::{Facing, NoTrace};
 
-/// Rows per tile: at 1920 pixels a row, a tile's depths and ids (1.5 MB) stay in a core's
-/// L2 cache while all the polygons that reach it are drawn, instead of each large polygon
-/// streaming the whole frame through memory.
+/// Rows per tile: at 1920 pixels a row, a tile's depths and ids (1.5 MB) stay in cache (a
+/// core's L2 of 1 or 2 MB and the shared L3) while all the polygons that reach it are drawn,
+/// instead of each large polygon streaming the whole frame through memory. (Tiles of 960
+/// columns, within a 1 MB L2, measured no faster.)
 const TILE_ROWS: u32 = 64;
+
+/// The most rows of a triangle drawn by its edge functions ([`Tile::small_triangle`]).
+const SMALL_ROWS: i64 = 128;
 
 /// The pixels of a row block of the tile's farthest depths ([`Tile::span`]).
 const BLOCK: usize = 64;
@@ -421,8 +430,10 @@ impl Prepared {
         for TileEntry { plane, shape, id } in slots {
             match shape {
                 TileShape::Triangle(v) => {
-                    for (y, a, b) in TriangleSpans::new(*v, self.width, y0, y1) {
-                        tile.span::<NEAR_SMALL>(y, a, b, plane, *id)
+                    if !tile.small_triangle::<NEAR_SMALL>(v, y1, plane, *id) {
+                        for (y, a, b) in TriangleSpans::new(*v, self.width, y0, y1) {
+                            tile.span::<NEAR_SMALL>(y, a, b, plane, *id)
+                        }
                     }
                 }
                 TileShape::General(k) => {
@@ -434,7 +445,7 @@ impl Prepared {
                 }
             }
         }
-        (tile.tests, tile.written + tile.counts.iter().sum::<u64>())
+        (tile.tests + tile.tested.iter().sum::<u64>(), tile.written + tile.counts.iter().sum::<u64>())
     }
 }
 
@@ -451,8 +462,10 @@ struct Tile<'a> {
     width: usize,
     tests: u64,
     written: u64,
-    /// Replacements counted per lane by the short spans.
+    /// Replacements counted per lane by the short spans and small triangles.
     counts: [u64; LANES],
+    /// Depth tests counted per lane by the small triangles.
+    tested: [u64; LANES],
 }
 
 impl<'a> Tile<'a> {
@@ -465,7 +478,97 @@ impl<'a> Tile<'a> {
         width: usize,
     ) -> Tile<'a> {
         let blocks = width.div_ceil(BLOCK);
-        Tile { depth, ids, farthest, blocks, y0, width, tests: 0, written: 0, counts: [0; LANES] }
+        let (tests, written, counts, tested) = (0, 0, [0; LANES], [0; LANES]);
+        Tile { depth, ids, farthest, blocks, y0, width, tests, written, counts, tested }
+    }
+
+    /// Draws a snapped triangle (its vertices sorted by y) over rows `y0..y1` by its three
+    /// edge functions, tested at the centres of 2 × [`LANES`] columns from its leftmost, row
+    /// by row: no edge walk and no division. The same pixels as its spans: a centre on an edge
+    /// is inside when the edge is a left edge (the interior to its right) or a horizontal top
+    /// edge (the interior below), as the spans take the first pixel at or right of the left
+    /// crossing and stop before the right one. Returns false, drawing nothing, when the
+    /// triangle is wider than those columns or taller than [`SMALL_ROWS`] (then the edge
+    /// functions might not fit i32 lanes), or its lanes would pass the end of the buffers.
+    #[inline(always)]
+    fn small_triangle<const NEAR_SMALL: bool>(
+        &mut self,
+        v: &[[i32; 2]; 3],
+        y1: u32,
+        plane: &DepthPlane,
+        id: u32,
+    ) -> bool {
+        const COLUMNS: usize = 2 * LANES;
+        let [top, mid, bottom] = v.map(|p| [i64::from(p[0]), i64::from(p[1])]);
+        let (left, right) = (top[0].min(mid[0]).min(bottom[0]), top[0].max(mid[0]).max(bottom[0]));
+        // Below 2^12 units wide and 2^15 tall, |E| < 2^12·2^15 + 2^15·2^13 < 2^29 at every
+        // lane (within 2^13 units of a vertex across) and row tested.
+        if right - left > COLUMNS as i64 * ONE || bottom[1] - top[1] > SMALL_ROWS * ONE {
+            return false;
+        }
+        let rows = |j: i64| j.clamp(i64::from(self.y0), i64::from(y1));
+        let (j0, j1) = (rows(first_row(top[1])), rows(first_row(bottom[1])));
+        let (c0, c1) = (first_row(left).max(0), first_row(right).min(self.width as i64));
+        if j0 >= j1 || c0 >= c1 {
+            return true;
+        }
+        let (y0, width) = (i64::from(self.y0), self.width);
+        let at = move |j: i64| (j - y0) as usize * width + c0 as usize;
+        if at(j1 - 1) + COLUMNS > self.depth.len().min(self.ids.len()) {
+            return false;
+        }
+        let cross = |u: [i64; 2], w: [i64; 2]| u[0] * w[1] - u[1] * w[0];
+        let d = |a: [i64; 2], b: [i64; 2]| [b[0] - a[0], b[1] - a[1]];
+        let sign = cross(d(top, mid), d(top, bottom)).signum();
+        if sign == 0 {
+            // Degenerate once snapped: the spans' two crossings coincide on every row.
+            return true;
+        }
+        // Each edge a → b: E = ex·(x − a.x) + ey·(y − a.y), positive inside; +1 when a centre
+        // on it is inside, so that inside is E > 0 for all three.
+        let (cx, cy) = (c0 * ONE + HALF, j0 * ONE + HALF);
+        let columns = (c1 - c0) as usize;
+        // e[k][l]: edge k's value at lane l, the centre of column c0 + l.
+        let mut e = [[0i32; COLUMNS]; 3];
+        let mut down = [0i32; 3];
+        for (k, (a, b)) in [(top, mid), (mid, bottom), (bottom, top)].into_iter().enumerate() {
+            let (ex, ey) = (-sign * (b[1] - a[1]), sign * (b[0] - a[0]));
+            let on_edge = i64::from(ex > 0 || (ex == 0 && ey > 0));
+            let first = ex * (cx - a[0]) + ey * (cy - a[1]) + on_edge;
+            for (l, e) in e[k].iter_mut().enumerate() {
+                // The lanes past the last column start far below 0, where 128 rows of steps
+                // below 2^20 cannot lift them.
+                *e = if l < columns { (first + ex * ONE * l as i64) as i32 } else { -(1 << 30) };
+            }
+            down[k] = (ey * ONE) as i32;
+        }
+        // The buffers and counts as locals: through `self` the compiler could not tell that a
+        // depth stored is not a count, and kept the counts in memory.
+        let (depth, ids) = (&mut *self.depth, &mut *self.ids);
+        let (mut counts, mut tested) = (self.counts, self.tested);
+        let dz = plane.dz_dx;
+        // Three separate arrays, each one vector register: as an array of arrays the compiler
+        // shuffled them across its rows.
+        let ([mut e0, mut e1, mut e2], [d0, d1, d2]) = (e, down);
+        for j in j0..j1 {
+            let (mut first, mut second) = ([false; LANES], [false; LANES]);
+            for l in 0..LANES {
+                first[l] = (e0[l] > 0) & (e1[l] > 0) & (e2[l] > 0);
+                second[l] = (e0[LANES + l] > 0) & (e1[LANES + l] > 0) & (e2[LANES + l] > 0);
+                tested[l] += u64::from(first[l]) + u64::from(second[l]);
+            }
+            let z = (plane.row(j as f64 + 0.5), dz);
+            let (a, x0) = (at(j), c0 as i32);
+            lanes::<NEAR_SMALL>(depth, ids, a, x0, z, first, id, &mut counts);
+            if columns > LANES {
+                lanes::<NEAR_SMALL>(depth, ids, a + LANES, x0 + LANES as i32, z, second, id, &mut counts);
+            }
+            for l in 0..COLUMNS {
+                (e0[l], e1[l], e2[l]) = (e0[l] + d0, e1[l] + d1, e2[l] + d2);
+            }
+        }
+        (self.counts, self.tested) = (counts, tested);
+        true
     }
 
     /// The depth test along pixels `x_first..x_end` of row `y`. A method, not a closure, so
@@ -546,7 +649,7 @@ const LANES: usize = 8;
 /// number of pixels replaced, or adds them to `counts`, one count per lane (summed once per
 /// tile, not per span).
 ///
-/// A span of at most 2 × [`LANES`] pixels (nearly every span of a small triangle) is one or two
+/// A span of at most 2 × [`LANES`] pixels (of a polygon that is not a small triangle) is one or two
 /// vector steps of [`LANES`] pixels from its first, the lanes past its end masked off
 /// ([`lanes`]); a masked lane keeps its depth and id, so the result is the pixel-at-a-time
 /// loop's, bit for bit. The loop over a longer span the compiler vectorises itself; its scalar
@@ -570,11 +673,14 @@ fn span<const NEAR_SMALL: bool>(
     let x0 = x_first as i32;
     let n = b - a;
     if n <= 2 * LANES && a + 2 * LANES <= depth.len().min(ids.len()) {
+        // In the span when the centre is left of its end: one vector compare on the centres z
+        // needs anyway (a compare of lane numbers the compiler built bit by bit).
         let x_end = f64::from(x_first) + n as f64;
-        let z = (row, dz, x_end);
-        lanes::<NEAR_SMALL>(depth, ids, a, x0, z, id, counts);
+        let inside = |x0: i32| std::array::from_fn(|k| f64::from(x0 + k as i32) + 0.5 < x_end);
+        lanes::<NEAR_SMALL>(depth, ids, a, x0, (row, dz), inside(x0), id, counts);
         if n > LANES {
-            lanes::<NEAR_SMALL>(depth, ids, a + LANES, x0 + LANES as i32, z, id, counts);
+            let x1 = x0 + LANES as i32;
+            lanes::<NEAR_SMALL>(depth, ids, a + LANES, x1, (row, dz), inside(x1), id, counts);
         }
         return 0;
     }
@@ -589,15 +695,17 @@ fn span<const NEAR_SMALL: bool>(
     written
 }
 
-/// The depth test of the [`LANES`] pixels from `at` (lane 0 at column `x0`) whose centres are
-/// left of `x_end`, z = row + dz·x: the rest keep their depths and ids.
+/// The depth test of the [`LANES`] pixels from `at` (lane 0 at column `x0`) that are `inside`,
+/// z = row + dz·x: the rest keep their depths and ids.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn lanes<const NEAR_SMALL: bool>(
     depth: &mut [f64],
     ids: &mut [u32],
     at: usize,
     x0: i32,
-    (row, dz, x_end): (f64, f64, f64),
+    (row, dz): (f64, f64),
+    inside: [bool; LANES],
     id: u32,
     counts: &mut [u64; LANES],
 ) {
@@ -611,9 +719,7 @@ fn lanes<const NEAR_SMALL: bool>(
         let x = f64::from(x0 + k as i32) + 0.5;
         let z = row + dz * x;
         let nearer = if NEAR_SMALL { z < stored[k] } else { z > stored[k] };
-        // In the span when the centre is left of its end: one vector compare on the centres z
-        // needs anyway (a compare of lane numbers the compiler built bit by bit).
-        let take = (x < x_end) & nearer;
+        let take = inside[k] & nearer;
         new[k] = std::hint::select_unpredictable(take, z, stored[k]);
         new_ids[k] = std::hint::select_unpredictable(take, id, stored_ids[k]);
         counts[k] += u64::from(take);
