@@ -19,7 +19,7 @@
 //!   tall is tested at 16 column centres a row, three integer edge functions in vector lanes
 //!   stepped down the rows (`Tile::small_triangle`; half-space rasterisation, Pineda 1988):
 //!   no edge walk, no division and no branch per row, and the top-left rule at every tie
-//!   (the 100 000 small triangles drawn 18.9 → 15.7 ms);
+//!   (the 100 000 small triangles drawn 18.9 → 15.7 ms; in the AVX-512 copy only);
 //! - **short spans as masked vector steps** and **hidden blocks skipped**: a span of up to 16
 //!   pixels is one or two 8-lane steps (`span`); a longer one goes by 64-pixel blocks, each
 //!   with a farthest stored depth, and skips a block it cannot be nearer in anywhere
@@ -134,13 +134,14 @@ impl Pixel for Rgba8 {
     }
 }
 
-/// A copy of [`Prepared::band`] compiled with a target feature (its body is inlined whole).
+/// A copy of [`Prepared::band`] compiled with a target feature (its body is inlined whole),
+/// drawing small triangles by their edge functions or not.
 macro_rules! wider_band {
-    ($name:ident, $feature:literal) => {
+    ($name:ident, $feature:literal, $edges:literal) => {
         #[cfg(target_arch = "x86_64")]
         #[target_feature(enable = $feature)]
         fn $name<const NEAR_SMALL: bool>(&self, tile: Tile<'_>, y1: u32, slots: &[TileEntry]) -> (u64, u64) {
-            self.band::<NEAR_SMALL>(tile, y1, slots)
+            self.band::<NEAR_SMALL, $edges>(tile, y1, slots)
         }
     };
 }
@@ -412,16 +413,26 @@ impl Prepared {
                 return unsafe { self.band_avx2::<NEAR_SMALL>(tile, y1, slots) };
             }
         }
-        self.band::<NEAR_SMALL>(tile, y1, slots)
+        self.band::<NEAR_SMALL, false>(tile, y1, slots)
     }
 
-    wider_band!(band_avx512, "avx512f");
-    wider_band!(band_avx2, "avx2");
+    // Small triangles by their edge functions in the AVX-512 copy only: with AVX2 or SSE2,
+    // 16 i32 lanes and their masks (no mask registers) cost more than the edge walk (the
+    // 100 000 small triangles, prepared: AVX2 20 → 30 ms, SSE2 22 → 44 ms).
+    wider_band!(band_avx512, "avx512f", true);
+    wider_band!(band_avx2, "avx2", false);
 
-    /// Renders the polygons `slots` over the tile's rows `tile.y0..y1`; returns (depth tests,
-    /// pixels written). Inlined whole into each of the dispatched copies.
+    /// Renders the polygons `slots` over the tile's rows `tile.y0..y1`, with `EDGES` the small
+    /// triangles by their edge functions ([`Tile::small_triangle`]), else every triangle by its
+    /// spans; returns (depth tests, pixels written). Inlined whole into each of the dispatched
+    /// copies.
     #[inline(always)]
-    fn band<const NEAR_SMALL: bool>(&self, mut tile: Tile<'_>, y1: u32, slots: &[TileEntry]) -> (u64, u64) {
+    fn band<const NEAR_SMALL: bool, const EDGES: bool>(
+        &self,
+        mut tile: Tile<'_>,
+        y1: u32,
+        slots: &[TileEntry],
+    ) -> (u64, u64) {
         let y0 = tile.y0;
         // A general polygon's spans are collected first: a closure drawing them would take
         // the tile's address, and its counts would then live in memory, not in registers
@@ -430,7 +441,7 @@ impl Prepared {
         for TileEntry { plane, shape, id } in slots {
             match shape {
                 TileShape::Triangle(v) => {
-                    if !tile.small_triangle::<NEAR_SMALL>(v, y1, plane, *id) {
+                    if !(EDGES && tile.small_triangle::<NEAR_SMALL>(v, y1, plane, *id)) {
                         for (y, a, b) in TriangleSpans::new(*v, self.width, y0, y1) {
                             tile.span::<NEAR_SMALL>(y, a, b, plane, *id)
                         }
