@@ -152,16 +152,16 @@ impl Prepared {
         let stats = Stats { polygons: scene.polygons.len() as u64, ..Stats::default() };
         let mut prepared = Prepared::empty(scene, stats);
         for (i, p) in scene.polygons.iter().enumerate() {
-            // The palettes are filled in the same pass (a second walk over the scene's
-            // polygons missed the cache on each one's colours).
-            prepared.push_palette(p.colours[0]);
+            // The palette is filled in the same pass (a second walk over the scene's polygons
+            // missed the cache on each one's colours).
+            prepared.colours.push(p.colours[0]);
             if options.cull_back_faces && backface::facing(scene, i, &mut NoTrace) == Facing::Back {
                 prepared.stats.culled += 1;
             } else if !prepared.add(scene, i) {
                 prepared.stats.edge_on += 1;
             }
         }
-        prepared.push_palette(scene.background);
+        prepared.finish_palettes();
         prepared
     }
 
@@ -169,10 +169,8 @@ impl Prepared {
     /// [`paint_into`](Self::paint_into); `stats` are the counts reported (`hidden::auto`'s).
     pub fn ordered(scene: &Scene, order: &[usize], stats: Stats) -> Prepared {
         let mut prepared = Prepared::empty(scene, stats);
-        for p in &scene.polygons {
-            prepared.push_palette(p.colours[0]);
-        }
-        prepared.push_palette(scene.background);
+        prepared.colours.extend(scene.polygons.iter().map(|p| p.colours[0]));
+        prepared.finish_palettes();
         for &i in order {
             prepared.add(scene, i);
         }
@@ -192,16 +190,18 @@ impl Prepared {
             tiles: (0..count).map(|_| Vec::with_capacity(share + share / 4)).collect(),
             outlines: Vec::new(),
             colours: Vec::with_capacity(scene.polygons.len() + 1),
-            colours8: Vec::with_capacity(scene.polygons.len() + 1),
+            colours8: Vec::new(),
             stats,
             vectors: Vectors::Widest,
         }
     }
 
-    /// The next scene polygon's own colour, into both palettes.
-    fn push_palette(&mut self, colour: DVec3) {
-        self.colours.push(colour);
-        self.colours8.push(rgba8(colour));
+    /// The background after the polygons' own colours, and the 8-bit palette from the f64 one
+    /// in one tight loop (converted polygon by polygon in the scene's pass, a call each: a
+    /// fifth of the preparation).
+    fn finish_palettes(&mut self) {
+        self.colours.push(self.background);
+        self.colours8 = self.colours.iter().map(|&c| rgba8(c)).collect();
     }
 
     /// The same prepared scene, rendered by the copy of the tile loop `vectors` names.
