@@ -4,8 +4,9 @@
 //! - `fast/1 thread` and `fast/2 bands`: the fast path (`hidden::zbuffer::fast`) writing an
 //!   RGBA8 colour image (what llvmpipe writes), depths and ids, preparation (snapping, planes,
 //!   binning) included in `1 thread`; `prepared` without it, and `f64 colour` with the
-//!   reference's f64 RGB colour image instead of RGBA8, and `baseline vectors` with the plain
-//!   build's own code (SSE2) instead of the run-time-dispatched AVX-512F/AVX2 copy;
+//!   reference's f64 RGB colour image instead of RGBA8, and `baseline vectors` (with and
+//!   without the preparation) with the plain build's own code (SSE2) instead of the
+//!   run-time-dispatched AVX-512F/AVX2 copy;
 //! - `tiny-skia fill`: tiny-skia filling the same triangles (anti-aliasing off, paths built
 //!   beforehand), a raw fill-rate reference with no depth test;
 //! - `reference NoTrace` against `reference untraced copy`: the traced reference path with
@@ -168,6 +169,14 @@ fn bench_scene(c: &mut Criterion, name: &str, tris: &[[DVec3; 3]], reference: bo
     g.bench_function("fast/1 thread", |b| {
         b.iter(|| {
             fast::Prepared::new(black_box(&scene), &options).render_into(&mut frame8);
+            black_box(frame8.ids[0])
+        })
+    });
+    g.bench_function("fast/1 thread, baseline vectors", |b| {
+        b.iter(|| {
+            fast::Prepared::new(black_box(&scene), &options)
+                .with_vectors(fast::Vectors::Baseline)
+                .render_into(&mut frame8);
             black_box(frame8.ids[0])
         })
     });
