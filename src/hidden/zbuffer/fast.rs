@@ -219,8 +219,7 @@ impl Prepared {
         let (shape, rows) = if vertices.len() == 3 && inside {
             // Within the guard band a snapped coordinate is below 2^23: i32 holds it.
             let at = |k: usize| [snap(vertices[k].x) as i32, snap(vertices[k].y) as i32];
-            let mut v = [at(0), at(1), at(2)];
-            v.sort_unstable_by_key(|p| p[1]);
+            let v = sorted_by_y([at(0), at(1), at(2)]);
             let clip = |j: i64| j.clamp(0, i64::from(self.height)) as u32;
             let rows = clip(first_row(v[0][1].into()))..clip(first_row(v[2][1].into()));
             (TileShape::Triangle(v), rows)
@@ -778,6 +777,21 @@ impl EdgeWalk {
     }
 }
 
+/// Three points sorted by y (ties in any order) by three compare-exchanges without a branch:
+/// the library sort branched on the random order of every triangle's vertices (the small
+/// triangles' preparation 5.3 → 4.9 ms).
+#[inline]
+fn sorted_by_y([a, b, c]: [[i32; 2]; 3]) -> [[i32; 2]; 3] {
+    let order = |p: [i32; 2], q: [i32; 2]| {
+        let swap = q[1] < p[1];
+        (std::hint::select_unpredictable(swap, q, p), std::hint::select_unpredictable(swap, p, q))
+    };
+    let (a, b) = order(a, b);
+    let (b, c) = order(b, c);
+    let (a, b) = order(a, b);
+    [a, b, c]
+}
+
 /// ceil(a / b) for b > 0. Within the guard band every numerator and denominator of the
 /// triangle path fits i64 (coordinates below 2^23 fixed-point units, products below 2^47), so
 /// this is the outline's `ceil_div` answer without its i128 division, a library call per edge.
@@ -858,5 +872,24 @@ impl Iterator for TriangleSpans {
             }
         }
         None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sorted_by_y;
+
+    #[test]
+    fn three_points_sort_by_y_in_every_order_and_with_ties() {
+        for ys in [[1, 2, 3], [5, 5, 2], [4, 4, 4], [-3, 7, 7]] {
+            let points = [[10, ys[0]], [20, ys[1]], [30, ys[2]]];
+            for [i, j, k] in [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]] {
+                let sorted = sorted_by_y([points[i], points[j], points[k]]);
+                assert!(sorted[0][1] <= sorted[1][1] && sorted[1][1] <= sorted[2][1], "{sorted:?}");
+                let mut xs = sorted.map(|p| p[0]);
+                xs.sort();
+                assert_eq!(xs, [10, 20, 30], "the same three points");
+            }
+        }
     }
 }
