@@ -317,7 +317,7 @@ impl Prepared {
     /// split into `threads` bands of whole tiles, one thread each.
     pub fn render_bands_into<C: Pixel>(&self, threads: usize, frame: &mut Frame<C>) {
         let palette = C::palette(self);
-        let background = palette[palette.len() - 1];
+        let background = *palette.last().expect("a palette holds the background");
         frame.width = self.width;
         frame.height = self.height;
         let n = self.width as usize * self.height as usize;
@@ -527,9 +527,9 @@ impl<'a> Tile<'a> {
         if at(j1 - 1) + COLUMNS > self.depth.len().min(self.ids.len()) {
             return false;
         }
-        let cross = |u: [i64; 2], w: [i64; 2]| u[0] * w[1] - u[1] * w[0];
-        let d = |a: [i64; 2], b: [i64; 2]| [b[0] - a[0], b[1] - a[1]];
-        let sign = cross(d(top, mid), d(top, bottom)).signum();
+        // The winding: the sign of (mid − top) × (bottom − top).
+        let sign =
+            ((mid[0] - top[0]) * (bottom[1] - top[1]) - (mid[1] - top[1]) * (bottom[0] - top[0])).signum();
         if sign == 0 {
             // Degenerate once snapped: the spans' two crossings coincide on every row.
             return true;
