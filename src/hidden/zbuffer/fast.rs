@@ -20,8 +20,9 @@
 //!   stepped down the rows (`Tile::small_triangle`; half-space rasterisation, Pineda 1988):
 //!   no edge walk, no division and no branch per row, and the top-left rule at every tie
 //!   (the 100 000 small triangles drawn 18.9 → 15.7 ms; in the AVX-512 copy only);
-//! - **short spans as masked vector steps** and **hidden blocks skipped**: a span of up to 16
-//!   pixels is one or two 8-lane steps (`span`); a longer one goes by 64-pixel blocks, each
+//! - **short spans as vector steps** and **hidden blocks skipped**: a span of up to 16 pixels
+//!   is one or two 8-lane steps (`span`), the lanes past its end given a NaN depth, which
+//!   fails every test, so the new depth is one min a lane (no mask); a longer one goes by 64-pixel blocks, each
 //!   with a farthest stored depth, and skips a block it cannot be nearer in anywhere
 //!   (`Tile::span`: one level of hierarchical z);
 //! - **a runtime-dispatched wider-vector copy** of the same safe code (AVX-512F, else AVX2,
@@ -556,7 +557,11 @@ impl<'a> Tile<'a> {
         // depth stored is not a count, and kept the counts in memory.
         let (depth, ids) = (&mut *self.depth, &mut *self.ids);
         let (mut counts, mut tested) = (self.counts, self.tested);
-        let dz = plane.dz_dx;
+        // dz·x at each lane's centre, the same on every row; a row's depths z = row + dz·x at
+        // the lanes from `from`.
+        let x0 = f64::from(c0 as i32) + 0.5;
+        let slope: [f64; COLUMNS] = std::array::from_fn(|l| plane.dz_dx * (x0 + l as f64));
+        let depths = |row: f64, from: usize| std::array::from_fn(|k| row + slope[from + k]);
         // Three separate arrays, each one vector register: as an array of arrays the compiler
         // shuffled them across its rows.
         let ([mut e0, mut e1, mut e2], [d0, d1, d2]) = (e, down);
@@ -567,11 +572,10 @@ impl<'a> Tile<'a> {
                 second[l] = (e0[LANES + l] > 0) & (e1[LANES + l] > 0) & (e2[LANES + l] > 0);
                 tested[l] += u64::from(first[l]) + u64::from(second[l]);
             }
-            let z = (plane.row(j as f64 + 0.5), dz);
-            let (a, x0) = (at(j), c0 as i32);
-            lanes::<NEAR_SMALL>(depth, ids, a, x0, z, first, id, &mut counts);
+            let (a, row) = (at(j), plane.row(j as f64 + 0.5));
+            lanes::<NEAR_SMALL>(depth, ids, a, (depths(row, 0), first), id, &mut counts);
             if columns > LANES {
-                lanes::<NEAR_SMALL>(depth, ids, a + LANES, x0 + LANES as i32, z, second, id, &mut counts);
+                lanes::<NEAR_SMALL>(depth, ids, a + LANES, (depths(row, LANES), second), id, &mut counts);
             }
             for l in 0..COLUMNS {
                 (e0[l], e1[l], e2[l]) = (e0[l] + d0, e1[l] + d1, e2[l] + d2);
@@ -660,9 +664,9 @@ const LANES: usize = 8;
 /// tile, not per span).
 ///
 /// A span of at most 2 × [`LANES`] pixels (of a polygon that is not a small triangle) is one or two
-/// vector steps of [`LANES`] pixels from its first, the lanes past its end masked off
-/// ([`lanes`]); a masked lane keeps its depth and id, so the result is the pixel-at-a-time
-/// loop's, bit for bit. The loop over a longer span the compiler vectorises itself; its scalar
+/// vector steps of [`LANES`] pixels from its first, the lanes past its end given a NaN depth
+/// ([`lanes`]), which fails the test: such a lane keeps its depth and id, so the result is the
+/// pixel-at-a-time loop's, bit for bit. The loop over a longer span the compiler vectorises itself; its scalar
 /// remainder was where the 100 000 small triangles spent most of their time.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
@@ -683,14 +687,16 @@ fn span<const NEAR_SMALL: bool>(
     let x0 = x_first as i32;
     let n = b - a;
     if n <= 2 * LANES && a + 2 * LANES <= depth.len().min(ids.len()) {
-        // In the span when the centre is left of its end: one vector compare on the centres z
-        // needs anyway (a compare of lane numbers the compiler built bit by bit).
-        let x_end = f64::from(x_first) + n as f64;
-        let inside = |x0: i32| std::array::from_fn(|k| f64::from(x0 + k as i32) + 0.5 < x_end);
-        lanes::<NEAR_SMALL>(depth, ids, a, x0, (row, dz), inside(x0), id, counts);
+        // Each lane's centre as the first plus its lane number (the same exact value as its
+        // own column's plus ½: integers and halves far below 2^53), one add from the table.
+        // A NaN centre past the span's end gives a NaN depth.
+        let first = f64::from(x0) + 0.5;
+        let offsets = &LANE_OFFSETS[n];
+        let depths = |from: usize| std::array::from_fn(|k| row + dz * (first + offsets[from + k]));
+        let all = [true; LANES];
+        lanes::<NEAR_SMALL>(depth, ids, a, (depths(0), all), id, counts);
         if n > LANES {
-            let x1 = x0 + LANES as i32;
-            lanes::<NEAR_SMALL>(depth, ids, a + LANES, x1, (row, dz), inside(x1), id, counts);
+            lanes::<NEAR_SMALL>(depth, ids, a + LANES, (depths(LANES), all), id, counts);
         }
         return 0;
     }
@@ -705,17 +711,36 @@ fn span<const NEAR_SMALL: bool>(
     written
 }
 
-/// The depth test of the [`LANES`] pixels from `at` (lane 0 at column `x0`) that are `inside`,
-/// z = row + dz·x: the rest keep their depths and ids.
+/// For a short span of n pixels, each lane's offset from the first centre: its lane number,
+/// or NaN past the span's end.
+const LANE_OFFSETS: [[f64; 2 * LANES]; 2 * LANES + 1] = {
+    let mut table = [[f64::NAN; 2 * LANES]; 2 * LANES + 1];
+    let mut n = 0;
+    while n <= 2 * LANES {
+        let mut k = 0;
+        while k < n {
+            table[n][k] = k as f64;
+            k += 1;
+        }
+        n += 1;
+    }
+    table
+};
+
+/// The depth test of the [`LANES`] pixels from `at` at the depths `z`, of the lanes that are
+/// `inside`: the rest, and a lane whose depth is NaN, fail it and keep their depths and ids.
+///
+/// A short span passes every lane inside and a NaN depth past its end: the nearer of z and the
+/// stored depth is then the new depth, one min (or max) a pair of lanes with SSE2, where a mask
+/// cost a compare, an and and a three-instruction select (the SSE2 copy's 100 000 small
+/// triangles, prepared, 23.2 → 19.6 ms). A small triangle passes the mask its edge functions
+/// give, which AVX-512 applies in the compare itself.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 fn lanes<const NEAR_SMALL: bool>(
     depth: &mut [f64],
     ids: &mut [u32],
     at: usize,
-    x0: i32,
-    (row, dz): (f64, f64),
-    inside: [bool; LANES],
+    (z, inside): ([f64; LANES], [bool; LANES]),
     id: u32,
     counts: &mut [u64; LANES],
 ) {
@@ -725,9 +750,7 @@ fn lanes<const NEAR_SMALL: bool>(
     // the depths and ids do not overlap to make each array one vector (it kept them scalar).
     let (stored, stored_ids) = (*d, *i);
     let (mut new, mut new_ids) = ([0.0; LANES], [0u32; LANES]);
-    for k in 0..LANES {
-        let x = f64::from(x0 + k as i32) + 0.5;
-        let z = row + dz * x;
+    for (k, &z) in z.iter().enumerate() {
         let nearer = if NEAR_SMALL { z < stored[k] } else { z > stored[k] };
         let take = inside[k] & nearer;
         new[k] = std::hint::select_unpredictable(take, z, stored[k]);
