@@ -439,6 +439,9 @@ impl Prepared {
         // (each short span loaded and stored them: a chain through memory).
         let mut spans = Vec::new();
         for TileEntry { plane, shape, id } in slots {
+            if tile.full() {
+                tile.flush();
+            }
             match shape {
                 TileShape::Triangle(v) => {
                     if !(EDGES && tile.small_triangle::<NEAR_SMALL>(v, y1, plane, *id)) {
@@ -456,7 +459,8 @@ impl Prepared {
                 }
             }
         }
-        (tile.tests + tile.tested.iter().sum::<u64>(), tile.written + tile.counts.iter().sum::<u64>())
+        tile.flush();
+        (tile.tests, tile.written)
     }
 }
 
@@ -473,10 +477,14 @@ struct Tile<'a> {
     width: usize,
     tests: u64,
     written: u64,
-    /// Replacements counted per lane by the short spans and small triangles.
-    counts: [u64; LANES],
+    /// Replacements counted per lane by the short spans and small triangles: u32, half the
+    /// registers of u64 lanes, added from the mask the ids' select packs to 32 bits anyway (the
+    /// SSE2 copy's small triangles, prepared, 17.2 → 16.9 ms, 2 % fewer instructions).
+    counts: [u32; LANES],
     /// Depth tests counted per lane by the small triangles.
-    tested: [u64; LANES],
+    tested: [u32; LANES],
+    /// Polygons drawn since the lanes' counts were last added to the totals ([`Tile::full`]).
+    drawn: u32,
 }
 
 impl<'a> Tile<'a> {
@@ -490,7 +498,25 @@ impl<'a> Tile<'a> {
     ) -> Tile<'a> {
         let blocks = width.div_ceil(BLOCK);
         let (tests, written, counts, tested) = (0, 0, [0; LANES], [0; LANES]);
-        Tile { depth, ids, farthest, blocks, y0, width, tests, written, counts, tested }
+        Tile { depth, ids, farthest, blocks, y0, width, tests, written, counts, tested, drawn: 0 }
+    }
+
+    /// Whether the lanes' u32 counts might overflow at the next polygon: a polygon adds to a
+    /// lane at most one count a pixel of the tile it covers (spans of one polygon are
+    /// disjoint), so they are added to the totals once every u32::MAX / (the tile's pixels)
+    /// polygons (34 952 at 1920 × 64; once a polygon cost 5 % more instructions).
+    #[inline(always)]
+    fn full(&mut self) -> bool {
+        self.drawn += 1;
+        self.drawn as usize > u32::MAX as usize / self.depth.len().max(1)
+    }
+
+    /// Adds the lanes' counts to the totals and clears them.
+    #[inline(always)]
+    fn flush(&mut self) {
+        self.tests += self.tested.iter().map(|&n| u64::from(n)).sum::<u64>();
+        self.written += self.counts.iter().map(|&n| u64::from(n)).sum::<u64>();
+        (self.counts, self.tested, self.drawn) = ([0; LANES], [0; LANES], 0);
     }
 
     /// Draws a snapped triangle (its vertices sorted by y) over rows `y0..y1` by its three
@@ -570,7 +596,7 @@ impl<'a> Tile<'a> {
             for l in 0..LANES {
                 first[l] = (e0[l] > 0) & (e1[l] > 0) & (e2[l] > 0);
                 second[l] = (e0[LANES + l] > 0) & (e1[LANES + l] > 0) & (e2[LANES + l] > 0);
-                tested[l] += u64::from(first[l]) + u64::from(second[l]);
+                tested[l] += u32::from(first[l]) + u32::from(second[l]);
             }
             let (a, row) = (at(j), plane.row(j as f64 + 0.5));
             lanes::<NEAR_SMALL>(depth, ids, a, (depths(row, 0), first), id, &mut counts);
@@ -678,7 +704,7 @@ fn span<const NEAR_SMALL: bool>(
     y: u32,
     x_first: u32,
     id: u32,
-    counts: &mut [u64; LANES],
+    counts: &mut [u32; LANES],
 ) -> u64 {
     let row = plane.row(f64::from(y) + 0.5);
     let dz = plane.dz_dx;
@@ -742,7 +768,7 @@ fn lanes<const NEAR_SMALL: bool>(
     at: usize,
     (z, inside): ([f64; LANES], [bool; LANES]),
     id: u32,
-    counts: &mut [u64; LANES],
+    counts: &mut [u32; LANES],
 ) {
     let d: &mut [f64; LANES] = (&mut depth[at..at + LANES]).try_into().expect("LANES long");
     let i: &mut [u32; LANES] = (&mut ids[at..at + LANES]).try_into().expect("LANES long");
@@ -755,7 +781,7 @@ fn lanes<const NEAR_SMALL: bool>(
         let take = inside[k] & nearer;
         new[k] = std::hint::select_unpredictable(take, z, stored[k]);
         new_ids[k] = std::hint::select_unpredictable(take, id, stored_ids[k]);
-        counts[k] += u64::from(take);
+        counts[k] += u32::from(take);
     }
     (*d, *i) = (new, new_ids);
 }
