@@ -37,7 +37,6 @@ pub mod fast;
 use glam::DVec3;
 
 use crate::hidden::backface;
-use crate::raster::outline::round_half_away;
 use crate::raster::{DepthPlane, Outline, Span, for_each_span};
 use crate::scene::{DepthConvention, Scene};
 use crate::trace::{DepthVerdict, Step, Tracer, ZStep};
@@ -93,8 +92,20 @@ pub type Rgba8 = [u8; 4];
 /// (NaN, which no validated scene has, gives 0); alpha 255. What the PNG writer stores.
 #[inline]
 pub fn rgba8(c: DVec3) -> Rgba8 {
-    let q = |v: f64| round_half_away(v.clamp(0.0, 1.0) * 255.0) as u8;
-    [q(c.x), q(c.y), q(c.z), 255]
+    [channel8(c.x), channel8(c.y), channel8(c.z), 255]
+}
+
+/// round(255 · clamp(v, 0, 1)), halves up, NaN to 0: x = 255 · v truncated by `as`, which
+/// saturates (below 0 and NaN to 0, above 255 to 255), plus one, up to 255, when x is a half or
+/// more above that. For v in [0, 1] x is 255 · clamp(v, 0, 1) itself; outside, the saturation is
+/// the clamp. [`round_half_away`]'s answer without the clamp's NaN handling and the negative
+/// case (the fast path's preparation converts a palette entry for every polygon: its
+/// instructions for the 100 000 small triangles 53.0 M → 50.6 M).
+#[inline]
+fn channel8(v: f64) -> u8 {
+    let x = v * 255.0;
+    let t = x as u8;
+    t.saturating_add(u8::from(x - f64::from(t) >= 0.5))
 }
 
 impl<C: Copy> Frame<C> {
@@ -257,6 +268,7 @@ pub(crate) fn shade_spans<S: Shader, T: Tracer>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::raster::outline::round_half_away;
 
     #[test]
     fn rgba8_rounds_half_away_and_clamps() {
@@ -265,5 +277,18 @@ mod tests {
         assert_eq!(rgba8(DVec3::new(-1.0, 2.0, 0.2)), [0, 255, 51, 255]);
         // Just under a half step: 0.498/255 · 255 = 0.498 rounds down.
         assert_eq!(rgba8(DVec3::splat(0.498 / 255.0)), [0, 0, 0, 255]);
+        assert_eq!(rgba8(DVec3::new(f64::NAN, -0.0, 254.5 / 255.0)), [0, 0, 255, 255]);
+    }
+
+    #[test]
+    fn a_channel_is_the_general_rounding_of_its_clamped_value() {
+        // Every half step, the values next to it, and a sweep of the unit interval.
+        let halves = (0..=510).map(|k| f64::from(k) / 510.0);
+        let sweep = (-1000..=101_000).map(|k| f64::from(k) / 100_000.0);
+        let extremes = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, f64::MAX, -f64::MAX, -0.0, 2.0, -1.0];
+        for v in halves.chain(sweep).chain(extremes).flat_map(|v| [v, v.next_down(), v.next_up()]) {
+            let general = round_half_away(v.clamp(0.0, 1.0) * 255.0) as u8;
+            assert_eq!(channel8(v), general, "{v:e}");
+        }
     }
 }
