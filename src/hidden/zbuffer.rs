@@ -98,7 +98,7 @@ pub fn rgba8(c: DVec3) -> Rgba8 {
 /// round(255 · clamp(v, 0, 1)), halves up, NaN to 0: x = 255 · v truncated by `as`, which
 /// saturates (below 0 and NaN to 0, above 255 to 255), plus one, up to 255, when x is a half or
 /// more above that. For v in [0, 1] x is 255 · clamp(v, 0, 1) itself; outside, the saturation is
-/// the clamp. [`round_half_away`]'s answer without the clamp's NaN handling and the negative
+/// the clamp. `raster::outline::round_half_away`'s answer without the clamp's NaN handling and the negative
 /// case (the fast path's preparation converts a palette entry for every polygon: its
 /// instructions for the 100 000 small triangles 53.0 M → 50.6 M).
 #[inline]
@@ -282,7 +282,8 @@ mod tests {
 
     #[test]
     fn a_channel_is_the_general_rounding_of_its_clamped_value() {
-        // Every half step, the values next to it, and a sweep of the unit interval.
+        // Every half step, a sweep a little beyond the unit interval, the extremes, and the
+        // values next to each.
         let halves = (0..=510).map(|k| f64::from(k) / 510.0);
         let sweep = (-1000..=101_000).map(|k| f64::from(k) / 100_000.0);
         let extremes = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, f64::MAX, -f64::MAX, -0.0, 2.0, -1.0];

@@ -22,9 +22,9 @@
 //!   (the 100 000 small triangles drawn 18.9 → 15.7 ms; in the AVX-512 copy only);
 //! - **short spans as vector steps** and **hidden blocks skipped**: a span of up to 16 pixels
 //!   is one or two 8-lane steps (`span`), the lanes past its end given a NaN depth, which
-//!   fails every test, so the new depth is one min a lane (no mask); a longer one goes by 64-pixel blocks, each
-//!   with a farthest stored depth, and skips a block it cannot be nearer in anywhere
-//!   (`Tile::span`: one level of hierarchical z);
+//!   fails every test, so that the new depth is one min a lane and no mask is needed; a longer
+//!   one goes by 64-pixel blocks, each with a farthest stored depth, and skips a block it
+//!   cannot be nearer in anywhere (`Tile::span`: one level of hierarchical z);
 //! - **a runtime-dispatched wider-vector copy** of the same safe code (AVX-512F, else AVX2,
 //!   else the baseline), chosen once per tile by `is_x86_feature_detected!`: the same bits,
 //!   since Rust never contracts a multiply and an add;
@@ -439,9 +439,7 @@ impl Prepared {
         // (each short span loaded and stored them: a chain through memory).
         let mut spans = Vec::new();
         for TileEntry { plane, shape, id } in slots {
-            if tile.full() {
-                tile.flush();
-            }
+            tile.next_polygon();
             match shape {
                 TileShape::Triangle(v) => {
                     if !(EDGES && tile.small_triangle::<NEAR_SMALL>(v, y1, plane, *id)) {
@@ -483,7 +481,8 @@ struct Tile<'a> {
     counts: [u32; LANES],
     /// Depth tests counted per lane by the small triangles.
     tested: [u32; LANES],
-    /// Polygons drawn since the lanes' counts were last added to the totals ([`Tile::full`]).
+    /// Polygons drawn since the lanes' counts were last added to the totals
+    /// ([`Tile::next_polygon`]).
     drawn: u32,
 }
 
@@ -501,14 +500,16 @@ impl<'a> Tile<'a> {
         Tile { depth, ids, farthest, blocks, y0, width, tests, written, counts, tested, drawn: 0 }
     }
 
-    /// Whether the lanes' u32 counts might overflow at the next polygon: a polygon adds to a
-    /// lane at most one count a pixel of the tile it covers (spans of one polygon are
-    /// disjoint), so they are added to the totals once every u32::MAX / (the tile's pixels)
-    /// polygons (34 952 at 1920 × 64; once a polygon cost 5 % more instructions).
+    /// Before each polygon: adds the lanes' u32 counts to the totals when the next polygon
+    /// might overflow them. A polygon adds to a lane at most one count a pixel of the tile it
+    /// covers (spans of one polygon are disjoint), so that is once every u32::MAX / (the tile's
+    /// pixels) polygons (34 952 at 1920 × 64; once a polygon cost 5 % more instructions).
     #[inline(always)]
-    fn full(&mut self) -> bool {
+    fn next_polygon(&mut self) {
         self.drawn += 1;
-        self.drawn as usize > u32::MAX as usize / self.depth.len().max(1)
+        if self.drawn as usize > u32::MAX as usize / self.depth.len().max(1) {
+            self.flush();
+        }
     }
 
     /// Adds the lanes' counts to the totals and clears them.
@@ -692,8 +693,8 @@ const LANES: usize = 8;
 /// A span of at most 2 × [`LANES`] pixels (of a polygon that is not a small triangle) is one or two
 /// vector steps of [`LANES`] pixels from its first, the lanes past its end given a NaN depth
 /// ([`lanes`]), which fails the test: such a lane keeps its depth and id, so the result is the
-/// pixel-at-a-time loop's, bit for bit. The loop over a longer span the compiler vectorises itself; its scalar
-/// remainder was where the 100 000 small triangles spent most of their time.
+/// pixel-at-a-time loop's, bit for bit. The loop over a longer span the compiler vectorises
+/// itself; its scalar remainder was where the 100 000 small triangles spent most of their time.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn span<const NEAR_SMALL: bool>(
@@ -759,7 +760,7 @@ const LANE_OFFSETS: [[f64; 2 * LANES]; 2 * LANES + 1] = {
 /// A short span passes every lane inside and a NaN depth past its end: the nearer of z and the
 /// stored depth is then the new depth, one min (or max) a pair of lanes with SSE2, where a mask
 /// cost a compare, an and and a three-instruction select (the SSE2 copy's 100 000 small
-/// triangles, prepared, 23.2 → 19.6 ms). A small triangle passes the mask its edge functions
+/// triangles, prepared, 20.2 → 17.9 ms). A small triangle passes the mask its edge functions
 /// give, which AVX-512 applies in the compare itself.
 #[inline(always)]
 fn lanes<const NEAR_SMALL: bool>(
