@@ -97,10 +97,10 @@ pub fn rgba8(c: DVec3) -> Rgba8 {
 
 /// round(255 · clamp(v, 0, 1)), halves up, NaN to 0: x = 255 · v truncated by `as`, which
 /// saturates (below 0 and NaN to 0, above 255 to 255), plus one, up to 255, when x is a half or
-/// more above that. For v in [0, 1] x is 255 · clamp(v, 0, 1) itself; outside, the saturation is
-/// the clamp. `raster::outline::round_half_away`'s answer without the clamp's NaN handling and the negative
-/// case (the fast path's preparation converts a palette entry for every polygon: its
-/// instructions for the 100 000 small triangles 53.0 M → 50.6 M).
+/// more above that. For v in [0, 1] x is 255 · clamp(v, 0, 1) itself; outside, the saturation
+/// is the clamp. `raster::outline::round_half_away`'s answer without the clamp's NaN handling
+/// and the negative case (the fast path's preparation converts a palette entry for every
+/// polygon: its instructions for the 100 000 small triangles 53.0 M → 50.6 M).
 #[inline]
 fn channel8(v: f64) -> u8 {
     let x = v * 255.0;

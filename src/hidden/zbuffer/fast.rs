@@ -481,9 +481,9 @@ struct Tile<'a> {
     counts: [u32; LANES],
     /// Depth tests counted per lane by the small triangles.
     tested: [u32; LANES],
-    /// Polygons drawn since the lanes' counts were last added to the totals
-    /// ([`Tile::next_polygon`]).
-    drawn: u32,
+    /// The polygons that can still be drawn before the lanes' counts must be added to the
+    /// totals ([`Tile::next_polygon`]).
+    room: u32,
 }
 
 impl<'a> Tile<'a> {
@@ -497,27 +497,30 @@ impl<'a> Tile<'a> {
     ) -> Tile<'a> {
         let blocks = width.div_ceil(BLOCK);
         let (tests, written, counts, tested) = (0, 0, [0; LANES], [0; LANES]);
-        Tile { depth, ids, farthest, blocks, y0, width, tests, written, counts, tested, drawn: 0 }
+        let mut tile =
+            Tile { depth, ids, farthest, blocks, y0, width, tests, written, counts, tested, room: 0 };
+        tile.flush();
+        tile
     }
 
     /// Before each polygon: adds the lanes' u32 counts to the totals when the next polygon
-    /// might overflow them. A polygon adds to a lane at most one count a pixel of the tile it
-    /// covers (spans of one polygon are disjoint), so that is once every u32::MAX / (the tile's
-    /// pixels) polygons (34 952 at 1920 × 64; once a polygon cost 5 % more instructions).
+    /// might overflow them (once a polygon cost 5 % more instructions).
     #[inline(always)]
     fn next_polygon(&mut self) {
-        self.drawn += 1;
-        if self.drawn as usize > u32::MAX as usize / self.depth.len().max(1) {
+        if self.room == 0 {
             self.flush();
         }
+        self.room -= 1;
     }
 
-    /// Adds the lanes' counts to the totals and clears them.
-    #[inline(always)]
+    /// Adds the lanes' counts to the totals and clears them, making room for u32::MAX / (the
+    /// tile's pixels) more polygons (34 952 at 1920 × 64): a polygon adds to a lane at most one
+    /// count a pixel of the tile it covers, since the spans of one polygon are disjoint.
     fn flush(&mut self) {
         self.tests += self.tested.iter().map(|&n| u64::from(n)).sum::<u64>();
         self.written += self.counts.iter().map(|&n| u64::from(n)).sum::<u64>();
-        (self.counts, self.tested, self.drawn) = ([0; LANES], [0; LANES], 0);
+        (self.counts, self.tested) = ([0; LANES], [0; LANES]);
+        self.room = (u32::MAX as usize / self.depth.len().max(1)) as u32;
     }
 
     /// Draws a snapped triangle (its vertices sorted by y) over rows `y0..y1` by its three
@@ -687,8 +690,8 @@ const LANES: usize = 8;
 
 /// The depth test along the span `a..b` of the buffers (row `y`, first column `x_first`): z
 /// evaluated on the plane at each centre, depth and id selected without a branch. Returns the
-/// number of pixels replaced, or adds them to `counts`, one count per lane (summed once per
-/// tile, not per span).
+/// number of pixels replaced, or adds them to `counts`, one count per lane (added up by
+/// [`Tile::flush`], not per span).
 ///
 /// A span of at most 2 × [`LANES`] pixels (of a polygon that is not a small triangle) is one or two
 /// vector steps of [`LANES`] pixels from its first, the lanes past its end given a NaN depth
