@@ -21,6 +21,7 @@ pub mod hidden;
 pub mod light;
 pub mod motion;
 pub mod raster;
+pub mod render;
 pub mod ron_io;
 pub mod scene;
 pub mod shade;

@@ -224,29 +224,41 @@ pub fn depth_sort_with<T: Tracer>(
     options: &PainterOptions,
     t: &mut T,
 ) -> (Vec<PaintedPiece>, PainterStats) {
+    let all: Vec<usize> = (0..scene.polygons.len()).collect();
+    depth_sort_of(scene, options, &all, t)
+}
+
+/// [`depth_sort_with`] of the polygons `drawn` only (scene indices, in scene order): the
+/// others, back faces removed before hidden-surface removal, are neither sorted nor painted.
+pub fn depth_sort_of<T: Tracer>(
+    scene: &Scene,
+    options: &PainterOptions,
+    drawn: &[usize],
+    t: &mut T,
+) -> (Vec<PaintedPiece>, PainterStats) {
     let view = match scene.depth {
         DepthConvention::NearIsSmall => DVec3::NEG_Z,
         DepthConvention::NearIsLarge => DVec3::Z,
     };
-    let scale = scene
-        .polygons
+    let scale = drawn
         .iter()
-        .flat_map(|p| p.vertices.iter())
+        .flat_map(|&i| scene.polygons[i].vertices.iter())
         .fold(0.0f64, |m, v| m.max(v.abs().max_element()));
     let mut s = Sorter {
         scene,
-        entries: Vec::with_capacity(scene.polygons.len()),
+        entries: Vec::with_capacity(drawn.len()),
         sorted: BTreeSet::new(),
         front: Vec::new(),
         view,
         eps: SIDE_EPS * (1.0 + scale),
-        bound: options.max_splits.unwrap_or_else(|| split_bound(scene.polygons.len())),
-        out: Vec::with_capacity(scene.polygons.len()),
+        bound: options.max_splits.unwrap_or_else(|| split_bound(drawn.len())),
+        out: Vec::with_capacity(drawn.len()),
         stats: PainterStats::default(),
         t,
     };
     // Step 1: sort by decreasing depth.
-    for (i, p) in scene.polygons.iter().enumerate() {
+    for &i in drawn {
+        let p = &scene.polygons[i];
         let e = s.entry(i, p.id.clone(), p.vertices.clone(), Vec::new());
         s.insert(e);
     }
@@ -622,8 +634,21 @@ pub fn painter_shaded<S: Shader, T: Tracer>(
     shader: &mut S,
     t: &mut T,
 ) -> (PainterFrame, Vec<DVec3>) {
-    let (order, stats) = depth_sort(scene, t);
-    let (pieces, depth, colour) = paint_pieces(scene, &order, Some(shader), t);
+    let all: Vec<usize> = (0..scene.polygons.len()).collect();
+    painter_of(scene, &PainterOptions::default(), &all, Some(shader), t)
+}
+
+/// The painter's algorithm on the polygons `drawn` ([`depth_sort_of`]), shaded when a shader
+/// is given (the colours then as [`painter_shaded`] gives them, else empty).
+pub fn painter_of<S: Shader, T: Tracer>(
+    scene: &Scene,
+    options: &PainterOptions,
+    drawn: &[usize],
+    shader: Option<&mut S>,
+    t: &mut T,
+) -> (PainterFrame, Vec<DVec3>) {
+    let (order, stats) = depth_sort_of(scene, options, drawn, t);
+    let (pieces, depth, colour) = paint_pieces(scene, &order, shader, t);
     (PainterFrame { ids: sources(&order, &pieces), depth, order, stats }, colour)
 }
 

@@ -83,6 +83,12 @@ struct Area {
 
 /// Warnock's algorithm on a scene.
 pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
+    warnock_of(scene, (0..scene.polygons.len()).collect(), t)
+}
+
+/// Warnock's algorithm on the polygons `drawn` only (scene indices, in scene order): the
+/// others, back faces removed before hidden-surface removal, are never classified.
+pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: Vec<usize>, t: &mut T) -> WarnockFrame {
     let near_is_small = scene.depth == DepthConvention::NearIsSmall;
     let key = move |z: f64| if near_is_small { z } else { -z };
     let background = key(f64::INFINITY);
@@ -104,7 +110,7 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
     };
     let name = |i: usize| scene.polygons[i].id.clone();
     let root = Area { x: 0, y: 0, w: vw, h: vh, level: 0 };
-    let mut stack: Vec<(Area, Vec<usize>)> = vec![(root, (0..scene.polygons.len()).collect())];
+    let mut stack: Vec<(Area, Vec<usize>)> = vec![(root, drawn)];
     while let Some((area, candidates)) = stack.pop() {
         // Step 1: the area.
         let Area { x, y, w, h, level } = area;

@@ -9,8 +9,9 @@ use glam::{DVec2, DVec3};
 use super::{Table, sci};
 // The same deterministic generator as the hidden-surface chart, so the tables are the same on every run.
 use crate::hidden::accuracy::{Lcg, ids_u32};
-use crate::hidden::zbuffer::{BACKGROUND, Options, fast};
+use crate::hidden::zbuffer::BACKGROUND;
 use crate::hidden::{painter, warnock};
+use crate::render;
 use crate::scene::{DepthConvention, Scene, SceneError, SceneSpec};
 use crate::trace::{Decision, NoTrace};
 
@@ -83,9 +84,9 @@ impl HiddenMethod {
     /// The id buffer of `scene` ([`BACKGROUND`] where nothing is seen).
     pub fn ids(self, scene: &Scene) -> Vec<u32> {
         match self {
-            HiddenMethod::ZBuffer => fast::render(scene, &Options::default()).ids,
-            HiddenMethod::Painter => ids_u32(&painter::painter(scene, &mut NoTrace).ids),
-            HiddenMethod::Warnock => ids_u32(&warnock::warnock(scene, &mut NoTrace).ids),
+            HiddenMethod::ZBuffer => render::ids(scene, render::Method::ZBuffer),
+            HiddenMethod::Painter => render::ids(scene, render::Method::Painter(Default::default())),
+            HiddenMethod::Warnock => render::ids(scene, render::Method::Warnock),
         }
     }
 }
@@ -248,7 +249,7 @@ pub struct PainterRun {
 /// every input) and compares it with the z-buffer.
 pub fn painter_run(scene: &Scene) -> PainterRun {
     let frame = painter::painter(scene, &mut NoTrace);
-    let z = fast::render(scene, &Options::default()).ids;
+    let z = render::ids(scene, render::Method::ZBuffer);
     let differ = ids_u32(&frame.ids).iter().zip(&z).filter(|(a, b)| a != b).count();
     PainterRun {
         polygons: scene.polygons.len(),
@@ -354,7 +355,7 @@ pub struct WarnockRun {
 /// Runs Warnock's algorithm on `scene` and compares it with the z-buffer.
 pub fn warnock_run(scene: &Scene) -> WarnockRun {
     let frame = warnock::warnock(scene, &mut NoTrace);
-    let z = fast::render(scene, &Options::default()).ids;
+    let z = render::ids(scene, render::Method::ZBuffer);
     let side = scene.viewport.width.max(scene.viewport.height);
     WarnockRun {
         deepest: frame.stats.areas_by_level.len().saturating_sub(1),

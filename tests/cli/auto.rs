@@ -75,7 +75,7 @@ fn auto_paints_separated_layers_in_order_without_a_depth_buffer() {
     let (a, apng, aids) = render(&dir, &scene, &["--method", "auto", "--depth-out", "depth.json"]);
     assert_eq!(a["method"], "auto");
     assert_eq!(a["chosen"], "painter");
-    assert_eq!(a["reason"], serde_json::json!({"DepthSeparated": {"pairs": 1}}));
+    assert_eq!(a["reason"], serde_json::json!({"kind": "depth_separated", "pairs": 1}));
     assert_eq!(a["depth_buffer"], false);
     assert_eq!(z["depth_buffer"], true);
     assert_eq!(a["depth_tests"], 0, "no depth test ran");
@@ -99,7 +99,7 @@ fn auto_takes_back_faces_alone_for_a_culled_cube_and_the_z_buffer_for_crossing_p
     let dir = scratch("auto-cube");
     let (a, apng, aids) = render(&dir, &cube(), &["--method", "auto", "--cull-back-faces"]);
     assert_eq!(a["chosen"], "back_faces");
-    assert_eq!(a["reason"], serde_json::json!({"ClosedConvex": {"edges": 12}}));
+    assert_eq!(a["reason"], serde_json::json!({"kind": "closed_convex", "edges": 12}));
     assert_eq!(a["depth_buffer"], false);
     assert_eq!(a["culled"], 5, "the front face alone is drawn (the sides are edge-on)");
     let (_, zpng, zids) = render(&dir, &cube(), &["--method", "zbuffer", "--cull-back-faces"]);
@@ -116,11 +116,11 @@ fn auto_takes_back_faces_alone_for_a_culled_cube_and_the_z_buffer_for_crossing_p
     // (z = 14) lies wholly behind the front one (z = 6; the sides are edge-on): painted in order.
     let (a, ..) = render(&dir, &cube(), &["--method", "auto"]);
     assert_eq!(a["chosen"], "painter");
-    assert_eq!(a["reason"], serde_json::json!({"DepthSeparated": {"pairs": 1}}));
+    assert_eq!(a["reason"], serde_json::json!({"kind": "depth_separated", "pairs": 1}));
 
     let (a, _, aids) = render(&dir, CROSSING, &["--method", "auto"]);
     assert_eq!(a["chosen"], "zbuffer");
-    assert_eq!(a["reason"], serde_json::json!({"DepthOverlap": {"first": 0, "second": 1}}));
+    assert_eq!(a["reason"], serde_json::json!({"kind": "depth_overlap", "first": 0, "second": 1}));
     assert_eq!(a["depth_buffer"], true);
     assert_eq!(a["ran"]["depth_buffer"], true);
     let (_, _, zids) = render(&dir, CROSSING, &["--method", "zbuffer"]);
@@ -160,11 +160,11 @@ fn shading_auto_chooses_per_polygon_within_the_tolerance_of_phong() {
         // The far square: planar, one colour, a directional light, no specular: flat is exact.
         assert_eq!(
             sh["polygons"][0],
-            serde_json::json!({"polygon": "far", "method": "flat", "reason": "Exact"})
+            serde_json::json!({"polygon": "far", "method": "flat", "reason": {"kind": "exact"}})
         );
         assert_eq!(sh["polygons"][1]["method"], near, "{tolerance}: {sh}");
-        let kind = if near == "phong" { "Beyond" } else { "Within" };
-        assert!(sh["polygons"][1]["reason"][kind].is_object(), "{sh}");
+        let kind = if near == "phong" { "beyond" } else { "within" };
+        assert_eq!(sh["polygons"][1]["reason"]["kind"], kind, "{sh}");
         assert_eq!(
             (sh["flat"].as_u64(), sh["gouraud"].as_u64().unwrap() + sh["phong"].as_u64().unwrap()),
             (Some(1), 1)
@@ -197,7 +197,7 @@ fn an_unlit_scene_runs_no_lighting_pass() {
         assert_eq!(png, own, "one colour per polygon: the own colours");
     }
     let (s, ..) = render(&dir, &scene, &["--method", "auto", "--shading", "auto"]);
-    assert_eq!(s["shading"]["polygons"][1]["reason"], "Unlit");
+    assert_eq!(s["shading"]["polygons"][1]["reason"], serde_json::json!({"kind": "unlit"}));
 }
 
 #[test]

@@ -143,16 +143,27 @@ fn the_worked_example_writes_the_image_ids_depth_and_stats() {
             "--stats",
             "--repeat",
             "3",
+            "--threads",
+            "1",
         ],
     );
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     let stats: serde_json::Value = serde_json::from_str(stdout(&out).trim()).expect("one JSON object");
-    // Both polygons cover all 12 pixels: 24 depth tests; A writes 12, B wins rows 1–3 (9).
+    // Both polygons cover all 12 pixels: 24 depth tests; A replaces 12, B wins rows 1–3 (9);
+    // all 12 pixels show a polygon.
+    assert_eq!(stats["method"], "zbuffer");
+    assert_eq!((stats["width"].as_u64(), stats["height"].as_u64()), (Some(3), Some(4)));
     assert_eq!(stats["polygons"], 2);
+    assert_eq!((stats["culled"].as_u64(), stats["edge_on"].as_u64()), (Some(0), Some(0)));
     assert_eq!(stats["depth_tests"], 24);
-    assert_eq!(stats["pixels_written"], 21);
+    assert_eq!(stats["pixels_written"], 12);
+    assert_eq!(stats["zbuffer"], serde_json::json!({"depth_tests": 24, "replacements": 21}));
+    assert_eq!(stats["depth_buffer"], true);
     assert_eq!(stats["repeat"], 3);
-    assert!(stats["render_seconds"].as_f64().unwrap() >= 0.0);
+    assert_eq!(stats["threads"], 1);
+    for timing in ["load_seconds", "render_seconds", "encode_seconds"] {
+        assert!(stats[timing].as_f64().unwrap() >= 0.0, "{timing}: {stats}");
+    }
 
     let ids: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("ids.json")).unwrap()).unwrap();
@@ -275,4 +286,88 @@ fn an_unknown_halftone_method_is_a_usage_error_and_writes_nothing() {
     let s = scene(&dir, &format!("(viewport: (width: 4, height: 4), polygons: [(id: \"A\", {TRI})])"));
     let out = chiaro_in(&dir, &["render", &s, "--method", "zbuffer", "--halftone", "5x5", "-o", "out.png"]);
     assert_clean_failure(&out, "--halftone: unknown halftone method \"5x5\"", &dir, &["scene.ron"]);
+}
+
+/// The issue's 8×8 scene: a front-facing square (counter-clockwise on the screen, y down) in
+/// front of a larger back-facing one.
+const FRONT_OVER_BACK: &str = "(viewport: (width: 8, height: 8), polygons: [
+    (id: \"front\", colour: (1.0, 0.0, 0.0), vertices: [(2.0, 2.0, 1.0), (2.0, 6.0, 1.0), (6.0, 6.0, 1.0), (6.0, 2.0, 1.0)]),
+    (id: \"back\", colour: (0.0, 1.0, 0.0), vertices: [(0.0, 0.0, 2.0), (8.0, 0.0, 2.0), (8.0, 8.0, 2.0), (0.0, 8.0, 2.0)]),
+])";
+
+#[test]
+fn cull_back_faces_removes_the_back_face_for_every_method() {
+    let dir = scratch("cull-every-method");
+    let s = scene(&dir, FRONT_OVER_BACK);
+    let square: Vec<serde_json::Value> = (0..64)
+        .map(|i| {
+            let (x, y) = (i % 8, i / 8);
+            if (2..6).contains(&x) && (2..6).contains(&y) {
+                serde_json::json!("front")
+            } else {
+                serde_json::Value::Null
+            }
+        })
+        .collect();
+    for method in ["zbuffer", "painter", "warnock", "auto"] {
+        let args = [
+            "render",
+            &s,
+            "--method",
+            method,
+            "--cull-back-faces",
+            "-o",
+            "out.png",
+            "--ids",
+            "ids.json",
+            "--stats",
+        ];
+        let out = chiaro_in(&dir, &args);
+        assert_eq!(code(&out), 0, "{method}: {}", stderr(&out));
+        let stats: serde_json::Value = serde_json::from_str(stdout(&out).trim()).unwrap();
+        assert_eq!(stats["culled"], 1, "{method}: {stats}");
+        assert_eq!(stats["ran"]["back_face_removal"], true, "{method}");
+        assert_eq!(stats["pixels_written"], 16, "{method}: the front square's 16 pixels alone");
+        let ids: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join("ids.json")).unwrap()).unwrap();
+        assert_eq!(ids["ids"], serde_json::json!(square), "{method}: the front face and the background");
+        // Without culling the back face shows around the front one.
+        let out = chiaro_in(&dir, &["render", &s, "--method", method, "-o", "out.png", "--ids", "ids.json"]);
+        assert_eq!(code(&out), 0, "{method}: {}", stderr(&out));
+        let ids: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join("ids.json")).unwrap()).unwrap();
+        assert_eq!(ids["ids"][0], "back", "{method}");
+    }
+}
+
+#[test]
+fn stats_report_the_painters_and_warnocks_counts_by_name() {
+    let dir = scratch("stats-by-name");
+    let s = scene(&dir, FRONT_OVER_BACK);
+    let stats = |method: &str| -> serde_json::Value {
+        let out = chiaro_in(
+            &dir,
+            &["render", &s, "--method", method, "-o", "out.png", "--stats", "--threads", "2"],
+        );
+        assert_eq!(code(&out), 0, "{method}: {}", stderr(&out));
+        serde_json::from_str(stdout(&out).trim()).unwrap()
+    };
+    let p = stats("painter");
+    assert_eq!(p["threads"], 2);
+    assert_eq!(p["depth_buffer"], false);
+    assert_eq!(p["pixels_written"], 64, "every pixel shows a polygon");
+    // The back square is farther (z = 2): listed second, sorted first; the tests are by letter.
+    let tests = &p["painter"]["tests_run"];
+    assert_eq!(
+        tests.as_object().map(|o| o.keys().cloned().collect::<Vec<_>>()),
+        Some(["a", "b", "c", "d", "e", "f"].map(String::from).to_vec())
+    );
+    assert_eq!(p["painter"]["painted"], 2);
+    assert_eq!(p["painter"]["splits"], 0);
+    let w = stats("warnock");
+    assert_eq!(w["pixels_written"], 64);
+    let decisions = w["warnock"]["decisions"].as_object().unwrap();
+    assert_eq!(decisions.len(), 6);
+    assert!(decisions.contains_key("surrounding_in_front"), "{w}");
+    assert_eq!(w["warnock"]["areas_by_level"][0], 1, "the viewport, once");
 }

@@ -12,6 +12,7 @@ mod motion;
 mod overlap;
 mod painter;
 mod raster;
+mod render;
 mod shade;
 mod stability;
 mod storage;

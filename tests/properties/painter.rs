@@ -83,7 +83,7 @@ fn spec(w: u32, h: u32, depth: DepthConvention, polygons: Vec<Vec<DVec3>>) -> Sc
     spec
 }
 
-fn scene() -> impl Strategy<Value = SceneSpec> {
+pub(crate) fn scene() -> impl Strategy<Value = SceneSpec> {
     let depth = prop_oneof![3 => Just(DepthConvention::NearIsSmall), 1 => Just(DepthConvention::NearIsLarge)];
     let random = (4u32..=10, 4u32..=10, depth.clone())
         .prop_flat_map(|(w, h, d)| {
@@ -130,7 +130,7 @@ fn reference(scene: &Scene) -> (Vec<Option<usize>>, Vec<Vec<Option<f64>>>) {
     (ids, depths)
 }
 
-fn as_ron(spec: &SceneSpec) -> String {
+pub(crate) fn as_ron(spec: &SceneSpec) -> String {
     ron::ser::to_string_pretty(spec, ron::ser::PrettyConfig::new().struct_names(false))
         .unwrap_or_else(|e| format!("<unprintable: {e}>"))
 }

@@ -13,11 +13,9 @@ use std::process::ExitCode;
 use std::time::Duration;
 
 use anyhow::{Context, Result, bail};
-use chiaro::hidden::zbuffer;
 use chiaro::motion::{Animation, Motion};
 use chiaro::scene::Scene;
-use chiaro::shade;
-use chiaro::trace::{NoTrace, Overflow, Recorder, Tracer, write_text};
+use chiaro::trace::{NoTrace, Recorder, Tracer, write_text};
 use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, Frame, RgbImage, RgbaImage};
 
@@ -50,9 +48,15 @@ pub struct AnimateArgs {
     #[arg(long)]
     pub cull_back_faces: bool,
     /// Shade each frame with the scene's lights and materials, as `chiaro render --shading`
-    /// (without it each polygon shows its own colour).
+    /// (without it each polygon shows its own colour; `auto` chooses per polygon each frame).
     #[arg(long, value_enum)]
     pub shading: Option<crate::render::ShadingArg>,
+    /// With `--shading auto`: the largest difference from Phong allowed (default 1/255).
+    #[arg(long, allow_negative_numbers = true)]
+    pub tolerance: Option<f64>,
+    /// The threads each frame's render may use (default: the machine's cores).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=256))]
+    pub threads: Option<u32>,
     /// The most steps kept in one frame's trace.
     #[arg(long, default_value_t = 100_000)]
     pub trace_cap: usize,
@@ -69,10 +73,13 @@ pub fn run(args: AnimateArgs) -> Result<ExitCode> {
     if !args.fps.is_finite() || args.fps <= 0.0 {
         bail!("--fps: must be a positive number, not {}", args.fps);
     }
+    crate::render::check_tolerance(args.shading, args.tolerance)?;
     let options = Render {
         method: args.method,
-        options: zbuffer::Options { cull_back_faces: args.cull_back_faces },
+        cull_back_faces: args.cull_back_faces,
         shading: args.shading,
+        tolerance: args.tolerance,
+        threads: args.threads.map_or_else(crate::render::default_threads, |n| n as usize),
     };
     let output = output_of(&args.output)?;
     if let Some(dir) = &args.trace
@@ -195,33 +202,37 @@ fn frame<T: Tracer>(
     render(&scene, options, tracer)
 }
 
-/// How each frame is rendered: the method, its options and the shading, if any.
+/// How each frame is rendered: the method, culling, the shading, if any, and the threads.
 struct Render {
     method: crate::render::Method,
-    options: zbuffer::Options,
+    cull_back_faces: bool,
     shading: Option<crate::render::ShadingArg>,
+    tolerance: Option<f64>,
+    threads: usize,
 }
 
-/// Renders a moved scene as `chiaro render` does, by the same function: the method asked
-/// (`auto` analyses each frame afresh, into the frame's trace: the poses change what is
-/// exact), each polygon its own colour or, shaded, the lights and normals prepared for this
-/// frame's moved polygons (errors name the field).
+/// Renders a moved scene as `chiaro render` does, through the library's one pipeline: the
+/// method asked (`auto` analyses each frame afresh, into the frame's trace: the poses change
+/// what is exact), each polygon its own colour or, shaded, the lights and normals (and auto's
+/// choices) prepared for this frame's moved polygons (errors name the field).
 fn render<T: Tracer>(scene: &Scene, how: &Render, tracer: &mut T) -> Result<RgbImage> {
-    let shading = match how.shading {
-        Some(method) => Some(shade::Shading::new(scene, method.into(), Overflow::Clamp, &mut NoTrace)?),
-        None => None,
-    };
+    let shading = crate::render::prepare_shading(scene, how.shading, how.tolerance, how.cull_back_faces)?;
+    let options = chiaro::hidden::zbuffer::Options { cull_back_faces: how.cull_back_faces };
     let analysis = (how.method == crate::render::Method::Auto)
-        .then(|| chiaro::hidden::auto::analyse(scene, &how.options, tracer));
-    let (frame, _) = crate::render::render_frame(
+        .then(|| chiaro::hidden::auto::analyse(scene, &options, tracer));
+    let outputs = chiaro::render::Outputs { image: true, ..Default::default() };
+    let request = crate::render::request(
         how.method,
-        scene,
-        &how.options,
-        shading.as_ref(),
         analysis.as_ref(),
-        tracer,
+        how.cull_back_faces,
+        shading.as_ref(),
+        outputs,
+        how.threads,
     )?;
-    crate::render::frame_image(&frame)
+    let answer = chiaro::render::render(scene, &request, tracer);
+    let image = answer.image.context("the image")?;
+    let rgb: Vec<u8> = image.iter().flat_map(|&[r, g, b, _]| [r, g, b]).collect();
+    RgbImage::from_raw(answer.width, answer.height, rgb).context("the image buffer")
 }
 
 /// The frames as a looping GIF, each shown 1/fps seconds (GIF counts in hundredths).
@@ -241,9 +252,7 @@ fn gif(images: &[RgbImage], fps: f64) -> Result<Vec<u8>> {
 
 /// One frame as PNG bytes.
 fn png(image: &RgbImage) -> Result<Vec<u8>> {
-    let mut bytes = std::io::Cursor::new(Vec::new());
-    image.write_to(&mut bytes, image::ImageFormat::Png)?;
-    Ok(bytes.into_inner())
+    crate::render::png_rgb8(image.width(), image.height(), image.as_raw())
 }
 
 /// A progress bar on standard error, drawn only on a terminal.

@@ -124,16 +124,6 @@ pub fn grey_of(image: &image::DynamicImage) -> Result<GreyImage> {
     Ok(GreyImage::new(luma.width() as usize, luma.height() as usize, values)?)
 }
 
-/// Halftones an image by `method` (its luma) and returns the bilevel image as grey pixels
-/// 0/255: the step `chiaro render --halftone` applies to a render.
-pub fn halftone_image(
-    image: &image::DynamicImage,
-    method: BilevelMethod,
-    layout: Layout,
-) -> Result<image::GrayImage> {
-    bilevel_grey8(&method.apply(&grey_of(image)?, layout, &mut NoTrace))
-}
-
 /// A bilevel image as 8-bit grey pixels, on = 255 and off = 0.
 fn bilevel_grey8(image: &BilevelImage) -> Result<image::GrayImage> {
     let data = image.pixels().iter().map(|&on| if on { 255 } else { 0 }).collect();

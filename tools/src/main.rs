@@ -15,6 +15,7 @@ mod figures;
 mod halftone;
 mod output;
 mod render;
+mod render_stats;
 mod replay;
 mod stability;
 

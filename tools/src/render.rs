@@ -1,18 +1,14 @@
 //! `chiaro render SCENE.ron --method zbuffer|painter|warnock|auto [--cull-back-faces]
 //! [--shading flat|gouraud|phong|auto [--tolerance E]] [--halftone METHOD [--same-size]] -o IMAGE.png
-//! [--ids IDS.json] [--depth-out DEPTH.json] [--stats] [--repeat N]`: render a scene file.
+//! [--ids IDS.json] [--depth-out DEPTH.json] [--stats] [--repeat N] [--threads N]`: render a
+//! scene file through the library's one pipeline (`chiaro::render`), asking it for only the
+//! buffers the outputs need.
 //!
-//! - `--method auto` analyses the scene once (`chiaro::hidden::auto`: back faces alone for one
-//!   closed convex solid with culling, the painter's order without splitting when the depth
-//!   order is total, else the z-buffer) and renders by the method chosen; the two painting
-//!   choices keep no depth buffer.
-//! - `--shading` works with every method: the shading stage (`chiaro::shade::StageShader`) is
-//!   the z-buffer's colour stage (its traced reference path), the painter shades each painted
-//!   pixel from its source polygon, Warnock each filled pixel, auto as the method it chose.
-//!   `--shading auto` chooses per polygon (`chiaro::shade::auto`): flat where exact, Gouraud
-//!   where within `--tolerance E` of Phong (default 1/255), Phong otherwise. The lit colour is
-//!   clamped to [0, 1]. With `--halftone`, the image's luma goes through a bilevel method
-//!   (`chiaro::shade::BilevelMethod`).
+//! - `--method auto` analyses the scene once (`chiaro::hidden::auto`) and renders by the method
+//!   chosen; `--shading` works with every method, `--shading auto` choosing per polygon
+//!   (`chiaro::shade::auto`); `--cull-back-faces` removes back faces for every method.
+//! - With `--halftone`, the render's f64 colour goes through a bilevel method by its luminance
+//!   (YIQ's Y), as `chiaro::render::halftone` does it.
 //!
 //! Outputs (each written atomically, and only once every render has succeeded):
 //! - IMAGE.png: 8-bit RGB, each channel `round(255·clamp(c, 0, 1))`;
@@ -20,39 +16,27 @@
 //!   entry the visible polygon's id string or `null` for the background;
 //! - DEPTH.json: `{"width": W, "height": H, "convention": "NearIsSmall" | "NearIsLarge",
 //!   "depth": [...]}`, row-major from the top row, each entry the visible polygon's depth at
-//!   the pixel centre (where no depth buffer was kept, computed from its plane), or `null` for
-//!   the background (whose depth, ±∞, JSON cannot write);
-//! - `--stats`: one JSON object on stdout: `method`, `width`, `height`, `polygons`, `culled`,
-//!   `edge_on`, `depth_tests`, `pixels_written`, `depth_buffer`, `ran` (which stages ran:
-//!   analysis, back-face removal, depth buffer, depth sort, the painter's tests, splitting,
-//!   subdivision, lighting, vertex-normal averaging), `repeat` and `render_seconds`, the
-//!   median over `--repeat N` renders (tracing off; parsing, the auto analyses and writing
-//!   excluded); the painter's or Warnock's counts under `painter` / `warnock`; with `--method
-//!   auto`, `chosen` (`back_faces`, `painter`, `zbuffer`), `reason` and `analysis_seconds`;
-//!   with `--shading`, `shading` (for auto: the count of each method, the tolerance, the
-//!   analysis time and the first 100 polygons' choices with their reasons).
-//!
-//! Unshaded, the z-buffer runs its fast path (the same ids as the traced reference, a tested
-//! invariant) and auto's painting choices the same rasteriser without a depth buffer.
+//!   the pixel centre (its plane there), or `null` for the background (whose depth, ±∞, JSON
+//!   cannot write);
+//! - `--stats`: one JSON object on stdout ([`crate::render_stats`], documented in the README).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
-use chiaro::hidden::zbuffer::{self, BACKGROUND, Frame, Options, OwnColour, fast, rgba8};
-use chiaro::hidden::{auto, painter, warnock};
+use chiaro::hidden::auto;
+use chiaro::hidden::painter::PainterOptions;
+use chiaro::hidden::zbuffer::BACKGROUND;
 use chiaro::light::Overflow;
-use chiaro::raster::DepthPlane;
-use chiaro::scene::Scene;
-use chiaro::shade::{self, BilevelMethod, Layout};
-use chiaro::trace::AutoMethod;
-use chiaro::trace::{NoTrace, Tracer};
+use chiaro::render::{self, Answer, Colouring, Outputs, Request};
+use chiaro::scene::{DepthConvention, Scene};
+use chiaro::shade::{self, BilevelMethod};
+use chiaro::trace::NoTrace;
 use clap::ValueEnum;
-use glam::DVec3;
 use serde_json::json;
 
-use crate::output::write_atomic;
+use crate::output::{write_atomic, write_bytes};
 
 /// A hidden-surface method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -67,7 +51,19 @@ pub enum Method {
     Auto,
 }
 
-/// A shading method (`--shading` of `chiaro animate`).
+impl Method {
+    /// The command-line spelling.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Zbuffer => "zbuffer",
+            Method::Painter => "painter",
+            Method::Warnock => "warnock",
+            Method::Auto => "auto",
+        }
+    }
+}
+
+/// A shading method of `--shading` (`chiaro render` and `chiaro animate`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum ShadingArg {
     /// One intensity per polygon.
@@ -76,29 +72,13 @@ pub enum ShadingArg {
     Gouraud,
     /// Normals interpolated, the model at every pixel (notes, Phong Shading).
     Phong,
-}
-
-impl From<ShadingArg> for shade::Method {
-    fn from(s: ShadingArg) -> Self {
-        match s {
-            ShadingArg::Flat => shade::Method::Flat,
-            ShadingArg::Gouraud => shade::Method::Gouraud,
-            ShadingArg::Phong => shade::Method::Phong,
-        }
-    }
-}
-
-/// A shading method of `chiaro render --shading`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum RenderShading {
-    /// One intensity per polygon.
-    Flat,
-    /// Intensities at the vertices, interpolated (notes, Gouraud shading).
-    Gouraud,
-    /// Normals interpolated, the model at every pixel (notes, Phong Shading).
-    Phong,
     /// Per polygon: flat where exact, Gouraud where within --tolerance of Phong, else Phong.
     Auto,
+}
+
+/// The threads a render may use by default: the machine's cores.
+pub fn default_threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
 /// Arguments of `chiaro render`.
@@ -127,7 +107,7 @@ pub struct RenderArgs {
     /// Shade with the scene's lights and materials (notes, Gouraud shading, Phong Shading),
     /// with any method; without it each polygon shows its own colour.
     #[arg(long, value_enum)]
-    pub shading: Option<RenderShading>,
+    pub shading: Option<ShadingArg>,
     /// With `--shading auto`: the largest difference from Phong allowed (per channel, in
     /// [0, 1] units; default 1/255, one 8-bit level).
     #[arg(long, allow_negative_numbers = true)]
@@ -145,288 +125,192 @@ pub struct RenderArgs {
     /// dither method, which always keeps the size).
     #[arg(long, requires = "halftone")]
     pub same_size: bool,
+    /// The threads the z-buffer's fast path may use (default: the machine's cores); the
+    /// picture is the same at every count.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=256))]
+    pub threads: Option<u32>,
 }
 
 /// What the shading stage was given: the preparation and, for `--shading auto`, the choices.
-struct Prepared {
-    shading: shade::Shading,
-    choices: Option<Vec<shade::auto::Choice>>,
-    tolerance: f64,
-    seconds: f64,
+pub struct Prepared {
+    /// The lights and normals (and, for auto, each polygon's method).
+    pub shading: shade::Shading,
+    /// `--shading auto`'s choice for each polygon.
+    pub choices: Option<Vec<shade::auto::Choice>>,
+    /// `--shading auto`'s tolerance.
+    pub tolerance: f64,
+    /// The time the preparation took.
+    pub seconds: f64,
 }
 
-/// Runs `chiaro render`.
-pub fn run(args: RenderArgs) -> Result<ExitCode> {
-    if let Some(e) = args.tolerance {
-        if args.shading != Some(RenderShading::Auto) {
+/// `--tolerance`: only with `--shading auto`, finite and at least 0.
+pub fn check_tolerance(shading: Option<ShadingArg>, tolerance: Option<f64>) -> Result<()> {
+    if let Some(e) = tolerance {
+        if shading != Some(ShadingArg::Auto) {
             bail!("--tolerance: only with --shading auto");
         }
         if !(e.is_finite() && e >= 0.0) {
             bail!("--tolerance: must be a finite number >= 0, not {e}");
         }
     }
+    Ok(())
+}
+
+/// The shading stage of `--shading` for `scene` (the lights and normals prepared once, errors
+/// naming the field; for auto, each polygon's method chosen), timed; `None` without shading.
+pub fn prepare_shading(
+    scene: &Scene,
+    shading: Option<ShadingArg>,
+    tolerance: Option<f64>,
+    cull_back_faces: bool,
+) -> Result<Option<Prepared>> {
+    let start = Instant::now();
+    let prepared = match shading {
+        None => return Ok(None),
+        Some(ShadingArg::Auto) => {
+            let tolerance = tolerance.unwrap_or(shade::auto::DEFAULT_TOLERANCE);
+            let (shading, choices) =
+                shade::auto::auto(scene, Overflow::Clamp, tolerance, cull_back_faces, &mut NoTrace)?;
+            Prepared { shading, choices: Some(choices), tolerance, seconds: 0.0 }
+        }
+        Some(m) => {
+            let method = match m {
+                ShadingArg::Flat => shade::Method::Flat,
+                ShadingArg::Gouraud => shade::Method::Gouraud,
+                _ => shade::Method::Phong,
+            };
+            let shading = shade::Shading::new(scene, method, Overflow::Clamp, &mut NoTrace)?;
+            Prepared { shading, choices: None, tolerance: 0.0, seconds: 0.0 }
+        }
+    };
+    Ok(Some(Prepared { seconds: start.elapsed().as_secs_f64(), ..prepared }))
+}
+
+/// The library's request for `method` (auto's analysis made beforehand, with the same culling).
+pub fn request<'a>(
+    method: Method,
+    analysis: Option<&'a auto::Analysis>,
+    cull_back_faces: bool,
+    shading: Option<&'a Prepared>,
+    outputs: Outputs,
+    threads: usize,
+) -> Result<Request<'a>> {
+    let method = match method {
+        Method::Zbuffer => render::Method::ZBuffer,
+        Method::Painter => render::Method::Painter(PainterOptions::default()),
+        Method::Warnock => render::Method::Warnock,
+        Method::Auto => render::Method::Auto(analysis.context("the analysis of --method auto")?),
+    };
+    let colouring = shading.map_or(Colouring::Own, |p| Colouring::Shaded(&p.shading));
+    Ok(Request { method, cull_back_faces, colouring, outputs, threads, path: render::Path::Fastest })
+}
+
+/// Runs `chiaro render`.
+pub fn run(args: RenderArgs) -> Result<ExitCode> {
+    check_tolerance(args.shading, args.tolerance)?;
     let halftone =
         args.halftone.as_deref().map(str::parse::<BilevelMethod>).transpose().context("--halftone")?;
     let halftone =
         halftone.map(|m| crate::halftone::layout(m, args.same_size).map(|l| (m, l))).transpose()?;
-    let scene = Scene::load(&args.scene)?;
-    let options = Options { cull_back_faces: args.cull_back_faces };
-    let name = || args.scene.display().to_string();
-
-    // Shading: the lights and normals prepared once (errors name the field); for auto, the
-    // method of each polygon chosen (timed apart from the render).
     let start = Instant::now();
-    let shading = match args.shading {
-        None => None,
-        Some(RenderShading::Auto) => {
-            let tolerance = args.tolerance.unwrap_or(shade::auto::DEFAULT_TOLERANCE);
-            let (shading, choices) =
-                shade::auto::auto(&scene, Overflow::Clamp, tolerance, options.cull_back_faces, &mut NoTrace)
-                    .with_context(name)?;
-            Some(Prepared { shading, choices: Some(choices), tolerance, seconds: 0.0 })
-        }
-        Some(m) => {
-            let method = match m {
-                RenderShading::Flat => shade::Method::Flat,
-                RenderShading::Gouraud => shade::Method::Gouraud,
-                _ => shade::Method::Phong,
-            };
-            let shading =
-                shade::Shading::new(&scene, method, Overflow::Clamp, &mut NoTrace).with_context(name)?;
-            Some(Prepared { shading, choices: None, tolerance: 0.0, seconds: 0.0 })
-        }
-    };
-    let shading = shading.map(|p| Prepared { seconds: start.elapsed().as_secs_f64(), ..p });
+    let scene = Scene::load(&args.scene)?;
+    let load_seconds = start.elapsed().as_secs_f64();
+    let name = || args.scene.display().to_string();
+    let shading =
+        prepare_shading(&scene, args.shading, args.tolerance, args.cull_back_faces).with_context(name)?;
 
     // `--method auto`: the analysis, once (timed apart from the render).
     let start = Instant::now();
+    let options = chiaro::hidden::zbuffer::Options { cull_back_faces: args.cull_back_faces };
     let analysis = (args.method == Method::Auto).then(|| auto::analyse(&scene, &options, &mut NoTrace));
     let analysis_seconds = start.elapsed().as_secs_f64();
 
+    // Only the buffers the outputs need: the 8-bit image for the PNG, f64 colour to halftone.
+    let outputs = Outputs {
+        ids: args.ids.is_some(),
+        depth: args.depth_out.is_some(),
+        colour: halftone.is_some(),
+        image: halftone.is_none(),
+    };
+    let threads = args.threads.map_or_else(default_threads, |n| n as usize);
+    let request =
+        request(args.method, analysis.as_ref(), args.cull_back_faces, shading.as_ref(), outputs, threads)?;
     let mut times = Vec::with_capacity(args.repeat as usize);
-    let mut result = None;
+    let mut answer = None;
     for _ in 0..args.repeat {
         let start = Instant::now();
-        let r =
-            render_once(&args, &scene, &options, shading.as_ref().map(|p| &p.shading), analysis.as_ref())?;
+        answer = Some(render::render(&scene, &request, &mut NoTrace));
         times.push(start.elapsed().as_secs_f64());
-        result = Some(r);
     }
-    let (frame, counts) = result.context("no render")?;
+    let answer = answer.context("no render")?;
     times.sort_by(f64::total_cmp);
-    let median = times[times.len() / 2];
+    let render_seconds = times[times.len() / 2];
 
-    write_png(&args.output, &frame, halftone)?;
+    let start = Instant::now();
+    let png = match halftone {
+        Some((method, layout)) => {
+            let colour = answer.colour.as_deref().context("the colour buffer")?;
+            let bilevel =
+                render::halftone(colour, answer.width, answer.height, method, layout, &mut NoTrace)?;
+            crate::halftone::bilevel_png(&bilevel)?
+        }
+        None => png_rgba8(answer.width, answer.height, answer.image.as_deref().context("the image")?)?,
+    };
+    let encode_seconds = start.elapsed().as_secs_f64();
+    write_bytes(&args.output, &png)?;
     if let Some(path) = &args.ids {
-        write_json(path, &ids_json(&frame, &scene))?;
+        write_json(path, &ids_json(&answer, &scene))?;
     }
     if let Some(path) = &args.depth_out {
-        write_json(path, &depth_json(&frame, &scene))?;
+        write_json(path, &depth_json(&answer, scene.depth))?;
     }
     if args.stats {
-        let s = frame.stats;
-        let method = args.method.to_possible_value().map(|v| v.get_name().to_owned()).unwrap_or_default();
-        let chosen = match analysis.as_ref().map(|a| a.method) {
-            Some(AutoMethod::BackFaces) => Method::Auto, // back faces alone: no fixed method
-            Some(AutoMethod::Painter) => Method::Painter,
-            Some(AutoMethod::ZBuffer) | None => args.method,
+        let times = crate::render_stats::Times {
+            repeat: args.repeat,
+            threads,
+            load_seconds,
+            render_seconds,
+            encode_seconds,
+            analysis_seconds,
         };
-        let depth_buffer = match analysis.as_ref() {
-            Some(a) => a.method == AutoMethod::ZBuffer,
-            None => args.method == Method::Zbuffer,
-        };
-        let splits = counts.get("splits").and_then(|v| v.as_u64()).unwrap_or(0);
-        let lit = shading.as_ref().is_some_and(|p| !p.shading.lights.is_empty());
-        let mut stats = json!({
-            "method": method,
-            "width": frame.width,
-            "height": frame.height,
-            "polygons": s.polygons,
-            "culled": s.culled,
-            "edge_on": s.edge_on,
-            "depth_tests": s.depth_tests,
-            "pixels_written": s.pixels_written,
-            "depth_buffer": depth_buffer,
-            "ran": {
-                "analysis": analysis.is_some(),
-                "back_face_removal": options.cull_back_faces,
-                "depth_buffer": depth_buffer,
-                "depth_sort": matches!(chosen, Method::Painter),
-                "depth_sort_tests": args.method == Method::Painter,
-                "splitting": splits > 0,
-                "subdivision": args.method == Method::Warnock,
-                "lighting": lit,
-                "vertex_normals_averaged": lit
-                    && shading.as_ref().is_some_and(|p| p.shading.method != shade::Method::Flat)
-                    && scene.polygons.iter().any(|p| p.normals.is_none()),
-            },
-            "repeat": args.repeat,
-            "render_seconds": median,
-        });
-        if args.method == Method::Painter || args.method == Method::Warnock {
-            stats[method.as_str()] = counts;
-        }
-        if let Some(a) = &analysis {
-            stats["chosen"] = json!(match a.method {
-                AutoMethod::BackFaces => "back_faces",
-                AutoMethod::Painter => "painter",
-                AutoMethod::ZBuffer => "zbuffer",
-            });
-            stats["reason"] = serde_json::to_value(&a.reason)?;
-            stats["analysis_seconds"] = json!(analysis_seconds);
-        }
-        if let Some(p) = &shading {
-            stats["shading"] = shading_stats(&scene, p)?;
-        }
-        println!("{stats}");
+        let stats = crate::render_stats::stats(
+            &scene,
+            args.method,
+            args.cull_back_faces,
+            &answer,
+            analysis.as_ref(),
+            shading.as_ref(),
+            &times,
+        );
+        crate::render_stats::print(&stats)?;
     }
     Ok(ExitCode::SUCCESS)
 }
 
-/// The most polygons whose `--shading auto` choice `--stats` lists one by one.
-const LISTED: usize = 100;
-
-/// `--stats`' `shading` object: the method (and, for auto, the count of each method chosen,
-/// the tolerance, the analysis time and the first [`LISTED`] polygons' choices and reasons).
-fn shading_stats(scene: &Scene, p: &Prepared) -> Result<serde_json::Value> {
-    let Some(choices) = &p.choices else {
-        return Ok(json!({ "method": p.shading.method.name(), "lit": !p.shading.lights.is_empty() }));
-    };
-    let count = |m: shade::Method| choices.iter().filter(|c| c.method == m).count();
-    let listed: Vec<serde_json::Value> = choices
-        .iter()
-        .zip(&scene.polygons)
-        .take(LISTED)
-        .map(|(c, poly)| {
-            Ok(json!({ "polygon": poly.id, "method": c.method.name(), "reason": serde_json::to_value(&c.reason)? }))
-        })
-        .collect::<Result<_>>()?;
-    Ok(json!({
-        "method": "auto",
-        "lit": !p.shading.lights.is_empty(),
-        "tolerance": p.tolerance,
-        "flat": count(shade::Method::Flat),
-        "gouraud": count(shade::Method::Gouraud),
-        "phong": count(shade::Method::Phong),
-        "analysis_seconds": p.seconds,
-        "polygons": listed,
-    }))
-}
-
-/// One render by the method asked (tracing off): the frame and the method's own counts
-/// (the painter's or Warnock's, else null).
-fn render_once(
-    args: &RenderArgs,
-    scene: &Scene,
-    options: &Options,
-    shading: Option<&shade::Shading>,
-    analysis: Option<&auto::Analysis>,
-) -> Result<(Frame, serde_json::Value)> {
-    render_frame(args.method, scene, options, shading, analysis, &mut NoTrace)
-}
-
-/// One render by `method`, traced into `t` (`chiaro render` and every frame of `chiaro
-/// animate`): the frame and the method's own counts (the painter's or Warnock's, else null).
-/// Untraced and unshaded, the z-buffer takes its fast path and auto's painting choices the
-/// fast rasteriser (the same ids, tested); traced, the reference paths. `analysis` is auto's,
-/// made beforehand (required for `Method::Auto`).
-pub fn render_frame<T: Tracer>(
-    method: Method,
-    scene: &Scene,
-    options: &Options,
-    shading: Option<&shade::Shading>,
-    analysis: Option<&auto::Analysis>,
-    t: &mut T,
-) -> Result<(Frame, serde_json::Value)> {
-    let stage = |sh| shade::StageShader::new(scene, sh);
-    let traced = t.enabled();
-    let zbuffer = |t: &mut T| match shading {
-        Some(sh) => zbuffer::render(scene, options, &mut stage(sh), t),
-        None if traced => zbuffer::render(scene, options, &mut OwnColour, t),
-        None => fast::Prepared::new(scene, options).render(),
-    };
-    Ok(match method {
-        Method::Zbuffer => (zbuffer(t), serde_json::Value::Null),
-        Method::Painter => {
-            let (f, colour) = match shading {
-                Some(sh) => painter::painter_shaded(scene, &mut stage(sh), t),
-                None => (painter::painter(scene, t), Vec::new()),
-            };
-            (visible_frame(scene, &f.ids, &f.depth, colour), serde_json::to_value(&f.stats)?)
-        }
-        Method::Warnock => {
-            let (f, colour) = match shading {
-                Some(sh) => warnock::warnock_shaded(scene, &mut stage(sh), t),
-                None => (warnock::warnock(scene, t), Vec::new()),
-            };
-            (visible_frame(scene, &f.ids, &f.depth, colour), serde_json::to_value(&f.stats)?)
-        }
-        Method::Auto => {
-            let a = analysis.context("the analysis")?;
-            let frame = match (a.method, shading) {
-                (AutoMethod::ZBuffer, _) => zbuffer(t),
-                (_, Some(sh)) => auto::paint(scene, a, &mut stage(sh), t),
-                (_, None) if traced => auto::paint(scene, a, &mut OwnColour, t),
-                (m, None) => {
-                    let mut frame = Frame::new(0, 0, scene.background, 0.0);
-                    fast::Prepared::ordered(scene, &a.order, a.stats)
-                        .paint_into(m == AutoMethod::BackFaces, &mut frame);
-                    frame
-                }
-            };
-            (frame, serde_json::Value::Null)
-        }
-    })
-}
-
-/// A frame from a painting method's visible polygons and depths: the shaded colours when
-/// given, else each polygon's own colour.
-fn visible_frame(scene: &Scene, ids: &[Option<usize>], depth: &[f64], colour: Vec<DVec3>) -> Frame {
-    let (w, h) = (scene.viewport.width, scene.viewport.height);
-    let mut frame = Frame::new(w, h, scene.background, zbuffer::initial_depth(scene.depth));
-    for (i, id) in ids.iter().enumerate() {
-        if let Some(p) = *id {
-            frame.ids[i] = p as u32;
-            frame.depth[i] = depth[i];
-            frame.colour[i] = scene.polygons[p].colours[0];
-        }
-    }
-    if !colour.is_empty() {
-        frame.colour = colour;
-    }
-    frame.stats.polygons = scene.polygons.len() as u64;
-    frame.stats.pixels_written = ids.iter().filter(|i| i.is_some()).count() as u64;
-    frame
-}
-
 /// `{"width", "height", "ids"}`: the id strings row-major from the top, null for background.
-pub fn ids_json(frame: &Frame, scene: &Scene) -> serde_json::Value {
-    json!({ "width": frame.width, "height": frame.height, "ids": frame.id_names(scene) })
-}
-
-/// `{"width", "height", "convention", "depth"}`: null where no polygon was drawn.
-pub fn depth_json(frame: &Frame, scene: &Scene) -> serde_json::Value {
-    let w = frame.width as usize;
-    let depth: Vec<Option<f64>> = frame
+pub fn ids_json(answer: &Answer, scene: &Scene) -> serde_json::Value {
+    let names: Vec<Option<&str>> = answer
         .ids
         .iter()
-        .enumerate()
-        .map(|(at, &id)| {
-            if id == BACKGROUND {
-                None
-            } else if let Some(&z) = frame.depth.get(at) {
-                Some(z)
-            } else {
-                // No depth buffer (auto painted): the visible polygon's plane at the centre.
-                let plane = DepthPlane::from_vertices(&scene.polygons[id as usize].vertices)?;
-                Some(plane.at_pixel((at % w) as u32, (at / w) as u32))
-            }
-        })
+        .flatten()
+        .map(|&i| (i != BACKGROUND).then(|| scene.polygons[i as usize].id.as_str()))
         .collect();
+    json!({ "width": answer.width, "height": answer.height, "ids": names })
+}
+
+/// `{"width", "height", "convention", "depth"}`: null where no polygon shows.
+pub fn depth_json(answer: &Answer, convention: DepthConvention) -> serde_json::Value {
+    // The background's depth is the farthest, ±∞; every polygon's is finite.
+    let depth: Vec<Option<f64>> =
+        answer.depth.iter().flatten().map(|&z| z.is_finite().then_some(z)).collect();
+    let convention = match convention {
+        DepthConvention::NearIsSmall => "NearIsSmall",
+        DepthConvention::NearIsLarge => "NearIsLarge",
+    };
     json!({
-        "width": frame.width,
-        "height": frame.height,
-        "convention": format!("{:?}", scene.depth),
+        "width": answer.width,
+        "height": answer.height,
+        "convention": convention,
         "depth": depth,
     })
 }
@@ -438,30 +322,25 @@ fn write_json(path: &Path, value: &serde_json::Value) -> Result<()> {
     })
 }
 
-/// The frame's colour image, 8-bit RGB: each channel `round(255·clamp(c, 0, 1))` ([`rgba8`]).
-pub fn frame_image(frame: &Frame) -> Result<image::RgbImage> {
-    let data: Vec<u8> = frame
-        .colour
-        .iter()
-        .flat_map(|&c| {
-            let [r, g, b, _] = rgba8(c);
-            [r, g, b]
-        })
-        .collect();
-    image::RgbImage::from_raw(frame.width, frame.height, data).context("the image buffer")
+/// An 8-bit RGBA image as an 8-bit RGB PNG (alpha is always 255): the one PNG encoder of
+/// rendered frames (`chiaro render`, each frame of `chiaro animate`).
+pub fn png_rgba8(width: u32, height: u32, image: &[chiaro::hidden::zbuffer::Rgba8]) -> Result<Vec<u8>> {
+    let rgb: Vec<u8> = image.iter().flat_map(|&[r, g, b, _]| [r, g, b]).collect();
+    png_rgb8(width, height, &rgb)
 }
 
-/// The frame's colour image as PNG (halftoned when asked).
-fn write_png(path: &Path, frame: &Frame, halftone: Option<(BilevelMethod, Layout)>) -> Result<()> {
-    let image: image::DynamicImage = match halftone {
-        Some((method, layout)) => {
-            crate::halftone::halftone_image(&frame_image(frame)?.into(), method, layout)?.into()
-        }
-        None => frame_image(frame)?.into(),
-    };
-    write_atomic(path, |w| {
-        let mut bytes = Vec::new();
-        image.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)?;
-        Ok(w.write_all(&bytes)?)
-    })
+/// 8-bit RGB pixels (row-major from the top row) as PNG: fast compression with adaptive
+/// filters, which keeps the encoding small beside the render (BENCHMARKS.md).
+pub fn png_rgb8(width: u32, height: u32, rgb: &[u8]) -> Result<Vec<u8>> {
+    use image::ImageEncoder;
+    let mut bytes = Vec::new();
+    let encoder = image::codecs::png::PngEncoder::new_with_quality(
+        &mut bytes,
+        image::codecs::png::CompressionType::Fast,
+        image::codecs::png::FilterType::Adaptive,
+    );
+    encoder
+        .write_image(&rgb, width, height, image::ExtendedColorType::Rgb8)
+        .context("cannot encode the PNG")?;
+    Ok(bytes)
 }

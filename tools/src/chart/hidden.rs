@@ -4,10 +4,9 @@
 
 use anyhow::Result;
 use chiaro::hidden::accuracy::{
-    CubeScene, agreement, back_faces_alone, back_faces_alone_fast, ids_u32, reference_ids,
+    CubeScene, agreement, back_faces_alone, back_faces_alone_fast, reference_ids,
 };
-use chiaro::hidden::zbuffer::{self, OwnColour};
-use chiaro::hidden::{painter, warnock};
+use chiaro::render::{self, Path, Report, Request};
 use chiaro::trace::NoTrace;
 
 use super::{area, canvas, decades, legend_at, median_secs_within, point_label};
@@ -52,29 +51,38 @@ pub fn measure(repeat: usize, largest: usize) -> Result<Vec<Point>> {
         let spec = CubeScene { cubes, size: SIZE, seed: 42 };
         let scene = spec.scene()?;
         let reference = reference_ids(&spec, 4)?;
-        let options = zbuffer::Options::default();
-        let z = zbuffer::fast::render(&scene, &options).ids;
+        let z = render::ids(&scene, render::Method::ZBuffer);
         let mut splits = 0;
-        for (k, _) in METHODS.iter().enumerate() {
-            let run = |k: usize| -> (Vec<u32>, usize) {
-                match k {
-                    0 => (back_faces_alone(&scene).ids, 0),
-                    1 => (zbuffer::render(&scene, &options, &mut OwnColour, &mut NoTrace).ids, 0),
-                    2 => (zbuffer::fast::render(&scene, &options).ids, 0),
-                    3 => {
-                        let f = painter::painter(&scene, &mut NoTrace);
-                        (ids_u32(&f.ids), f.stats.splits)
+        for (k, (name, _)) in METHODS.iter().enumerate() {
+            let run = |name: &str| -> (Vec<u32>, usize) {
+                let ids = |method, path| {
+                    let request = Request { path, ..Request::new(method).ids_only() };
+                    render::render(&scene, &request, &mut NoTrace)
+                };
+                match name {
+                    "backfaces" => (back_faces_alone(&scene).ids, 0),
+                    "backfaces-fast" => (back_faces_alone_fast(&scene).ids, 0),
+                    "zbuffer" => (ids(render::Method::ZBuffer, Path::Reference).ids.unwrap_or_default(), 0),
+                    "zbuffer-fast" => {
+                        (ids(render::Method::ZBuffer, Path::Fastest).ids.unwrap_or_default(), 0)
                     }
-                    4 => (ids_u32(&warnock::warnock(&scene, &mut NoTrace).ids), 0),
-                    _ => (back_faces_alone_fast(&scene).ids, 0),
+                    "painter" => {
+                        let a = ids(render::Method::Painter(Default::default()), Path::Fastest);
+                        let splits = match a.report {
+                            Report::Painter(p) => p.splits,
+                            _ => 0,
+                        };
+                        (a.ids.unwrap_or_default(), splits)
+                    }
+                    _ => (ids(render::Method::Warnock, Path::Fastest).ids.unwrap_or_default(), 0),
                 }
             };
-            let (ids, s) = run(k);
-            if k == 3 {
+            let (ids, s) = run(name);
+            if *name == "painter" {
                 splits = s;
             }
             let secs = median_secs_within(repeat, 1.0, || {
-                std::hint::black_box(run(std::hint::black_box(k)));
+                std::hint::black_box(run(std::hint::black_box(name)));
             });
             points.push(Point {
                 method: k,
@@ -83,7 +91,7 @@ pub fn measure(repeat: usize, largest: usize) -> Result<Vec<Point>> {
                 ms: secs * 1e3,
                 agreement: agreement(&ids, &reference),
                 with_zbuffer: agreement(&ids, &z),
-                splits: if k == 3 { splits } else { 0 },
+                splits: if *name == "painter" { splits } else { 0 },
             });
         }
     }
