@@ -8,8 +8,10 @@
 //!    — `Z(Init)`.
 //! 2. For each polygon, in scene order (`Z(Polygon)`; removed back faces `Z(Culled)`, edge-on
 //!    polygons `Z(EdgeOn)`), scan-convert it (`Raster(Span)`, see [`crate::raster`]) and
-//!    calculate the depth at each pixel centre of each span, incrementally
-//!    z(x + 1) = z(x) − A/C ([`DepthPlane::incremental`]).
+//!    calculate the depth at each pixel centre of each span. The notes step it along the span,
+//!    z(x + 1) = z(x) − A/C ([`DepthPlane::incremental`], the same to rounding, tested); the
+//!    renderer evaluates the plane at each centre ([`DepthPlane::at_pixel`]), as every other
+//!    method and the fast path do, so no two methods decide a depth differently.
 //! 3. Compare it with the stored depth: **strictly** nearer (z < stored with `NearIsSmall`,
 //!    z > stored with `NearIsLarge`) replaces the stored depth, the polygon id and the colour;
 //!    otherwise "no action is taken" — `Z(DepthTest)` with verdict `Replaced`, `Behind` or
@@ -23,9 +25,8 @@
 //! interpolation). Without lights it is [`OwnColour`], the polygon's own colour; shading
 //! (flat, Gouraud, Phong) implements the same trait.
 //!
-//! This is the reference path: traced, f64 throughout, incremental depth. The fast path
-//! ([`fast`]) renders the same id buffer untraced, triangles by integer edge walking and depth
-//! evaluated directly on the plane. Limits: one sample per pixel (no anti-aliasing), no
+//! This is the reference path: traced, f64 throughout. The fast path ([`fast`]) renders the
+//! same id buffer and depths untraced, triangles by integer edge walking. Limits: one sample per pixel (no anti-aliasing), no
 //! transparency — the notes' own disadvantages of the method.
 //!
 //! Rejected: deferring the colour to a pass after all depth tests (shade only the visible
@@ -198,7 +199,7 @@ impl Shader for OwnColour {
     }
 }
 
-/// Renders the scene with the depth buffer (the reference path: traced, incremental depth).
+/// Renders the scene with the depth buffer (the reference path: traced, f64 throughout).
 pub fn render<S: Shader, T: Tracer>(scene: &Scene, options: &Options, shader: &mut S, t: &mut T) -> Frame {
     let (width, height) = (scene.viewport.width, scene.viewport.height);
     let convention = scene.depth;
@@ -224,8 +225,10 @@ pub fn render<S: Shader, T: Tracer>(scene: &Scene, options: &Options, shader: &m
         };
         shade_spans(scene, index, shader, t, |span, shader, t| {
             let row = span.y as usize * width as usize;
-            // The depth along the span, the notes' way: z(x + 1) = z(x) − A/C.
-            for (x, z) in plane.incremental(span) {
+            // The depth at each pixel centre, from the plane (as every method decides it; the
+            // notes' z(x + 1) = z(x) − A/C gives the same to rounding, `DepthPlane::incremental`).
+            for x in span.xs() {
+                let z = plane.at_pixel(x, span.y);
                 let at = row + x as usize;
                 let stored = frame.depth[at];
                 // Steps 3–4: replace only when strictly nearer.

@@ -3,10 +3,10 @@
 //!
 //! From the plane Ax + By + Cz + D = 0, z = −(Ax + By + D)/C. Along a row, one pixel to the
 //! right changes z by −A/C, so the notes' scan line needs one addition per pixel:
-//! z(x + 1) = z(x) − A/C ([`DepthPlane::incremental`], the traced z-buffer). The fast path
-//! evaluates the plane directly at each centre ([`DepthPlane::at_pixel`]): a carried `z += dz`
-//! chain is a serial dependency that cannot be vectorised, and it accumulates one rounding per
-//! pixel (a test bounds the difference).
+//! z(x + 1) = z(x) − A/C ([`DepthPlane::incremental`]). Every method decides by the plane
+//! evaluated directly at each centre ([`DepthPlane::at_pixel`]), so no two decide a depth
+//! differently: a carried `z += dz` chain is a serial dependency that cannot be vectorised,
+//! and it accumulates one rounding per pixel (a test bounds the difference).
 
 use glam::DVec3;
 

@@ -32,8 +32,9 @@
 //! and the z-buffer agree pixel for pixel. The fast z-buffer's triangle path walks the same
 //! crossings incrementally and gives the same pixels.
 //!
-//! **Depth** ([`depth`]): the notes' incremental z(x + 1) = z(x) − A/C along a span in the
-//! traced z-buffer, direct evaluation on the plane in the fast path; a test checks they agree.
+//! **Depth** ([`depth`]): every method, the traced z-buffer and the fast path alike, evaluates
+//! the plane at the pixel centre; the notes' incremental z(x + 1) = z(x) − A/C along a span
+//! gives the same to rounding (a test checks they agree).
 //!
 //! Limits: vertices further than 2^32 pixels from the origin are clamped there (the fixed-point
 //! range), which changes the polygon; no anti-aliasing (one sample per pixel).

@@ -236,6 +236,7 @@ pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Ans
 }
 
 /// The request's colour stage: the polygons' own colours or the shading stage.
+#[allow(clippy::large_enum_variant)] // one per render, on the stack: boxing would only add a pointer chase
 enum Stage<'a> {
     Own(OwnColour),
     Shaded(StageShader<'a>),

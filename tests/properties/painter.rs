@@ -3,14 +3,14 @@
 //! splitting) and Warnock's subdivision give the z-buffer's polygon-id buffer at every pixel
 //! centre.
 //!
-//! Warnock and the brute-force reference share coverage (the rasteriser's outline), depth (the
-//! plane at the pixel centre, the same bits) and the tie rule, so they must agree exactly. The
-//! traced z-buffer carries depth along a span the notes' way, z(x + 1) = z(x) − A/C, one
-//! rounding per pixel; the painter orders whole pieces by tests on their geometry. So where two
-//! polygons' depths at a centre are equal up to rounding (they meet there) either may choose the
-//! other polygon: the one permitted difference, a depth tie within `TIE` of the scene's scale.
-//! (A pinwheel whose bars cross at a centre found the z-buffer's case: seed in
-//! tests/proptest-regressions/painter.txt.)
+//! Warnock, the z-buffer and the brute-force reference share coverage (the rasteriser's
+//! outline), depth (the plane at the pixel centre, the same bits) and the tie rule, so they
+//! must agree exactly. The painter decides no depth at a pixel: it orders whole pieces by
+//! tests on their geometry, so where two polygons' depths at a centre are equal up to rounding
+//! (they meet there) it may paint the other one last: its one permitted difference, a depth
+//! tie within `TIE` of the scene's scale (found at 3000 cases without it).
+//! (A pinwheel whose bars cross at a centre once found the z-buffer, then stepping its depth
+//! along the span, choosing the other: seed in tests/proptest-regressions/painter.txt.)
 //!
 //! A failure is shrunk by proptest and printed as a RON scene, ready to paste into a corpus
 //! case (`corpus/hidden/painter/<name>.ron`, with the picture worked out by hand).
@@ -157,8 +157,7 @@ proptest! {
         let zb = zbuffer::render(&scene, &zbuffer::Options::default(), &mut OwnColour, &mut NoTrace);
         for (i, want) in want.iter().enumerate() {
             let got = zb.id_at((i % w) as u32, (i / w) as u32);
-            prop_assert!(got == *want || tie(i, &got, want), "z-buffer at pixel ({}, {}): {:?}, the reference: {:?}; the scene as RON:\n{}",
-                i % w, i / w, got, want, as_ron(&spec));
+            prop_assert_eq!(got, *want, "z-buffer at pixel ({}, {}); the scene as RON:\n{}", i % w, i / w, as_ron(&spec));
         }
 
         let wn = warnock(&scene, &mut NoTrace);

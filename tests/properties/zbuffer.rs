@@ -34,17 +34,16 @@ fn polygon() -> impl Strategy<Value = Vec<DVec3>> {
     ]
 }
 
-/// The fast path's frame, checked against the traced reference's: the same ids, colours and
-/// counts, and depths equal or within 1e-9 relative (the reference carries them incrementally).
+/// The fast path's frame, checked against the traced reference's: the same ids, colours,
+/// counts and depths, bit for bit (both evaluate the plane at each pixel centre).
 fn fast_matches_the_reference(scene: &Scene, options: &Options) -> Result<Frame, TestCaseError> {
     let reference = render(scene, options, &mut OwnColour, &mut NoTrace);
     let fast = fast::render(scene, options);
     prop_assert_eq!(&reference.ids, &fast.ids);
     prop_assert_eq!(&reference.colour, &fast.colour);
     prop_assert_eq!(reference.stats, fast.stats);
-    for (a, b) in reference.depth.iter().zip(&fast.depth) {
-        prop_assert!(a == b || (a - b).abs() <= 1e-9 * a.abs().max(1.0), "{} vs {}", a, b);
-    }
+    let bits = |d: &[f64]| d.iter().map(|z| z.to_bits()).collect::<Vec<_>>();
+    prop_assert_eq!(bits(&reference.depth), bits(&fast.depth));
     Ok(fast)
 }
 

@@ -340,7 +340,7 @@ pub fn png_rgb8(width: u32, height: u32, rgb: &[u8]) -> Result<Vec<u8>> {
         image::codecs::png::FilterType::Adaptive,
     );
     encoder
-        .write_image(&rgb, width, height, image::ExtendedColorType::Rgb8)
+        .write_image(rgb, width, height, image::ExtendedColorType::Rgb8)
         .context("cannot encode the PNG")?;
     Ok(bytes)
 }
