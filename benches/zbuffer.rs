@@ -22,44 +22,15 @@ use std::time::Instant;
 
 use chiaro::hidden::zbuffer::{Frame, Options, OwnColour, Rgba8, fast, initial_depth, render};
 use chiaro::raster::{DepthPlane, Outline, for_each_span};
-use chiaro::scene::{PolygonSpec, Scene, SceneSpec, Viewport, default_viewer};
+use chiaro::scene::Scene;
 use chiaro::trace::NoTrace;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec3;
 
-const W: u32 = 1920;
-const H: u32 = 1080;
+#[allow(dead_code)] // the xorshift64* generator is the other benches'
+mod common;
 
-/// A small deterministic generator (xorshift), so every run draws the same scenes.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
-
-/// Random triangles of about `area` pixels inside the viewport, at random depths and slopes.
-fn triangles(n: usize, area: f64, seed: u64) -> Vec<[DVec3; 3]> {
-    let mut r = Rng(seed);
-    let leg = (2.0 * area).sqrt();
-    (0..n)
-        .map(|_| {
-            let (x, y) = (r.range(0.0, f64::from(W) - leg), r.range(0.0, f64::from(H) - leg));
-            let z = r.range(1.0, 100.0);
-            let (dzx, dzy) = (r.range(-0.01, 0.01), r.range(-0.01, 0.01));
-            let at = |px: f64, py: f64| DVec3::new(px, py, z + dzx * (px - x) + dzy * (py - y));
-            let (a, b, c) =
-                (at(x, y), at(x + leg * r.range(0.8, 1.2), y), at(x, y + leg * r.range(0.8, 1.2)));
-            if r.next() < 0.5 { [a, b, c] } else { [a, c, b] }
-        })
-        .collect()
-}
+use common::triangles::{H, W, Xorshift as Rng, ron_text, spec, triangles};
 
 /// A terrain: the Delaunay triangulation of random points over the viewport, z a smooth height.
 fn terrain(n_points: usize, seed: u64) -> Vec<[DVec3; 3]> {
@@ -81,29 +52,6 @@ fn terrain(n_points: usize, seed: u64) -> Vec<[DVec3; 3]> {
             })
         })
         .collect()
-}
-
-fn spec(tris: &[[DVec3; 3]]) -> SceneSpec {
-    SceneSpec {
-        viewport: Viewport { width: W, height: H },
-        background: DVec3::ZERO,
-        depth: Default::default(),
-        viewer: default_viewer(),
-        lights: Vec::new(),
-        camera: None,
-        polygons: tris
-            .iter()
-            .enumerate()
-            .map(|(i, t)| PolygonSpec {
-                id: format!("t{i}"),
-                colour: Some(DVec3::new((i % 7) as f64 / 7.0, (i % 11) as f64 / 11.0, 0.5)),
-                colours: None,
-                vertices: t.to_vec(),
-                normals: None,
-                material: None,
-            })
-            .collect(),
-    }
 }
 
 /// `hidden::zbuffer::render` of `src/hidden/zbuffer.rs` copied without the tracer (and
@@ -238,17 +186,7 @@ fn bench_scene(c: &mut Criterion, name: &str, tris: &[[DVec3; 3]], reference: bo
 fn zbuffer(c: &mut Criterion) {
     let small = triangles(100_000, 50.0, 0x9e3779b97f4a7c15);
     // Loading: the 100 000-triangle scene as RON text, parsed and validated.
-    let mut text = String::from("(viewport: (width: 1920, height: 1080), polygons: [\n");
-    for (i, t) in small.iter().enumerate() {
-        let v = |p: DVec3| format!("({}, {}, {})", p.x, p.y, p.z);
-        text.push_str(&format!(
-            "(id: \"t{i}\", colour: (0.5, 0.5, 0.5), vertices: [{}, {}, {}]),\n",
-            v(t[0]),
-            v(t[1]),
-            v(t[2])
-        ));
-    }
-    text.push_str("])\n");
+    let text = ron_text(&small);
     let start = Instant::now();
     let loaded = Scene::from_ron(&text, std::path::Path::new("small.ron")).unwrap();
     eprintln!(

@@ -12,3 +12,7 @@ impl Rng {
         (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
     }
 }
+
+// Each benchmark uses part of it.
+#[allow(dead_code)]
+pub mod triangles;

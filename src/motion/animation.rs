@@ -64,7 +64,7 @@ pub struct AnimationObject {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AnimationError {
     /// Not readable, or not RON of the right shape.
-    #[error("{0}")]
+    #[error(transparent)]
     Load(#[from] LoadError),
     /// The scene at rest is not a valid scene.
     #[error("scene: {0}")]
@@ -73,7 +73,7 @@ pub enum AnimationError {
     #[error("frame {index} (t = {t}): scene: {error}")]
     Frame { index: usize, t: f64, error: SceneError },
     /// An object or a motion is wrong.
-    #[error("{0}")]
+    #[error(transparent)]
     Motion(#[from] MotionError),
 }
 

@@ -76,7 +76,7 @@ pub struct Scene {
 /// A scene file that could not be loaded: not RON, or not a valid scene.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SceneFileError {
-    #[error("{0}")]
+    #[error(transparent)]
     Load(#[from] LoadError),
     #[error("{path}: {error}")]
     Invalid { path: String, error: SceneError },

@@ -92,6 +92,7 @@ fn a_file_that_is_not_ron_reports_path_line_col() {
     let mut parts = after.splitn(3, ':');
     assert_eq!(parts.next().unwrap(), "2", "line in {err:?}");
     assert!(parts.next().unwrap().parse::<usize>().is_ok(), "column in {err:?}");
+    assert_eq!(err.matches("scene.ron:").count(), 1, "the message once, not wrapped twice: {err:?}");
     assert_eq!(files_in(&dir), ["scene.ron"]);
 }
 

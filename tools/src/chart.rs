@@ -52,6 +52,9 @@ pub struct ChartArgs {
     /// two up to it; at most 1024).
     #[arg(long, default_value_t = 256)]
     pub cubes: usize,
+    /// The threads the z-buffer's fast path may use (default: the machine's cores).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=256))]
+    pub threads: Option<u32>,
 }
 
 /// The charts `chiaro chart` writes, in order, with their CSV headers.
@@ -80,7 +83,8 @@ pub fn run(args: ChartArgs) -> Result<ExitCode> {
     let repeat = args.repeat;
     let (c, csv) = shading(repeat);
     write(dir, "shading", &c, &csv)?;
-    let points = hidden::measure(repeat, args.cubes)?;
+    let threads = args.threads.map_or_else(crate::render::default_threads, |n| n as usize);
+    let points = hidden::measure(repeat, args.cubes, threads)?;
     let csv = hidden::csv(&points);
     write(dir, "hidden", &hidden::time_chart(&points, repeat), &csv)?;
     write(dir, "hidden-accuracy", &hidden::accuracy_chart(&points, repeat), &csv)?;

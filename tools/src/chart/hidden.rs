@@ -43,8 +43,8 @@ pub struct Point {
 
 /// Runs every method on every scene size (1, 2, 4, … cubes up to `largest`): the id buffer
 /// once against the reference, then the median time of up to `repeat` runs (fewer for the
-/// slow ones, within a second each).
-pub fn measure(repeat: usize, largest: usize) -> Result<Vec<Point>> {
+/// slow ones, within a second each); the z-buffer's fast path on `threads` bands.
+pub fn measure(repeat: usize, largest: usize, threads: usize) -> Result<Vec<Point>> {
     let mut points = Vec::new();
     let sizes = std::iter::successors(Some(1usize), |n| Some(n * 2)).take_while(|n| *n <= largest.max(1));
     for cubes in sizes {
@@ -56,7 +56,7 @@ pub fn measure(repeat: usize, largest: usize) -> Result<Vec<Point>> {
         for (k, (name, _)) in METHODS.iter().enumerate() {
             let run = |name: &str| -> (Vec<u32>, usize) {
                 let ids = |method, path| {
-                    let request = Request { path, ..Request::new(method).ids_only() };
+                    let request = Request { path, threads, ..Request::new(method).ids_only() };
                     render::render(&scene, &request, &mut NoTrace)
                 };
                 match name {
