@@ -18,7 +18,8 @@
 //!
 //! Every type is `#[serde(deny_unknown_fields)]`; a malformed file fails to load with
 //! `path:line:col: message`. Replay runs each case with `NoTrace` (the output must match) and
-//! with a `Recorder` (the same output, and the steps must match); see [`replay`].
+//! traced (the same output, and the steps must match, compared as they come by a
+//! [`StepMatcher`] that keeps none); see [`replay`].
 //!
 //! A family adds its case type in `cases/<family>.rs` (implementing [`Family`]) and one line
 //! to the `cases!` list below.
@@ -26,12 +27,14 @@
 pub mod cases;
 mod compare;
 mod load;
+mod matcher;
 mod replay;
 
 pub use crate::ron_io::{LoadError, parse_ron, ron_options};
 pub use crate::value::{Value, to_value};
 pub use compare::{Difference, first_difference, floats_match};
 pub use load::{discover, load_case, parse_case};
+pub use matcher::StepMatcher;
 pub use replay::{Expect, ExpectSteps, Family, RunError, Verdict, default_tolerance, match_steps, replay};
 
 use serde::{Deserialize, Serialize};
@@ -62,15 +65,21 @@ macro_rules! cases {
                 match *self { $(Case::$variant(ref c) => replay(c)),* }
             }
 
-            /// Runs the case with a recorder and returns its steps.
+            /// Runs the case with a recorder and returns its steps; a trace longer than the
+            /// recorder's cap is an error, never a silently shortened trace.
             pub fn trace(&self) -> Result<Vec<Step>, RunError> {
+                let mut recorder = crate::trace::Recorder::new();
                 match *self {
-                    $(Case::$variant(ref c) => {
-                        let mut recorder = crate::trace::Recorder::new();
-                        c.run(&mut recorder)?;
-                        Ok(recorder.into_steps())
-                    }),*
+                    $(Case::$variant(ref c) => { c.run(&mut recorder)?; }),*
                 }
+                if recorder.is_truncated() {
+                    return Err(RunError(format!(
+                        "its trace is longer than {} steps, the recorder's cap (too long to print or \
+                         draw; replay still checks it)",
+                        recorder.cap()
+                    )));
+                }
+                Ok(recorder.into_steps())
             }
         }
     };

@@ -1,13 +1,14 @@
-//! Replaying one case: the run with [`NoTrace`] must give the expected output, the run with a
-//! [`Recorder`] the same output and the expected steps.
+//! Replaying one case: the run with [`NoTrace`] must give the expected output, the traced run
+//! the same output and the expected steps (matched as they come by a [`StepMatcher`]).
 
 use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
-use super::compare::{Difference, first_difference};
-use crate::trace::{NoTrace, Recorder, Step, Tracer, kind_of, step_line};
-use crate::value::{Value, to_value};
+use super::compare::first_difference;
+use super::matcher::StepMatcher;
+use crate::trace::{NoTrace, Step, Tracer};
+use crate::value::to_value;
 
 /// The default tolerance of a case, for cases that do not state one.
 pub fn default_tolerance() -> f64 {
@@ -110,8 +111,9 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
     }
 
     let untraced = case.run(&mut NoTrace);
-    let mut recorder = Recorder::new();
-    let traced = case.run(&mut recorder);
+    // The steps are matched as they come, none kept (a trace may have millions).
+    let mut matcher = StepMatcher::new(&expect.steps, tol);
+    let traced = case.run(&mut matcher);
 
     match (&expect.error, &untraced) {
         (Some(want), Err(e)) => {
@@ -140,64 +142,18 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
         (Err(a), Err(b)) if a == b => {}
         _ => failures.push("tracing changed whether the run fails".to_owned()),
     }
-    if let Some(line) = match_steps(&expect.steps, recorder.steps(), tol) {
+    if let Some(line) = matcher.verdict() {
         failures.push(line);
     }
     Verdict { failures }
 }
 
 /// Checks recorded steps against the expected ones; `None` when they match, else one
-/// readable account of the first divergence.
+/// readable account of the first divergence (as [`StepMatcher`] gives while a case runs).
 pub fn match_steps(expect: &ExpectSteps, got: &[Step], tol: f64) -> Option<String> {
-    let want = expect.steps();
-    let got_values: Vec<Value> = got.iter().map(to_value).collect();
-    let differs = |i: usize, j: usize| first_difference(&to_value(&want[i]), &got_values[j], tol);
-    let report = |i: usize, j: Option<usize>, d: Option<Difference>, what: &str| {
-        let mut s = format!("{what}\n    expected step {i}: {}", step_line(&want[i]));
-        match j {
-            Some(j) => s.push_str(&format!("\n    got      step {j}: {}", step_line(&got[j]))),
-            None => s.push_str("\n    got      nothing"),
-        }
-        if let Some(d) = d {
-            s.push_str(&format!("\n    {d}"));
-        }
-        s
-    };
-    match expect {
-        ExpectSteps::Exact(_) | ExpectSteps::Prefix(_) => {
-            for (i, _) in want.iter().enumerate() {
-                if i >= got.len() {
-                    return Some(report(i, None, None, &format!("the trace ends after {} steps", got.len())));
-                }
-                if let Some(d) = differs(i, i) {
-                    return Some(report(i, Some(i), Some(d), &format!("steps diverge at step {i}")));
-                }
-            }
-            if matches!(expect, ExpectSteps::Exact(_)) && got.len() > want.len() {
-                let extra = step_line(&got[want.len()]);
-                return Some(format!(
-                    "the trace has {} steps, {} expected; the first extra one: {extra}",
-                    got.len(),
-                    want.len()
-                ));
-            }
-            None
-        }
-        ExpectSteps::Contains(_) => {
-            let mut from = 0;
-            for (i, step) in want.iter().enumerate() {
-                match (from..got.len()).find(|&j| differs(i, j).is_none()) {
-                    Some(j) => from = j + 1,
-                    None => {
-                        // The nearest candidate: the next step of the same kind.
-                        let kind = kind_of(step);
-                        let near = (from..got.len()).find(|&j| kind_of(&got[j]) == kind);
-                        let what = format!("expected step {i} is not in the trace after step {from}");
-                        return Some(report(i, near, near.and_then(|j| differs(i, j)), &what));
-                    }
-                }
-            }
-            None
-        }
+    let mut matcher = StepMatcher::new(expect, tol);
+    for step in got {
+        matcher.step(step.clone());
     }
+    matcher.verdict()
 }

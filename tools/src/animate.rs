@@ -4,8 +4,10 @@
 //! `--cull-back-faces`, `--shading`); a progress bar on a terminal; each frame's trace on
 //! request (`--trace DIR`); the physical objects' energy drift reported at the end.
 //!
-//! Everything is computed before anything is written, so a bad frame leaves no output at all;
-//! every file goes through `output::write_atomic`.
+//! Frames are streamed, one at a time, to the GIF encoder or to their PNG files, and each
+//! frame's trace to its file, so memory does not grow with the frame count; every file goes to
+//! a temporary first (`crate::output`), renamed into place only when the last frame is
+//! written, so a bad frame or an interrupt leaves no output at all.
 
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -21,7 +23,8 @@ use chiaro::trace::{NoTrace, Overflow, Recorder, Tracer, write_text};
 use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, Frame, RgbImage, RgbaImage};
 
-use crate::output::write_bytes;
+use crate::budget;
+use crate::output::{Format, Pending, Plan, encode_png};
 
 /// The most frames one run may ask for.
 const MAX_FRAMES: u32 = 10_000;
@@ -53,7 +56,8 @@ pub struct AnimateArgs {
     /// (without it each polygon shows its own colour).
     #[arg(long, value_enum)]
     pub shading: Option<crate::render::ShadingArg>,
-    /// The most steps kept in one frame's trace.
+    /// The most steps kept in one frame's trace (at most 1 000 000); a trace cut there ends
+    /// with a Truncated step, and the run says so.
     #[arg(long, default_value_t = 100_000)]
     pub trace_cap: usize,
 }
@@ -69,17 +73,27 @@ pub fn run(args: AnimateArgs) -> Result<ExitCode> {
     if !args.fps.is_finite() || args.fps <= 0.0 {
         bail!("--fps: must be a positive number, not {}", args.fps);
     }
+    if args.trace_cap == 0 || args.trace_cap > Recorder::DEFAULT_CAP {
+        bail!("--trace-cap: {} is outside 1..={}", args.trace_cap, Recorder::DEFAULT_CAP);
+    }
     let options = Render {
         method: args.method,
         options: zbuffer::Options { cull_back_faces: args.cull_back_faces },
         shading: args.shading,
     };
+    // The outputs checked before the work: the GIF's temporary made now, the folders made
+    // (removed again on failure), every frame's and trace's path checked once the count is known.
+    let mut plan = Plan::new(&[&args.animation]);
     let output = output_of(&args.output)?;
-    if let Some(dir) = &args.trace
-        && dir.exists()
-        && !dir.is_dir()
-    {
-        bail!("--trace: {} is not a folder", dir.display());
+    let mut gif_file = match &output {
+        Output::Gif(path) => Some(plan.file("-o", path, Format::GIF)?),
+        Output::Folder(dir) => {
+            plan.folder("-o", dir)?;
+            None
+        }
+    };
+    if let Some(dir) = &args.trace {
+        plan.folder("--trace", dir)?;
     }
     // The frame count: asked for, or the duration at this rate. The animation is validated for
     // the last frame's time.
@@ -104,43 +118,87 @@ pub fn run(args: AnimateArgs) -> Result<ExitCode> {
     let until = f64::from(frames - 1) / args.fps;
     let mut animation = Animation::from_spec(spec, until)
         .map_err(|e| anyhow::anyhow!("{}: {e}", args.animation.display()))?;
+    let viewport = animation.rest().viewport;
+    let asked = budget::Asked {
+        method: args.method,
+        shaded: args.shading.is_some(),
+        halftone: None,
+        // The GIF encoder's RGBA copy of a frame and the frame itself.
+        extra: if gif_file.is_some() { 4 + 3 } else { 0 },
+    };
+    budget::check(viewport.width, viewport.height, asked)
+        .with_context(|| args.animation.display().to_string())?;
+    let name = |i: u32, ext: &str| format!("frame-{i:04}.{ext}");
+    let mut frame_targets = Vec::new();
+    if let Output::Folder(dir) = &output {
+        for i in 0..frames {
+            frame_targets.push(plan.check("-o", &dir.join(name(i, "png")), Format::PNG)?);
+        }
+    }
+    let mut trace_targets = Vec::new();
+    if let Some(dir) = &args.trace {
+        for i in 0..frames {
+            trace_targets.push(plan.check("--trace", &dir.join(name(i, "txt")), Format::TEXT)?);
+        }
+    }
 
-    // Every frame, in memory first.
+    // Every frame streamed: to the GIF encoder, or to its PNG file, and its trace to its file,
+    // one at a time (memory does not grow with the frame count). Nothing is renamed into place
+    // before the last frame is written.
+    let mut gif = match gif_file.as_mut() {
+        Some(file) => Some(gif_encoder(file, args.fps)?),
+        None => None,
+    };
+    let mut written = Vec::new();
+    let mut frame_targets = frame_targets.into_iter();
+    let mut trace_targets = trace_targets.into_iter();
+    let mut truncated = Vec::new();
     let mut progress = Progress::new(frames);
-    let mut images = Vec::with_capacity(frames as usize);
-    let mut traces = Vec::new();
     for index in 0..frames {
         let t = f64::from(index) / args.fps;
-        let image = if args.trace.is_some() {
-            let mut recorder = Recorder::with_cap(args.trace_cap);
-            let image = frame(&mut animation, index, t, &options, &mut recorder)?;
-            let mut text = String::new();
-            write_text(recorder.steps(), &mut text)?;
-            traces.push(text);
-            image
-        } else {
-            frame(&mut animation, index, t, &options, &mut NoTrace)?
+        let image = match trace_targets.next() {
+            Some(target) => {
+                let mut recorder = Recorder::with_cap(args.trace_cap);
+                let image = frame(&mut animation, index, t, &options, &mut recorder)?;
+                if recorder.is_truncated() {
+                    truncated.push(index);
+                }
+                let mut text = String::new();
+                write_text(recorder.steps(), &mut text)?;
+                drop(recorder);
+                written.push(Pending::create(target)?.bytes(text.as_bytes())?);
+                image
+            }
+            None => frame(&mut animation, index, t, &options, &mut NoTrace)?,
         };
-        images.push(image);
+        match (&mut gif, frame_targets.next()) {
+            (Some((encoder, delay)), _) => {
+                let rgba: RgbaImage = image::DynamicImage::ImageRgb8(image).into_rgba8();
+                encoder.encode_frame(Frame::from_parts(rgba, 0, 0, *delay))?;
+            }
+            (None, Some(target)) => {
+                let mut file = Pending::create(target)?;
+                encode_png(&mut file, &image)?;
+                written.push(file.finish()?);
+            }
+            (None, None) => bail!("no output for frame {index}"),
+        }
         progress.tick(index + 1);
     }
     progress.finish();
-
-    // Then the files.
-    match &output {
-        Output::Gif(path) => write_bytes(path, &gif(&images, args.fps)?)?,
-        Output::Folder(dir) => {
-            std::fs::create_dir_all(dir).with_context(|| format!("-o: cannot create {}", dir.display()))?;
-            for (i, image) in images.iter().enumerate() {
-                write_bytes(&dir.join(format!("frame-{i:04}.png")), &png(image)?)?;
-            }
-        }
+    drop(gif); // writes the GIF's trailer
+    if let Some(file) = gif_file {
+        written.insert(0, file.finish()?);
     }
-    if let Some(dir) = &args.trace {
-        std::fs::create_dir_all(dir).with_context(|| format!("--trace: cannot create {}", dir.display()))?;
-        for (i, text) in traces.iter().enumerate() {
-            write_bytes(&dir.join(format!("frame-{i:04}.txt")), text.as_bytes())?;
-        }
+    plan.commit(written)?;
+    if let (Some(&first), Some(dir)) = (truncated.first(), &args.trace) {
+        eprintln!(
+            "animate: {} of {frames} frames' traces reached --trace-cap ({} steps) and end with a \
+             Truncated step, the first {}",
+            truncated.len(),
+            args.trace_cap,
+            dir.join(name(first, "txt")).display()
+        );
     }
 
     // The energy drift of each physical object at the last frame.
@@ -224,26 +282,12 @@ fn render<T: Tracer>(scene: &Scene, how: &Render, tracer: &mut T) -> Result<RgbI
     crate::render::frame_image(&frame)
 }
 
-/// The frames as a looping GIF, each shown 1/fps seconds (GIF counts in hundredths).
-fn gif(images: &[RgbImage], fps: f64) -> Result<Vec<u8>> {
-    let mut bytes = Vec::new();
-    {
-        let mut encoder = GifEncoder::new_with_speed(&mut bytes, 10);
-        encoder.set_repeat(Repeat::Infinite)?;
-        let delay = Delay::from_saturating_duration(Duration::from_secs_f64(1.0 / fps));
-        for image in images {
-            let rgba: RgbaImage = image::DynamicImage::ImageRgb8(image.clone()).into_rgba8();
-            encoder.encode_frame(Frame::from_parts(rgba, 0, 0, delay))?;
-        }
-    }
-    Ok(bytes)
-}
-
-/// One frame as PNG bytes.
-fn png(image: &RgbImage) -> Result<Vec<u8>> {
-    let mut bytes = std::io::Cursor::new(Vec::new());
-    image.write_to(&mut bytes, image::ImageFormat::Png)?;
-    Ok(bytes.into_inner())
+/// A looping GIF encoder writing into `w`, and the delay of each frame: 1/fps seconds (GIF
+/// counts in hundredths).
+fn gif_encoder<W: Write>(w: W, fps: f64) -> Result<(GifEncoder<W>, Delay)> {
+    let mut encoder = GifEncoder::new_with_speed(w, 10);
+    encoder.set_repeat(Repeat::Infinite)?;
+    Ok((encoder, Delay::from_saturating_duration(Duration::from_secs_f64(1.0 / fps))))
 }
 
 /// A progress bar on standard error, drawn only on a terminal.

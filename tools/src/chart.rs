@@ -1,6 +1,6 @@
 //! `chiaro chart -o DIR`: speed against accuracy, measured in one run on this machine and drawn
 //! (issue 9). Each chart is a PNG with its raw data as CSV beside it (same name), both written
-//! atomically through [`crate::output`]:
+//! all or nothing through [`crate::output`]:
 //!
 //! - `shading`: RMSE against the exact per-pixel truth versus time per frame, flat, Gouraud and
 //!   Phong on the UV sphere at 8 … 1 024 triangles (`chiaro::shade::accuracy`), with the Pareto
@@ -16,7 +16,8 @@
 //!
 //! Rejected: one PNG with every chart (a slide shows one lesson at a time); SVG (see `draw`).
 
-use std::path::{Path, PathBuf};
+use std::collections::HashMap;
+use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -33,7 +34,7 @@ use crate::draw::frame::{self, LABEL, SMALL, TOP};
 use crate::draw::legend::{self, Entry, Swatch};
 use crate::draw::palette::{MUTED, Rgb, series};
 use crate::draw::text::{Align, Style};
-use crate::output;
+use crate::output::{Format, Pending, Plan, Target, Written};
 
 mod colour;
 mod depth;
@@ -74,42 +75,51 @@ pub fn run(args: ChartArgs) -> Result<ExitCode> {
         bail!("--cubes: {} is outside 1..=1024", args.cubes);
     }
     let dir = &args.output;
-    std::fs::create_dir_all(dir)
-        .with_context(|| format!("-o: cannot create the folder {}", dir.display()))?;
-    probe(dir)?;
+    // Every file checked before measuring; all renamed into place at the end, or none.
+    let mut plan = Plan::new(&[]);
+    plan.folder("-o", dir)?;
+    let mut out = Charts { targets: HashMap::new(), written: Vec::new() };
+    for (name, _) in CHARTS {
+        let png = plan.check("-o", &dir.join(format!("{name}.png")), Format::PNG)?;
+        let csv = plan.check("-o", &dir.join(format!("{name}.csv")), Format::CSV)?;
+        out.targets.insert(name, (png, csv));
+    }
     let repeat = args.repeat;
     let (c, csv) = shading(repeat);
-    write(dir, "shading", &c, &csv)?;
+    out.write("shading", &c, &csv)?;
     let points = hidden::measure(repeat, args.cubes)?;
     let csv = hidden::csv(&points);
-    write(dir, "hidden", &hidden::time_chart(&points, repeat), &csv)?;
-    write(dir, "hidden-accuracy", &hidden::accuracy_chart(&points, repeat), &csv)?;
+    out.write("hidden", &hidden::time_chart(&points, repeat), &csv)?;
+    out.write("hidden-accuracy", &hidden::accuracy_chart(&points, repeat), &csv)?;
     let (c, csv) = depth::chart()?;
-    write(dir, "depth", &c, &csv)?;
+    out.write("depth", &c, &csv)?;
     let (c, csv) = halftone(repeat);
-    write(dir, "halftone", &c, &csv)?;
+    out.write("halftone", &c, &csv)?;
     let (c, csv) = motion();
-    write(dir, "motion", &c, &csv)?;
+    out.write("motion", &c, &csv)?;
     let (c, csv) = colour::chart(repeat);
-    write(dir, "colour", &c, &csv)?;
+    out.write("colour", &c, &csv)?;
+    plan.commit(out.written)?;
     for (name, _) in CHARTS {
         println!("{}", dir.join(format!("{name}.png")).display());
     }
     Ok(ExitCode::SUCCESS)
 }
 
-/// Fails early, before measuring, when `dir` cannot be written.
-fn probe(dir: &Path) -> Result<()> {
-    let path = dir.join(format!(".chiaro-chart-probe.{}", std::process::id()));
-    std::fs::write(&path, b"")
-        .with_context(|| format!("-o: cannot write into the folder {}", dir.display()))?;
-    let _ = std::fs::remove_file(&path);
-    Ok(())
+/// The charts' checked targets (PNG and CSV by name) and the files written so far.
+struct Charts {
+    targets: HashMap<&'static str, (Target, Target)>,
+    written: Vec<Written>,
 }
 
-fn write(dir: &Path, name: &str, canvas: &Canvas, csv: &str) -> Result<()> {
-    output::write_bytes(&dir.join(format!("{name}.csv")), csv.as_bytes())?;
-    output::write_png(&dir.join(format!("{name}.png")), canvas)
+impl Charts {
+    /// Writes one chart's CSV and PNG to their temporaries.
+    fn write(&mut self, name: &str, canvas: &Canvas, csv: &str) -> Result<()> {
+        let (png, csv_target) = self.targets.remove(name).context("a chart of CHARTS")?;
+        self.written.push(Pending::create(csv_target)?.bytes(csv.as_bytes())?);
+        self.written.push(Pending::create(png)?.bytes(&canvas.png()?)?);
+        Ok(())
+    }
 }
 
 /// The median of `repeat` timings of `f`, in seconds (never 0).

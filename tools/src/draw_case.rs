@@ -8,7 +8,7 @@ use anyhow::{Context, Result};
 use chiaro::corpus::load_case;
 
 use crate::figs;
-use crate::output::write_png;
+use crate::output::{Format, Plan};
 
 /// Arguments of `chiaro draw`.
 #[derive(clap::Args)]
@@ -30,10 +30,12 @@ pub struct DrawArgs {
 
 /// Draws the case into the PNG; nothing is written when the figure cannot be drawn.
 pub fn run(args: DrawArgs) -> Result<ExitCode> {
+    let mut plan = Plan::new(&[&args.case]);
+    let png = plan.file("-o", &args.output, Format::PNG)?;
     let case = load_case(&args.case)?;
     let canvas =
         figs::draw_case_at(&case, args.step, args.level).with_context(|| args.case.display().to_string())?;
-    write_png(&args.output, &canvas)?;
+    plan.commit(vec![png.bytes(&canvas.png()?)?])?;
     println!("wrote {}", args.output.display());
     Ok(ExitCode::SUCCESS)
 }

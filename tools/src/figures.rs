@@ -11,7 +11,7 @@ use anyhow::{Context, Result};
 use chiaro::corpus::load_case;
 
 use crate::figs::{self, CASES};
-use crate::output::{write_bytes, write_png};
+use crate::output::{Format, Pending, Plan};
 use crate::replay;
 
 /// Arguments of `chiaro figures`.
@@ -46,16 +46,27 @@ pub fn run(args: FiguresArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// Writes every figure and the index into `dir` (created if need be).
+/// Writes every figure and the index into `dir` (created if need be), all or nothing: every
+/// path is checked first, and the files are renamed into place only once all are drawn.
 pub fn write_all(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create the folder {}", dir.display()))?;
     let builtin = figs::builtin();
-    let total = builtin.len() + CASES.len();
-    let mut written = Vec::new();
+    let mut plan = Plan::new(&[]);
+    plan.folder("-o", dir)?;
+    let files: Vec<&str> = builtin.iter().map(|f| f.file).chain(CASES.iter().map(|c| c.file)).collect();
+    let mut targets = Vec::with_capacity(files.len());
+    for file in &files {
+        targets.push(plan.check("-o", &dir.join(file), Format::PNG)?);
+    }
+    let index = dir.join("index.html");
+    let index_target = plan.check("-o", &index, Format::HTML)?;
+    let total = files.len();
+    let mut targets = targets.into_iter();
+    let mut next = || targets.next().context("one target per figure");
+    let (mut written, mut files_written) = (Vec::new(), Vec::new());
     let mut done = 0;
     for f in &builtin {
         progress(done, total, f.file);
-        write_png(&dir.join(f.file), &f.render())?;
+        files_written.push(Pending::create(next()?)?.bytes(&f.render().png()?)?);
         done += 1;
         written.push(Written {
             file: f.file.into(),
@@ -69,7 +80,7 @@ pub fn write_all(dir: &Path) -> Result<()> {
         let path = replay::corpus_root().join(cf.case);
         let case = load_case(&path)?;
         let canvas = figs::draw_case(&case, None).with_context(|| path.display().to_string())?;
-        write_png(&dir.join(cf.file), &canvas)?;
+        files_written.push(Pending::create(next()?)?.bytes(&canvas.png()?)?);
         done += 1;
         written.push(Written {
             file: cf.file.into(),
@@ -80,11 +91,11 @@ pub fn write_all(dir: &Path) -> Result<()> {
     }
     progress(done, total, "done");
     eprintln!();
+    files_written.push(Pending::create(index_target)?.bytes(index_html(&written).as_bytes())?);
+    plan.commit(files_written)?;
     for w in &written {
         println!("wrote {}", dir.join(&w.file).display());
     }
-    let index = dir.join("index.html");
-    write_bytes(&index, index_html(&written).as_bytes())?;
     println!("wrote {}", index.display());
     Ok(())
 }

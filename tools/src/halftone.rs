@@ -7,9 +7,9 @@
 //! (Rec. 709 weights on the stored values, no gamma linearisation: the notes treat the stored
 //! intensity as the intensity), intensity = luma / 255. Its size is checked from the header,
 //! before any pixel is decoded: at most [`MAX_PIXELS`] pixels and [`MAX_SIDE`] per side.
-//! The output is an 8-bit grey PNG, on = 255 and off = 0, written atomically.
+//! The output is an 8-bit grey PNG, on = 255 and off = 0, written all or nothing
+//! (`crate::output`).
 
-use std::io::Cursor;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -20,7 +20,7 @@ use chiaro::shade::{BilevelImage, BilevelMethod, GreyImage, Layout, test_images}
 use chiaro::trace::NoTrace;
 use image::ImageDecoder;
 
-use crate::output;
+use crate::output::{self, Format, Plan};
 
 /// The largest input accepted, in pixels (2048 × 2048): a 3×3 halftone of it is 37.7 Mpixels.
 pub const MAX_PIXELS: u64 = 2048 * 2048;
@@ -76,9 +76,12 @@ pub fn run(args: HalftoneArgs) -> Result<ExitCode> {
     let method: BilevelMethod = name.parse().context("--method")?;
     let layout = layout(method, args.same_size)?;
     let Some(out_path) = args.output.as_deref() else { bail!("-o/--output: give the PNG to write") };
+    let mut plan = Plan::new(&[input]);
+    let mut png = plan.file("-o", out_path, Format::PNG)?;
     let grey = read_grey(input)?;
     let bilevel = method.apply(&grey, layout, &mut NoTrace);
-    write_bilevel_png(out_path, &bilevel)?;
+    output::encode_png(&mut png, &bilevel_grey8(&bilevel)?)?;
+    plan.commit(vec![png.finish()?])?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -139,22 +142,6 @@ fn bilevel_grey8(image: &BilevelImage) -> Result<image::GrayImage> {
     let data = image.pixels().iter().map(|&on| if on { 255 } else { 0 }).collect();
     image::GrayImage::from_raw(image.width() as u32, image.height() as u32, data)
         .context("an image buffer of the right size")
-}
-
-/// Encodes a bilevel image as an 8-bit grey PNG (on = 255, off = 0).
-pub fn bilevel_png(image: &BilevelImage) -> Result<Vec<u8>> {
-    let buffer = bilevel_grey8(image)?;
-    let mut bytes = Vec::new();
-    buffer
-        .write_to(&mut Cursor::new(&mut bytes), image::ImageFormat::Png)
-        .context("cannot encode the PNG")?;
-    Ok(bytes)
-}
-
-/// Writes a bilevel image as a PNG, atomically.
-pub fn write_bilevel_png(path: &Path, image: &BilevelImage) -> Result<()> {
-    let bytes = bilevel_png(image)?;
-    output::write_bytes(path, &bytes)
 }
 
 /// One row of the comparison: one method on one test image.

@@ -4,6 +4,7 @@
 //! Exit codes everywhere: 0 success, 1 a verification failed (replay), 2 bad input or usage.
 
 mod animate;
+mod budget;
 mod chart;
 mod cie;
 mod colour;
@@ -61,6 +62,7 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    output::remove_temporaries_on_interrupt();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {

@@ -1,43 +1,502 @@
-//! Writing output files so that nothing is lost: write a temporary file beside the target and
-//! rename it into place, so a failed run never leaves a half-written file.
+//! A command's outputs, all or nothing: every path is checked before the work, every file is
+//! written to a temporary beside its target, and the temporaries are renamed into place only
+//! when all of them are written. A failure, or an interrupt, leaves nothing behind.
+//!
+//! What is checked before the work ([`Plan::check`]): the extension names the format written
+//! (or there is none); the path is not a folder, not a block device or socket, and its folder
+//! exists; it is not one of the command's inputs (by file identity, so a hard link or a symlink
+//! to the input counts) nor another output of the same command. A symlink is written through:
+//! the temporary goes beside the link's target, which the rename replaces (the link stays). A
+//! character device or a pipe (`/dev/null`, `/dev/stdout` on a pipe) cannot be replaced, so it
+//! is written directly, as the work goes. Every IO error names the file.
+//!
+//! Temporaries are named `.NAME.PID.N.tmp`; [`remove_temporaries_on_interrupt`] (called first
+//! thing in `main`) removes them, and any folder a plan created, on SIGINT, SIGTERM or SIGHUP,
+//! then lets the signal end the process as it would have.
+//!
+//! Rejected: writing each file in place as soon as it is ready (a later failure leaves the
+//! earlier files, the issue this module fixes); a `ctrlc`-style handler that only sets a flag
+//! (the render loops do not poll one); a handler that unlinks inside the signal handler (it
+//! cannot take the lock that guards the list safely), so a thread waits with `sigwait` instead.
 
-use std::io::Write;
-use std::path::Path;
+use std::collections::HashMap;
+use std::fs::{self, File, OpenOptions};
+use std::io::{self, BufWriter, Write};
+use std::os::unix::fs::{FileTypeExt, MetadataExt};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 
-/// Writes `path` atomically: `fill` writes the content to a temporary file in the same folder,
-/// which is renamed over `path` only when `fill` succeeds; on failure it is removed.
-pub fn write_atomic(path: &Path, fill: impl FnOnce(&mut dyn Write) -> Result<()>) -> Result<()> {
-    let dir = match path.parent() {
+/// A file format an output is written in, and the extensions that name it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Format {
+    /// Its name in messages.
+    pub name: &'static str,
+    /// The extensions (lower case, without the dot) that name it, the usual one first.
+    pub extensions: &'static [&'static str],
+}
+
+impl Format {
+    /// A PNG image.
+    pub const PNG: Format = Format { name: "PNG", extensions: &["png"] };
+    /// A GIF animation.
+    pub const GIF: Format = Format { name: "GIF", extensions: &["gif"] };
+    /// JSON.
+    pub const JSON: Format = Format { name: "JSON", extensions: &["json"] };
+    /// Comma-separated values.
+    pub const CSV: Format = Format { name: "CSV", extensions: &["csv"] };
+    /// Plain text.
+    pub const TEXT: Format = Format { name: "text", extensions: &["txt", "text", "log"] };
+    /// An HTML page.
+    pub const HTML: Format = Format { name: "HTML", extensions: &["html", "htm"] };
+    /// Markdown.
+    pub const MARKDOWN: Format = Format { name: "Markdown", extensions: &["md", "markdown"] };
+
+    /// Whether `path`'s extension, if it has one, names this format.
+    fn named_by(&self, path: &Path) -> bool {
+        match path.extension() {
+            None => true,
+            Some(e) => self.extensions.iter().any(|x| e.to_string_lossy().eq_ignore_ascii_case(x)),
+        }
+    }
+}
+
+/// Where an output goes once checked.
+#[derive(Debug, Clone)]
+pub struct Target {
+    /// The path as given (for messages).
+    shown: PathBuf,
+    /// The file the rename replaces (symlinks followed), or the device written directly.
+    target: PathBuf,
+    /// Written directly (a character device or a pipe): no temporary, no rename.
+    direct: bool,
+}
+
+/// The outputs of one command: checked (and their temporaries created) before the work, and
+/// committed together after it. Dropped uncommitted, it removes the folders it created.
+#[derive(Debug)]
+pub struct Plan {
+    /// The inputs' identities: canonical paths and (device, inode).
+    inputs: Vec<(PathBuf, Option<(u64, u64)>)>,
+    /// Each planned output's target, and the flag that asked for it.
+    outputs: HashMap<PathBuf, String>,
+    /// Folders this plan created, outermost first.
+    created: Vec<PathBuf>,
+    committed: bool,
+}
+
+/// One output being written: a temporary file (or a device), removed if dropped unfinished.
+/// Its IO errors name the file.
+#[derive(Debug)]
+pub struct Pending {
+    written: Written,
+    writer: Option<BufWriter<File>>,
+    /// The first write that failed, kept for [`Pending::finish`] (an encoder may drop it).
+    failed: Option<String>,
+}
+
+/// One output written to its temporary, waiting for [`Plan::commit`]; removed if dropped.
+#[derive(Debug)]
+pub struct Written {
+    shown: PathBuf,
+    target: PathBuf,
+    tmp: Option<PathBuf>,
+}
+
+/// The temporaries and created folders of this process, for the interrupt handler.
+static TEMPORARIES: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+static FOLDERS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+/// Numbers temporaries, so two outputs with one target name never share one.
+static NEXT: AtomicUsize = AtomicUsize::new(0);
+
+fn lock(m: &Mutex<Vec<PathBuf>>) -> std::sync::MutexGuard<'_, Vec<PathBuf>> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+fn forget(m: &Mutex<Vec<PathBuf>>, path: &Path) {
+    let mut list = lock(m);
+    if let Some(i) = list.iter().rposition(|p| p == path) {
+        list.swap_remove(i);
+    }
+}
+
+/// An IO error that names the file.
+fn named(path: &Path, e: io::Error) -> io::Error {
+    io::Error::new(e.kind(), format!("cannot write {}: {e}", path.display()))
+}
+
+/// A file's identity (device, inode), when it exists.
+fn identity(path: &Path) -> Option<(u64, u64)> {
+    fs::metadata(path).ok().map(|m| (m.dev(), m.ino()))
+}
+
+/// The file a path names once its symlinks are followed, for a path that does not exist yet
+/// (a dangling link is written through to where it points).
+fn follow_links(path: &Path) -> Result<PathBuf> {
+    let mut at = path.to_path_buf();
+    for _ in 0..40 {
+        match fs::symlink_metadata(&at) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let to = fs::read_link(&at)?;
+                at = match at.parent() {
+                    Some(dir) => dir.join(to),
+                    None => to,
+                };
+            }
+            _ => return Ok(at),
+        }
+    }
+    bail!("{}: too many levels of symbolic links", path.display())
+}
+
+/// The folder a file goes into (`.` for a bare name).
+fn folder_of(path: &Path) -> &Path {
+    match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
-    };
-    if !dir.is_dir() {
-        anyhow::bail!("cannot write {}: the folder {} does not exist", path.display(), dir.display());
     }
-    let name = path.file_name().with_context(|| format!("{} is not a file name", path.display()))?;
-    let tmp = dir.join(format!(".{}.{}.tmp", name.to_string_lossy(), std::process::id()));
-    let result = (|| {
-        let file = std::fs::File::create(&tmp).with_context(|| format!("cannot write {}", path.display()))?;
-        let mut writer = std::io::BufWriter::new(file);
-        fill(&mut writer)?;
-        writer.flush().with_context(|| format!("cannot write {}", path.display()))?;
-        drop(writer);
-        std::fs::rename(&tmp, path).with_context(|| format!("cannot write {}", path.display()))
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
 }
 
-/// Writes bytes to `path` atomically.
-pub fn write_bytes(path: &Path, bytes: &[u8]) -> Result<()> {
-    write_atomic(path, |w| Ok(w.write_all(bytes)?))
+impl Plan {
+    /// A plan for a command that reads `inputs` (none of which may be written).
+    pub fn new(inputs: &[&Path]) -> Plan {
+        let inputs = inputs
+            .iter()
+            .map(|p| (fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf()), identity(p)))
+            .collect();
+        Plan { inputs, outputs: HashMap::new(), created: Vec::new(), committed: false }
+    }
+
+    /// Checks one output before the work (see the module's list) and reserves its target.
+    pub fn check(&mut self, flag: &str, path: &Path, format: Format) -> Result<Target> {
+        let shown = path.display();
+        let (target, direct) = match fs::metadata(path) {
+            Ok(m) if m.is_file() => {
+                (fs::canonicalize(path).with_context(|| format!("{flag}: {shown}"))?, false)
+            }
+            Ok(m) if m.is_dir() => bail!("{flag}: {shown} is a folder, not a file"),
+            Ok(m) if m.file_type().is_char_device() || m.file_type().is_fifo() => (path.to_path_buf(), true),
+            Ok(_) => bail!("{flag}: {shown} is not a regular file (a block device or a socket)"),
+            Err(e) if e.kind() == io::ErrorKind::NotFound => {
+                let to = follow_links(path).with_context(|| format!("{flag}: cannot write {shown}"))?;
+                let dir = folder_of(&to);
+                if !dir.is_dir() {
+                    bail!("{flag}: cannot write {shown}: the folder {} does not exist", dir.display());
+                }
+                let name = to.file_name().with_context(|| format!("{flag}: {shown} is not a file name"))?;
+                (
+                    fs::canonicalize(dir)
+                        .with_context(|| format!("{flag}: cannot write {shown}"))?
+                        .join(name),
+                    false,
+                )
+            }
+            Err(e) => bail!("{flag}: cannot write {shown}: {e}"),
+        };
+        let id = identity(&target);
+        if self.inputs.iter().any(|(p, i)| *p == target || (id.is_some() && *i == id)) {
+            bail!("{flag}: {shown} is an input of this command; write the output elsewhere");
+        }
+        if !direct && let Some(other) = self.outputs.get(&target) {
+            bail!("{flag}: {shown} is also the output of {other}; give each output its own file");
+        }
+        if !format.named_by(path) {
+            let ext = path.extension().map(|e| e.to_string_lossy().into_owned()).unwrap_or_default();
+            bail!(
+                "{flag}: {shown}: .{ext} names another format; this writes {} (give a .{} name)",
+                format.name,
+                format.extensions[0]
+            );
+        }
+        if !direct {
+            self.outputs.insert(target.clone(), flag.to_owned());
+        }
+        Ok(Target { shown: path.to_path_buf(), target, direct })
+    }
+
+    /// Checks one output and creates its temporary (or opens the device) now.
+    pub fn file(&mut self, flag: &str, path: &Path, format: Format) -> Result<Pending> {
+        let target = self.check(flag, path, format)?;
+        Pending::create(target)
+    }
+
+    /// Makes sure `dir` is a folder, creating it (and any missing parents) if need be; a
+    /// folder created here is removed again unless the plan is committed.
+    pub fn folder(&mut self, flag: &str, dir: &Path) -> Result<()> {
+        match fs::metadata(dir) {
+            Ok(m) if m.is_dir() => return Ok(()),
+            Ok(_) => bail!("{flag}: {} is not a folder", dir.display()),
+            Err(e) if e.kind() == io::ErrorKind::NotFound => {}
+            Err(e) => bail!("{flag}: cannot use the folder {}: {e}", dir.display()),
+        }
+        let mut missing = Vec::new();
+        let mut at = Some(dir);
+        while let Some(d) = at.filter(|d| !d.as_os_str().is_empty() && fs::symlink_metadata(d).is_err()) {
+            missing.push(d.to_path_buf());
+            at = d.parent();
+        }
+        for d in missing.into_iter().rev() {
+            lock(&FOLDERS).push(d.clone());
+            if let Err(e) = fs::create_dir(&d) {
+                forget(&FOLDERS, &d);
+                bail!("{flag}: cannot create the folder {}: {e}", d.display());
+            }
+            self.created.push(d);
+        }
+        Ok(())
+    }
+
+    /// Renames every written temporary onto its target, in order. A rename that fails (rare:
+    /// the temporary sits beside its target) stops here, names the file, and removes the
+    /// temporaries not yet renamed.
+    pub fn commit(mut self, written: Vec<Written>) -> Result<()> {
+        for mut w in written {
+            if let Some(tmp) = w.tmp.take() {
+                let renamed = fs::rename(&tmp, &w.target);
+                forget(&TEMPORARIES, &tmp);
+                if let Err(e) = renamed {
+                    let _ = fs::remove_file(&tmp);
+                    return Err(named(&w.shown, e).into());
+                }
+            }
+        }
+        self.committed = true;
+        for d in &self.created {
+            forget(&FOLDERS, d);
+        }
+        Ok(())
+    }
 }
 
-/// Writes a figure to `path` as a PNG, atomically.
-pub fn write_png(path: &std::path::Path, canvas: &crate::draw::Canvas) -> Result<()> {
-    write_bytes(path, &canvas.png()?)
+impl Drop for Plan {
+    fn drop(&mut self) {
+        if !self.committed {
+            for d in self.created.iter().rev() {
+                let _ = fs::remove_dir(d);
+                forget(&FOLDERS, d);
+            }
+        }
+    }
+}
+
+impl Pending {
+    /// Creates the temporary beside the target (or opens the device).
+    pub fn create(t: Target) -> Result<Pending> {
+        let Target { shown, target, direct } = t;
+        if direct {
+            let file = OpenOptions::new().write(true).open(&target).map_err(|e| named(&shown, e))?;
+            return Ok(Pending {
+                written: Written { shown, target, tmp: None },
+                writer: Some(BufWriter::new(file)),
+                failed: None,
+            });
+        }
+        let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let n = NEXT.fetch_add(1, Ordering::Relaxed);
+        let tmp = folder_of(&target).join(format!(".{name}.{}.{n}.tmp", std::process::id()));
+        lock(&TEMPORARIES).push(tmp.clone());
+        let file = match OpenOptions::new().write(true).create_new(true).open(&tmp) {
+            Ok(f) => f,
+            Err(e) => {
+                forget(&TEMPORARIES, &tmp);
+                return Err(named(&shown, e).into());
+            }
+        };
+        // A file replaced keeps its permissions.
+        if let Ok(m) = fs::metadata(&target) {
+            let _ = fs::set_permissions(&tmp, m.permissions());
+        }
+        Ok(Pending {
+            written: Written { shown, target, tmp: Some(tmp) },
+            writer: Some(BufWriter::new(file)),
+            failed: None,
+        })
+    }
+
+    /// Writes `bytes` and finishes.
+    pub fn bytes(mut self, bytes: &[u8]) -> Result<Written> {
+        self.write_all(bytes)?;
+        self.finish()
+    }
+
+    /// Flushes and closes the file: the output waits for [`Plan::commit`].
+    pub fn finish(mut self) -> Result<Written> {
+        if let Some(e) = self.failed.take() {
+            bail!("{e}");
+        }
+        if let Some(w) = self.writer.take() {
+            let file = w.into_inner().map_err(|e| named(&self.written.shown, e.into_error()))?;
+            // A full disk may show only here (delayed allocation); a device needs no sync.
+            if self.written.tmp.is_some() {
+                file.sync_data().map_err(|e| named(&self.written.shown, e))?;
+            }
+        }
+        let shown = self.written.shown.clone();
+        let target = self.written.target.clone();
+        Ok(Written { shown, target, tmp: self.written.tmp.take() })
+    }
+}
+
+impl Pending {
+    /// Names the file in an IO error and keeps the first one.
+    fn failed(&mut self, e: io::Error) -> io::Error {
+        let e = named(&self.written.shown, e);
+        self.failed.get_or_insert_with(|| e.to_string());
+        e
+    }
+}
+
+impl Write for Pending {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        let result = self.writer.as_mut().expect("written before finish").write(buf);
+        result.map_err(|e| self.failed(e))
+    }
+
+    fn flush(&mut self) -> io::Result<()> {
+        let result = self.writer.as_mut().expect("written before finish").flush();
+        result.map_err(|e| self.failed(e))
+    }
+}
+
+impl Drop for Written {
+    fn drop(&mut self) {
+        if let Some(tmp) = self.tmp.take() {
+            let _ = fs::remove_file(&tmp);
+            forget(&TEMPORARIES, &tmp);
+        }
+    }
+}
+
+/// Encodes an 8-bit image as PNG into `w` as it goes (no copy of the encoded file in memory).
+pub fn encode_png<P>(w: &mut dyn Write, image: &image::ImageBuffer<P, Vec<u8>>) -> Result<()>
+where
+    P: image::PixelWithColorType<Subpixel = u8>,
+{
+    use image::ImageEncoder;
+    image::codecs::png::PngEncoder::new(w)
+        .write_image(image.as_raw(), image.width(), image.height(), P::COLOR_TYPE)
+        .map_err(|e| match e {
+            image::ImageError::IoError(e) => anyhow::Error::from(e),
+            e => anyhow::anyhow!("cannot encode the PNG: {e}"),
+        })
+}
+
+/// Blocks SIGINT, SIGTERM and SIGHUP in every thread and starts one that waits for them: it
+/// removes this process's temporaries and the folders its plans created, then ends the process
+/// by the same signal. Call it first in `main`, before any other thread starts.
+pub fn remove_temporaries_on_interrupt() {
+    // SAFETY: plain libc calls on a zeroed sigset_t that they initialise; the waiting thread
+    // only takes the two locks, removes files, and re-raises the signal with its default action.
+    unsafe {
+        let mut set: libc::sigset_t = std::mem::zeroed();
+        libc::sigemptyset(&mut set);
+        for s in [libc::SIGINT, libc::SIGTERM, libc::SIGHUP] {
+            libc::sigaddset(&mut set, s);
+        }
+        if libc::pthread_sigmask(libc::SIG_BLOCK, &set, std::ptr::null_mut()) != 0 {
+            return;
+        }
+        let spawned = std::thread::Builder::new().name("interrupt".into()).spawn(move || {
+            let mut sig: libc::c_int = 0;
+            if libc::sigwait(&set, &mut sig) != 0 {
+                return;
+            }
+            let temporaries = lock(&TEMPORARIES);
+            for t in temporaries.iter() {
+                let _ = fs::remove_file(t);
+            }
+            for d in lock(&FOLDERS).iter().rev() {
+                let _ = fs::remove_dir(d);
+            }
+            // Keep the lists locked: no output is renamed after this point.
+            libc::signal(sig, libc::SIG_DFL);
+            let mut one: libc::sigset_t = std::mem::zeroed();
+            libc::sigemptyset(&mut one);
+            libc::sigaddset(&mut one, sig);
+            libc::pthread_sigmask(libc::SIG_UNBLOCK, &one, std::ptr::null_mut());
+            libc::raise(sig);
+            libc::_exit(128 + sig);
+        });
+        if spawned.is_err() {
+            libc::pthread_sigmask(libc::SIG_UNBLOCK, &set, std::ptr::null_mut());
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("chiaro-output-{}-{name}", std::process::id()));
+        let _ = fs::remove_dir_all(&dir);
+        fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    fn names(dir: &Path) -> Vec<String> {
+        let mut v: Vec<String> = fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn nothing_is_renamed_until_every_output_is_written() {
+        let dir = scratch("all");
+        let mut plan = Plan::new(&[]);
+        let a = plan.file("-o", &dir.join("a.png"), Format::PNG).unwrap();
+        let b = plan.file("--ids", &dir.join("b.json"), Format::JSON).unwrap();
+        let a = a.bytes(b"png").unwrap();
+        assert_eq!(names(&dir).len(), 2, "two temporaries, no output yet");
+        drop(b); // the second output failed
+        drop(a);
+        drop(plan);
+        assert!(names(&dir).is_empty(), "{:?}", names(&dir));
+
+        let mut plan = Plan::new(&[]);
+        let a = plan.file("-o", &dir.join("a.png"), Format::PNG).unwrap().bytes(b"png").unwrap();
+        let b = plan.file("--ids", &dir.join("b.json"), Format::JSON).unwrap().bytes(b"{}").unwrap();
+        plan.commit(vec![a, b]).unwrap();
+        assert_eq!(names(&dir), ["a.png", "b.json"]);
+    }
+
+    #[test]
+    fn a_created_folder_goes_again_unless_committed() {
+        let dir = scratch("folder");
+        let frames = dir.join("new/frames");
+        let mut plan = Plan::new(&[]);
+        plan.folder("-o", &frames).unwrap();
+        let f = plan.file("-o", &frames.join("frame-0000.png"), Format::PNG).unwrap().bytes(b"x").unwrap();
+        drop(f);
+        drop(plan);
+        assert!(names(&dir).is_empty());
+    }
+
+    #[test]
+    fn inputs_twins_extensions_and_folders_are_refused() {
+        let dir = scratch("refused");
+        let input = dir.join("scene.ron");
+        fs::write(&input, "()").unwrap();
+        std::os::unix::fs::symlink(&input, dir.join("link.png")).unwrap();
+        let mut plan = Plan::new(&[&input]);
+        let e = plan.check("-o", &input, Format::PNG).unwrap_err().to_string();
+        assert!(e.contains("is an input"), "{e}");
+        let e = plan.check("-o", &dir.join("link.png"), Format::PNG).unwrap_err().to_string();
+        assert!(e.contains("is an input"), "{e}");
+        plan.check("-o", &dir.join("x.png"), Format::PNG).unwrap();
+        let e = plan.check("--ids", &dir.join("./x.png"), Format::JSON).unwrap_err().to_string();
+        assert!(e.contains("also the output of -o"), "{e}");
+        let e = plan.check("-o", &dir.join("x.jpg"), Format::PNG).unwrap_err().to_string();
+        assert!(e.contains(".jpg names another format"), "{e}");
+        let e = plan.check("-o", &dir, Format::PNG).unwrap_err().to_string();
+        assert!(e.contains("is a folder"), "{e}");
+        let e = plan.check("-o", &dir.join("no/x.png"), Format::PNG).unwrap_err().to_string();
+        assert!(e.contains("does not exist"), "{e}");
+        plan.check("-o", Path::new("/dev/null"), Format::PNG).unwrap();
+    }
 }

@@ -35,7 +35,8 @@
 //! Unshaded, the z-buffer runs its fast path (the same ids as the traced reference, a tested
 //! invariant) and auto's painting choices the same rasteriser without a depth buffer.
 
-use std::path::{Path, PathBuf};
+use std::io::Write;
+use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -52,7 +53,8 @@ use clap::ValueEnum;
 use glam::DVec3;
 use serde_json::json;
 
-use crate::output::write_atomic;
+use crate::budget;
+use crate::output::{Format, Pending, Plan, Written, encode_png};
 
 /// A hidden-surface method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -169,7 +171,20 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
         args.halftone.as_deref().map(str::parse::<BilevelMethod>).transpose().context("--halftone")?;
     let halftone =
         halftone.map(|m| crate::halftone::layout(m, args.same_size).map(|l| (m, l))).transpose()?;
+    // Every output checked, and its temporary made, before the work.
+    let mut plan = Plan::new(&[&args.scene]);
+    let png = plan.file("-o", &args.output, Format::PNG)?;
+    let ids = args.ids.as_ref().map(|p| plan.file("--ids", p, Format::JSON)).transpose()?;
+    let depth = args.depth_out.as_ref().map(|p| plan.file("--depth-out", p, Format::JSON)).transpose()?;
     let scene = Scene::load(&args.scene)?;
+    let asked = budget::Asked {
+        method: args.method,
+        shaded: args.shading.is_some(),
+        halftone: halftone.map(|(m, l)| m.scale(l) as u64),
+        extra: 0,
+    };
+    budget::check(scene.viewport.width, scene.viewport.height, asked)
+        .with_context(|| args.scene.display().to_string())?;
     let options = Options { cull_back_faces: args.cull_back_faces };
     let name = || args.scene.display().to_string();
 
@@ -206,6 +221,7 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
     let mut times = Vec::with_capacity(args.repeat as usize);
     let mut result = None;
     for _ in 0..args.repeat {
+        drop(result.take()); // one frame in memory at a time
         let start = Instant::now();
         let r =
             render_once(&args, &scene, &options, shading.as_ref().map(|p| &p.shading), analysis.as_ref())?;
@@ -216,13 +232,16 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
     times.sort_by(f64::total_cmp);
     let median = times[times.len() / 2];
 
-    write_png(&args.output, &frame, halftone)?;
-    if let Some(path) = &args.ids {
-        write_json(path, &ids_json(&frame, &scene))?;
+    let mut written = vec![write_png(png, &frame, halftone)?];
+    if let Some(mut w) = ids {
+        write_ids_json(&mut w, &frame, &scene)?;
+        written.push(w.finish()?);
     }
-    if let Some(path) = &args.depth_out {
-        write_json(path, &depth_json(&frame, &scene))?;
+    if let Some(mut w) = depth {
+        write_depth_json(&mut w, &frame, &scene)?;
+        written.push(w.finish()?);
     }
+    plan.commit(written)?;
     if args.stats {
         let s = frame.stats;
         let method = args.method.to_possible_value().map(|v| v.get_name().to_owned()).unwrap_or_default();
@@ -399,43 +418,47 @@ fn visible_frame(scene: &Scene, ids: &[Option<usize>], depth: &[f64], colour: Ve
     frame
 }
 
-/// `{"width", "height", "ids"}`: the id strings row-major from the top, null for background.
-pub fn ids_json(frame: &Frame, scene: &Scene) -> serde_json::Value {
-    json!({ "width": frame.width, "height": frame.height, "ids": frame.id_names(scene) })
+/// Writes `{"width", "height", "ids"}` as it goes: the id strings row-major from the top,
+/// null for the background.
+pub fn write_ids_json(w: &mut dyn Write, frame: &Frame, scene: &Scene) -> Result<()> {
+    write!(w, "{{\"width\":{},\"height\":{},\"ids\":[", frame.width, frame.height)?;
+    for (at, &id) in frame.ids.iter().enumerate() {
+        if at > 0 {
+            w.write_all(b",")?;
+        }
+        match id {
+            BACKGROUND => w.write_all(b"null")?,
+            id => serde_json::to_writer(&mut *w, &scene.polygons[id as usize].id)?,
+        }
+    }
+    Ok(w.write_all(b"]}\n")?)
 }
 
-/// `{"width", "height", "convention", "depth"}`: null where no polygon was drawn.
-pub fn depth_json(frame: &Frame, scene: &Scene) -> serde_json::Value {
-    let w = frame.width as usize;
-    let depth: Vec<Option<f64>> = frame
-        .ids
-        .iter()
-        .enumerate()
-        .map(|(at, &id)| {
-            if id == BACKGROUND {
-                None
-            } else if let Some(&z) = frame.depth.get(at) {
-                Some(z)
-            } else {
-                // No depth buffer (auto painted): the visible polygon's plane at the centre.
-                let plane = DepthPlane::from_vertices(&scene.polygons[id as usize].vertices)?;
-                Some(plane.at_pixel((at % w) as u32, (at / w) as u32))
-            }
-        })
-        .collect();
-    json!({
-        "width": frame.width,
-        "height": frame.height,
-        "convention": format!("{:?}", scene.depth),
-        "depth": depth,
-    })
-}
-
-fn write_json(path: &Path, value: &serde_json::Value) -> Result<()> {
-    write_atomic(path, |w| {
-        serde_json::to_writer(&mut *w, value)?;
-        Ok(w.write_all(b"\n")?)
-    })
+/// Writes `{"width", "height", "convention", "depth"}` as it goes: null where no polygon was
+/// drawn.
+pub fn write_depth_json(w: &mut dyn Write, frame: &Frame, scene: &Scene) -> Result<()> {
+    let width = frame.width as usize;
+    write!(
+        w,
+        "{{\"width\":{},\"height\":{},\"convention\":\"{:?}\",\"depth\":[",
+        frame.width, frame.height, scene.depth
+    )?;
+    for (at, &id) in frame.ids.iter().enumerate() {
+        if at > 0 {
+            w.write_all(b",")?;
+        }
+        let z = if id == BACKGROUND {
+            None
+        } else if let Some(&z) = frame.depth.get(at) {
+            Some(z)
+        } else {
+            // No depth buffer (auto painted): the visible polygon's plane at the centre.
+            DepthPlane::from_vertices(&scene.polygons[id as usize].vertices)
+                .map(|plane| plane.at_pixel((at % width) as u32, (at / width) as u32))
+        };
+        serde_json::to_writer(&mut *w, &z)?;
+    }
+    Ok(w.write_all(b"]}\n")?)
 }
 
 /// The frame's colour image, 8-bit RGB: each channel `round(255·clamp(c, 0, 1))` ([`rgba8`]).
@@ -451,17 +474,14 @@ pub fn frame_image(frame: &Frame) -> Result<image::RgbImage> {
     image::RgbImage::from_raw(frame.width, frame.height, data).context("the image buffer")
 }
 
-/// The frame's colour image as PNG (halftoned when asked).
-fn write_png(path: &Path, frame: &Frame, halftone: Option<(BilevelMethod, Layout)>) -> Result<()> {
-    let image: image::DynamicImage = match halftone {
+/// The frame's colour image as PNG (halftoned when asked), into its pending output.
+fn write_png(mut png: Pending, frame: &Frame, halftone: Option<(BilevelMethod, Layout)>) -> Result<Written> {
+    match halftone {
         Some((method, layout)) => {
-            crate::halftone::halftone_image(&frame_image(frame)?.into(), method, layout)?.into()
+            let image = crate::halftone::halftone_image(&frame_image(frame)?.into(), method, layout)?;
+            encode_png(&mut png, &image)?;
         }
-        None => frame_image(frame)?.into(),
-    };
-    write_atomic(path, |w| {
-        let mut bytes = Vec::new();
-        image.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)?;
-        Ok(w.write_all(&bytes)?)
-    })
+        None => encode_png(&mut png, &frame_image(frame)?)?,
+    }
+    png.finish()
 }
