@@ -8,6 +8,7 @@ mod common;
 mod figures;
 mod halftone;
 mod motion;
+mod outputs;
 mod painter;
 mod render;
 mod replay;

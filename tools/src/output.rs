@@ -20,8 +20,10 @@
 //! cannot take the lock that guards the list safely), so a thread waits with `sigwait` instead.
 
 use std::collections::HashMap;
+use std::ffi::CString;
 use std::fs::{self, File, OpenOptions};
 use std::io::{self, BufWriter, Write};
+use std::os::unix::ffi::OsStrExt;
 use std::os::unix::fs::{FileTypeExt, MetadataExt};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -105,20 +107,44 @@ pub struct Written {
     tmp: Option<PathBuf>,
 }
 
-/// The temporaries and created folders of this process, for the interrupt handler.
-static TEMPORARIES: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
-static FOLDERS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+/// The temporaries and created folders of this process, for the interrupt and abort handlers
+/// (kept as C strings, so a handler removes them without allocating).
+static TEMPORARIES: Mutex<Vec<CString>> = Mutex::new(Vec::new());
+static FOLDERS: Mutex<Vec<CString>> = Mutex::new(Vec::new());
 /// Numbers temporaries, so two outputs with one target name never share one.
 static NEXT: AtomicUsize = AtomicUsize::new(0);
 
-fn lock(m: &Mutex<Vec<PathBuf>>) -> std::sync::MutexGuard<'_, Vec<PathBuf>> {
-    m.lock().unwrap_or_else(|e| e.into_inner())
+fn c_path(path: &Path) -> CString {
+    CString::new(path.as_os_str().as_bytes()).unwrap_or_default()
 }
 
-fn forget(m: &Mutex<Vec<PathBuf>>, path: &Path) {
-    let mut list = lock(m);
-    if let Some(i) = list.iter().rposition(|p| p == path) {
+fn remember(m: &Mutex<Vec<CString>>, path: &Path) {
+    m.lock().unwrap_or_else(|e| e.into_inner()).push(c_path(path));
+}
+
+fn forget(m: &Mutex<Vec<CString>>, path: &Path) {
+    let path = c_path(path);
+    let mut list = m.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(i) = list.iter().rposition(|p| *p == path) {
         list.swap_remove(i);
+    }
+}
+
+/// Removes every registered temporary, then the created folders (innermost first). In a
+/// signal handler: `unlink` and `rmdir` are async-signal-safe, and the lists are only tried,
+/// never waited for.
+fn remove_registered() {
+    if let Ok(list) = TEMPORARIES.try_lock() {
+        for p in list.iter() {
+            // SAFETY: a NUL-terminated path owned by the list, which is locked.
+            unsafe { libc::unlink(p.as_ptr()) };
+        }
+    }
+    if let Ok(list) = FOLDERS.try_lock() {
+        for p in list.iter().rev() {
+            // SAFETY: as above.
+            unsafe { libc::rmdir(p.as_ptr()) };
+        }
     }
 }
 
@@ -238,7 +264,7 @@ impl Plan {
             at = d.parent();
         }
         for d in missing.into_iter().rev() {
-            lock(&FOLDERS).push(d.clone());
+            remember(&FOLDERS, &d);
             if let Err(e) = fs::create_dir(&d) {
                 forget(&FOLDERS, &d);
                 bail!("{flag}: cannot create the folder {}: {e}", d.display());
@@ -251,16 +277,27 @@ impl Plan {
     /// Renames every written temporary onto its target, in order. A rename that fails (rare:
     /// the temporary sits beside its target) stops here, names the file, and removes the
     /// temporaries not yet renamed.
-    pub fn commit(mut self, written: Vec<Written>) -> Result<()> {
-        for mut w in written {
+    pub fn commit(mut self, mut written: Vec<Written>) -> Result<()> {
+        // The list is held throughout, so an interrupt waits until every rename is done.
+        let mut temporaries = TEMPORARIES.lock().unwrap_or_else(|e| e.into_inner());
+        let mut renamed = std::collections::HashSet::new();
+        let mut failed = None;
+        for w in &mut written.iter_mut() {
             if let Some(tmp) = w.tmp.take() {
-                let renamed = fs::rename(&tmp, &w.target);
-                forget(&TEMPORARIES, &tmp);
-                if let Err(e) = renamed {
+                let result = fs::rename(&tmp, &w.target);
+                renamed.insert(c_path(&tmp));
+                if let Err(e) = result {
                     let _ = fs::remove_file(&tmp);
-                    return Err(named(&w.shown, e).into());
+                    failed = Some(named(&w.shown, e));
+                    break;
                 }
             }
+        }
+        temporaries.retain(|p| !renamed.contains(p));
+        drop(temporaries);
+        drop(written); // after a failure, the temporaries not renamed are removed here
+        if let Some(e) = failed {
+            return Err(e.into());
         }
         self.committed = true;
         for d in &self.created {
@@ -296,7 +333,7 @@ impl Pending {
         let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
         let n = NEXT.fetch_add(1, Ordering::Relaxed);
         let tmp = folder_of(&target).join(format!(".{name}.{}.{n}.tmp", std::process::id()));
-        lock(&TEMPORARIES).push(tmp.clone());
+        remember(&TEMPORARIES, &tmp);
         let file = match OpenOptions::new().write(true).create_new(true).open(&tmp) {
             Ok(f) => f,
             Err(e) => {
@@ -385,11 +422,25 @@ where
 
 /// Blocks SIGINT, SIGTERM and SIGHUP in every thread and starts one that waits for them: it
 /// removes this process's temporaries and the folders its plans created, then ends the process
-/// by the same signal. Call it first in `main`, before any other thread starts.
+/// by the same signal. An abort (an allocation that fails) removes them too, from a SIGABRT
+/// handler. Call it first in `main`, before any other thread starts.
 pub fn remove_temporaries_on_interrupt() {
-    // SAFETY: plain libc calls on a zeroed sigset_t that they initialise; the waiting thread
-    // only takes the two locks, removes files, and re-raises the signal with its default action.
+    extern "C" fn on_abort(sig: libc::c_int) {
+        remove_registered();
+        // SAFETY: back to the default action, then the same signal again: the process ends.
+        unsafe {
+            libc::signal(sig, libc::SIG_DFL);
+            libc::raise(sig);
+        }
+    }
+    // SAFETY: plain libc calls on zeroed sigset_t/sigaction values that they initialise; the
+    // waiting thread only removes files and re-raises the signal with its default action.
     unsafe {
+        let mut abort: libc::sigaction = std::mem::zeroed();
+        abort.sa_sigaction = on_abort as extern "C" fn(libc::c_int) as libc::sighandler_t;
+        libc::sigemptyset(&mut abort.sa_mask);
+        libc::sigaction(libc::SIGABRT, &abort, std::ptr::null_mut());
+
         let mut set: libc::sigset_t = std::mem::zeroed();
         libc::sigemptyset(&mut set);
         for s in [libc::SIGINT, libc::SIGTERM, libc::SIGHUP] {
@@ -403,14 +454,14 @@ pub fn remove_temporaries_on_interrupt() {
             if libc::sigwait(&set, &mut sig) != 0 {
                 return;
             }
-            let temporaries = lock(&TEMPORARIES);
-            for t in temporaries.iter() {
-                let _ = fs::remove_file(t);
+            // Hold the lists: no output is renamed (commit takes the list) after this point.
+            let _temporaries = TEMPORARIES.lock().unwrap_or_else(|e| e.into_inner());
+            for p in _temporaries.iter() {
+                libc::unlink(p.as_ptr());
             }
-            for d in lock(&FOLDERS).iter().rev() {
-                let _ = fs::remove_dir(d);
+            for p in FOLDERS.lock().unwrap_or_else(|e| e.into_inner()).iter().rev() {
+                libc::rmdir(p.as_ptr());
             }
-            // Keep the lists locked: no output is renamed after this point.
             libc::signal(sig, libc::SIG_DFL);
             let mut one: libc::sigset_t = std::mem::zeroed();
             libc::sigemptyset(&mut one);

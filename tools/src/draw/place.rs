@@ -88,9 +88,14 @@ pub fn best(
         .map(|(_, i)| i)
 }
 
-/// Points every `step` pixels along the segment `a`–`b`, both ends included: a line's marks
-/// for a cost (how much of it a label would hide) or, as small boxes, for `taken`.
-pub fn along(a: (f32, f32), b: (f32, f32), step: f32) -> Vec<(f32, f32)> {
+/// Points every `step` pixels along the part of the segment `a`–`b` inside `within` (the
+/// area labels are placed in), both ends of that part included: a line's marks for a cost (how
+/// much of it a label would hide) or, as small boxes, for `taken`. Clipping first keeps the
+/// count to the area's size, however far off the canvas the segment runs (a vertex at 10⁷).
+pub fn along(a: (f32, f32), b: (f32, f32), step: f32, within: &Bounds) -> Vec<(f32, f32)> {
+    let Some((a, b)) = super::view::clip_segment(a, b, (within.x0, within.y0, within.x1, within.y1)) else {
+        return Vec::new();
+    };
     let len = (b.0 - a.0).hypot(b.1 - a.1);
     let n = (len / step.max(1.0)).ceil().max(1.0) as usize;
     (0..=n)
@@ -132,9 +137,15 @@ mod tests {
         assert_eq!(b, Bounds::new(7.0, 7.0, 13.0, 13.0));
         // Shrinking stops at the middle.
         assert_eq!(b.grow(-10.0), Bounds::new(10.0, 10.0, 10.0, 10.0));
-        let pts = along((0.0, 0.0), (10.0, 0.0), 4.0);
+        let area = Bounds::new(0.0, 0.0, 100.0, 100.0);
+        let pts = along((0.0, 0.0), (10.0, 0.0), 4.0, &area);
         assert_eq!(pts.len(), 4);
         assert_eq!((pts[0], pts[3]), ((0.0, 0.0), (10.0, 0.0)));
-        assert_eq!(along((1.0, 1.0), (1.0, 1.0), 4.0), vec![(1.0, 1.0), (1.0, 1.0)]);
+        assert_eq!(along((1.0, 1.0), (1.0, 1.0), 4.0, &area), vec![(1.0, 1.0), (1.0, 1.0)]);
+        // Only the part inside the area: 100 px of a line 10⁷ px long, in 25 steps of 4.
+        let pts = along((50.0, 0.0), (50.0, 1e7), 4.0, &area);
+        assert_eq!(pts.len(), 26);
+        assert_eq!((pts[0], pts[25]), ((50.0, 0.0), (50.0, 100.0)));
+        assert!(along((-5.0, -1.0), (1e7, -1.0), 4.0, &area).is_empty());
     }
 }

@@ -292,12 +292,13 @@ fn layout(
     let numbers: Vec<(f32, f32)> =
         order.iter().enumerate().take(painted).map(|(k, piece)| number_at(g, owner, k, piece)).collect();
     // The outlines drawn, as points a label should rather not hide.
+    let area = g.bounds();
     let outlines: Vec<(f32, f32)> = order
         .iter()
         .flat_map(|piece| {
             let pts: Vec<(f32, f32)> = piece.vertices.iter().map(|v| at(g, v.x, v.y)).collect();
             (0..pts.len())
-                .flat_map(move |i| place::along(pts[i], pts[(i + 1) % pts.len()], 6.0))
+                .flat_map(move |i| place::along(pts[i], pts[(i + 1) % pts.len()], 6.0, &area))
                 .collect::<Vec<_>>()
         })
         .collect();

@@ -242,6 +242,7 @@ pub fn draw_polygon(c: &mut Canvas, scene: &Scene, steps: &[Step], method: Metho
     // What the vertex labels keep clear of: the axis numbers, the vertices' dots, the span's
     // A and B and (Phong) the normals' arrows; and what they would rather not hide: the
     // shaded cells and the outline.
+    let area = g.bounds();
     let mut taken = g.index_bounds(SMALL - 8.0);
     taken.extend(pts.iter().map(|q| Bounds::around(*q, 8.0)));
     let ab_style = Style::new(SMALL - 4.0, ACCENT).bold();
@@ -262,7 +263,7 @@ pub fn draw_polygon(c: &mut Canvas, scene: &Scene, steps: &[Step], method: Metho
             let nv = normals.get(k).map(|n| n.normalize_or_zero()).unwrap_or_default();
             let tip = (q.0 + nv.x as f32 * 70.0, q.1 + nv.y as f32 * 70.0);
             c.arrow(*q, tip, NORMAL, 4.0, 14.0);
-            taken.extend(place::along(*q, tip, 8.0).into_iter().map(|p| Bounds::around(p, 8.0)));
+            taken.extend(place::along(*q, tip, 8.0, &area).into_iter().map(|p| Bounds::around(p, 8.0)));
         }
     }
     let shaded: Vec<Bounds> = s
@@ -279,8 +280,7 @@ pub fn draw_polygon(c: &mut Canvas, scene: &Scene, steps: &[Step], method: Metho
         })
         .collect();
     let outline: Vec<(f32, f32)> =
-        (0..pts.len()).flat_map(|i| place::along(pts[i], pts[(i + 1) % pts.len()], 6.0)).collect();
-    let area = g.bounds();
+        (0..pts.len()).flat_map(|i| place::along(pts[i], pts[(i + 1) % pts.len()], 6.0, &area)).collect();
     let style = Style::new(SMALL - 2.0, INK).bold();
     for (k, q) in pts.iter().enumerate() {
         let text = match method {
