@@ -49,7 +49,7 @@ pub fn scene(n: usize, side: u32) -> Scene {
         viewport: Viewport { width: side, height: side },
         background: DVec3::ZERO,
         depth: DepthConvention::NearIsSmall,
-        viewer: default_viewer(),
+        viewer: Some(default_viewer()),
         lights: Vec::new(),
         camera: None,
         polygons,

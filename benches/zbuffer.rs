@@ -88,7 +88,7 @@ fn spec(tris: &[[DVec3; 3]]) -> SceneSpec {
         viewport: Viewport { width: W, height: H },
         background: DVec3::ZERO,
         depth: Default::default(),
-        viewer: default_viewer(),
+        viewer: Some(default_viewer()),
         lights: Vec::new(),
         camera: None,
         polygons: tris

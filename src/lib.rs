@@ -20,6 +20,7 @@ pub mod geom;
 pub mod hidden;
 pub mod light;
 pub mod motion;
+pub mod number;
 pub mod raster;
 pub mod ron_io;
 pub mod scene;

@@ -1,5 +1,6 @@
 //! Loading cases from files, with errors as `path:line:col: message`.
 
+use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
 use super::Case;
@@ -14,24 +15,45 @@ pub fn parse_case(text: &str, path: &Path) -> Result<Case, LoadError> {
 pub fn load_case(path: &Path) -> Result<Case, LoadError> {
     parse_case(&read_text(path)?, path)
 }
-/// Every `.ron` file under `root` (or `root` itself if it is a file), sorted by path.
+
+/// Every `.ron` file under `root` (or `root` itself if it is not a folder: loading it then says
+/// what it is), sorted by path. See [`discover_all`].
 pub fn discover(root: &Path) -> std::io::Result<Vec<PathBuf>> {
+    discover_all(&[root.to_owned()])
+}
+
+/// Every `.ron` file under each root, sorted by path, each case once: folders are visited once
+/// by their canonical path (so symbolic links that loop, `ln -s . d/a`, end), and a file
+/// reached by two paths (a link, or two roots) is kept by the first of them in order.
+pub fn discover_all(roots: &[PathBuf]) -> std::io::Result<Vec<PathBuf>> {
     let mut found = Vec::new();
-    if root.is_file() {
-        found.push(root.to_owned());
-        return Ok(found);
-    }
-    let mut pending = vec![root.to_owned()];
-    while let Some(dir) = pending.pop() {
-        for entry in std::fs::read_dir(&dir)? {
-            let path = entry?.path();
-            if path.is_dir() {
-                pending.push(path);
-            } else if path.extension().is_some_and(|e| e == "ron") {
-                found.push(path);
+    let mut seen_dirs = HashSet::new();
+    for root in roots {
+        if !root.is_dir() {
+            found.push(root.to_owned());
+            continue;
+        }
+        let mut pending = vec![root.to_owned()];
+        let mut here = Vec::new();
+        while let Some(dir) = pending.pop() {
+            if !seen_dirs.insert(std::fs::canonicalize(&dir)?) {
+                continue;
+            }
+            for entry in std::fs::read_dir(&dir)? {
+                let path = entry?.path();
+                if path.is_dir() {
+                    pending.push(path);
+                } else if path.extension().is_some_and(|e| e == "ron") {
+                    here.push(path);
+                }
             }
         }
+        here.sort();
+        found.extend(here);
     }
-    found.sort();
+    // Each case once, by its canonical path (a path that cannot be resolved is kept: loading it
+    // names the problem).
+    let mut seen_files = HashSet::new();
+    found.retain(|path| std::fs::canonicalize(path).map_or(true, |c| seen_files.insert(c)));
     Ok(found)
 }

@@ -31,7 +31,7 @@ mod replay;
 pub use crate::ron_io::{LoadError, parse_ron, ron_options};
 pub use crate::value::{Value, to_value};
 pub use compare::{Difference, first_difference, floats_match};
-pub use load::{discover, load_case, parse_case};
+pub use load::{discover, discover_all, load_case, parse_case};
 pub use replay::{Expect, ExpectSteps, Family, RunError, Verdict, default_tolerance, match_steps, replay};
 
 use serde::{Deserialize, Serialize};

@@ -1,23 +1,63 @@
 //! The light sources and surface materials of a scene, as the scene file writes them, and
 //! their validation (notes, Light Sources, Ambient light, Warn Model).
 //!
-//! A scene writes lights in screen space (x right, y down, z depth) as DESIGN.md's interface
-//! section shows; [`Light::validate`] rejects what no model can use (a non-finite number, a
-//! zero direction, a negative intensity) with a [`FieldError`] that names the field, and
+//! A scene writes lights in screen space (x right, y down, z depth); [`Light::validate`]
+//! rejects what no model can use (a non-finite number, a zero direction, a negative
+//! intensity, more than [`MAX_SAMPLES`] samples) with a [`FieldError`] that names the field, and
 //! [`Material::validate`] does the same for coefficients. Normalising directions is the job
 //! of [`Lights::new`](super::Lights::new), which also says so in the trace.
 
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
+use crate::number::Short;
+
+/// The most samples one distributed light may have (`samples.0 × samples.1`): each sample is a
+/// point light evaluated at every lit pixel, so this bounds a light's cost at 4096 point lights.
+pub const MAX_SAMPLES: u64 = 4096;
+
 /// A light's intensity: one number for white light, or an RGB triple.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum Intensity {
     /// The same intensity in red, green and blue.
     Grey(f64),
     /// Per-channel intensities.
     Rgb(DVec3),
+}
+
+/// Read by hand rather than as an untagged enum, whose error ("data did not match any variant
+/// of untagged enum Intensity") names neither the field's forms nor what was found.
+impl<'de> Deserialize<'de> for Intensity {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visit;
+        impl<'de> serde::de::Visitor<'de> for Visit {
+            type Value = Intensity;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a number (white light) or an (r, g, b) triple")
+            }
+            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<Intensity, E> {
+                Ok(Intensity::Grey(v))
+            }
+            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<Intensity, E> {
+                Ok(Intensity::Grey(v as f64))
+            }
+            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<Intensity, E> {
+                Ok(Intensity::Grey(v as f64))
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Intensity, A::Error> {
+                let mut c = [0.0; 3];
+                for (k, v) in c.iter_mut().enumerate() {
+                    *v = seq.next_element()?.ok_or_else(|| serde::de::Error::invalid_length(k, &self))?;
+                }
+                if seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
+                    return Err(serde::de::Error::invalid_length(4, &self));
+                }
+                Ok(Intensity::Rgb(DVec3::from_array(c)))
+            }
+        }
+        d.deserialize_any(Visit)
+    }
 }
 
 impl Intensity {
@@ -147,13 +187,16 @@ pub enum Problem {
     #[error("is the zero vector: a direction needs a length")]
     Zero,
     /// A coefficient, exponent, intensity or size below zero.
-    #[error("is negative ({0}): it must be >= 0")]
+    #[error("is negative ({}): it must be >= 0", Short(*.0))]
     Negative(f64),
     /// A count that must be at least one.
     #[error("must be at least 1")]
     NoSamples,
+    /// More samples than a light may have (the product of the two counts).
+    #[error("{0} samples in all, over the limit of {MAX_SAMPLES} for one light")]
+    TooManySamples(u64),
     /// A pair (min, max) with min > max.
-    #[error("is empty: min {0} > max {1}")]
+    #[error("is empty: min {} > max {}", Short(*.0), Short(*.1))]
     Empty(f64, f64),
 }
 
@@ -206,13 +249,21 @@ pub fn finite(field: &str, v: DVec3) -> Result<(), FieldError> {
 /// it is found from `v` scaled by its largest component).
 pub fn direction(field: &str, v: DVec3) -> Result<(DVec3, f64), FieldError> {
     finite(field, v)?;
+    unit_and_length(v).ok_or_else(|| FieldError::new(field, Problem::Zero))
+}
+
+/// The unit vector along a finite `v` and its length, `None` for the zero vector. Exact for
+/// every finite non-zero `v`, however large or small (`(0, 0, 1e-320)` is (0, 0, 1), not a
+/// zero vector whose square underflowed), as it is found from `v` scaled by its largest
+/// component.
+pub fn unit_and_length(v: DVec3) -> Option<(DVec3, f64)> {
     let m = v.abs().max_element();
-    if m == 0.0 {
-        return Err(FieldError::new(field, Problem::Zero));
+    if m == 0.0 || !m.is_finite() {
+        return None;
     }
     let scaled = v / m; // largest component ±1: the length is in [1, √3]
     let length = scaled.length();
-    Ok((scaled / length, length * m))
+    Some((scaled / length, length * m))
 }
 
 fn intensity(i: Intensity) -> Result<(), FieldError> {
@@ -273,7 +324,12 @@ impl Light {
 impl Emitter {
     fn validate(&self) -> Result<(), FieldError> {
         let counts = |s: (u32, u32)| {
-            if s.0 == 0 || s.1 == 0 { Err(FieldError::new("samples", Problem::NoSamples)) } else { Ok(()) }
+            let all = u64::from(s.0) * u64::from(s.1);
+            match all {
+                0 => Err(FieldError::new("samples", Problem::NoSamples)),
+                n if n > MAX_SAMPLES => Err(FieldError::new("samples", Problem::TooManySamples(n))),
+                _ => Ok(()),
+            }
         };
         match *self {
             Emitter::Rectangle { corner, u, v, samples } => {

@@ -28,8 +28,9 @@ use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 use super::{Motion, MotionError, Rig, RigFrame, RigObject, finite, rotation_matrix};
-use crate::ron_io::{LoadError, parse_ron, read_text};
-use crate::scene::{Scene, SceneError, SceneSpec};
+use crate::number::Short;
+use crate::ron_io::{LoadError, locate, parse_ron, read_text};
+use crate::scene::{MAX_COORDINATE, Scene, SceneError, SceneSpec};
 use crate::trace::{MotionStep, Step, Tracer};
 
 /// The animation file as written.
@@ -63,18 +64,54 @@ pub struct AnimationObject {
 /// An animation file that cannot be run.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AnimationError {
-    /// Not readable, or not RON of the right shape.
-    #[error("{0}")]
+    /// Not readable, not RON of the right shape, or (once [`AnimationError::located`]) any
+    /// error of the file, with its line and column where there is one.
+    #[error(transparent)]
     Load(#[from] LoadError),
-    /// The scene at rest is not a valid scene.
-    #[error("scene: {0}")]
-    Scene(SceneError),
+    /// The scene at rest is not a valid scene; `at` is the field's path in the file.
+    #[error("scene: {error}")]
+    Scene { error: SceneError, at: Option<String> },
     /// A moved frame is not a valid scene (a camera's near plane, say).
-    #[error("frame {index} (t = {t}): scene: {error}")]
+    #[error("frame {index} (t = {}): scene: {error}", Short(*t))]
     Frame { index: usize, t: f64, error: SceneError },
+    /// An object's motion took it beyond any coordinate a scene may have (or to infinity): the
+    /// motion diverges, whatever the polygons then look like.
+    #[error(
+        "frame {index} (t = {}): objects[{object}] ({name:?}): motion: the pose is ({}, {}, {}), beyond the coordinate limit of ±{} (the motion diverges)",
+        Short(*t), Short(position.x), Short(position.y), Short(position.z), Short(MAX_COORDINATE)
+    )]
+    Diverged { index: usize, t: f64, object: usize, name: String, position: DVec3 },
     /// An object or a motion is wrong.
-    #[error("{0}")]
+    #[error(transparent)]
     Motion(#[from] MotionError),
+}
+
+impl AnimationError {
+    /// The error as one of the file `path` whose text is `text`: with the line and column of
+    /// the field it names, where the file writes it.
+    pub fn located(self, text: &str, path: &Path) -> AnimationError {
+        if let AnimationError::Load(_) = self {
+            return self;
+        }
+        match self.path().and_then(|p| locate(text, &p)) {
+            Some(position) => AnimationError::Load(LoadError {
+                path: path.to_owned(),
+                position: Some(position),
+                message: self.to_string(),
+            }),
+            None => AnimationError::Load(LoadError::new(path, self.to_string())),
+        }
+    }
+
+    /// Where the error is in the animation file, as a path ([`crate::ron_io::keys`]).
+    pub fn path(&self) -> Option<String> {
+        match self {
+            AnimationError::Scene { at, .. } => at.as_ref().map(|p| format!("scene.{p}")),
+            AnimationError::Diverged { object, .. } => Some(format!("objects[{object}].motion")),
+            AnimationError::Motion(e) => Some(e.field.clone()),
+            AnimationError::Load(_) | AnimationError::Frame { .. } => None,
+        }
+    }
 }
 
 /// A validated animation, ready to give frames.
@@ -96,7 +133,10 @@ impl Animation {
                 MotionError::new("duration", format!("must be positive, not {}", spec.duration)).into()
             );
         }
-        let rest = Scene::from_spec(&spec.scene).map_err(AnimationError::Scene)?;
+        let rest = Scene::from_spec(&spec.scene).map_err(|error| {
+            let at = error.path_in(&spec.scene);
+            AnimationError::Scene { error, at }
+        })?;
         let mut owner: Vec<Option<usize>> = vec![None; spec.scene.polygons.len()];
         let mut members = Vec::with_capacity(spec.objects.len());
         let mut rig_objects = Vec::with_capacity(spec.objects.len());
@@ -131,10 +171,11 @@ impl Animation {
         Ok(Animation { spec, rig, members, rest })
     }
 
-    /// Parses and validates RON text (`path` for errors only).
+    /// Parses and validates RON text (`path` for errors only); an error in the file is given
+    /// with its line and column.
     pub fn from_ron(text: &str, path: &Path, until: f64) -> Result<Animation, AnimationError> {
         let spec: AnimationSpec = parse_ron(text, path)?;
-        Animation::from_spec(spec, until)
+        Animation::from_spec(spec, until).map_err(|e| e.located(text, path))
     }
 
     /// Reads, parses and validates an animation file.
@@ -173,6 +214,15 @@ impl Animation {
     ) -> Result<(RigFrame, Scene), AnimationError> {
         tracer.emit(|| Step::Motion(MotionStep::Frame { index, t }));
         let poses = self.rig.frame(t, tracer);
+        for (object, pose) in poses.poses.iter().enumerate() {
+            if !pose.position.is_finite()
+                || !pose.rotation.is_finite()
+                || pose.position.abs().max_element() > MAX_COORDINATE
+            {
+                let name = pose.object.clone();
+                return Err(AnimationError::Diverged { index, t, object, name, position: pose.position });
+            }
+        }
         let mut spec = self.spec.scene.clone();
         for ((members, pose), object) in self.members.iter().zip(&poses.poses).zip(self.rig.objects()) {
             let turn = rotation_matrix(pose.rotation);

@@ -11,6 +11,7 @@ use super::spec::{Camera, Projection};
 use super::validate::SceneError;
 use super::{Polygon, Scene};
 use crate::geom::{Plane, split_by_plane};
+use crate::light::source::unit_and_length;
 
 /// The camera's frame: unit right, up and forward vectors.
 struct Frame {
@@ -25,12 +26,13 @@ fn camera_error(field: &'static str, message: &str) -> SceneError {
 }
 
 fn frame(cam: &Camera) -> Result<Frame, SceneError> {
-    let forward =
-        (cam.look_at - cam.eye).try_normalize().ok_or_else(|| camera_error("look_at", "equal to eye"))?;
-    let right = forward
-        .cross(cam.up)
-        .try_normalize()
-        .ok_or_else(|| camera_error("up", "parallel to the view direction"))?;
+    // Scaled to unit length by the largest component, so that an eye and a look-at 1e-320
+    // apart are a direction, not "equal".
+    let unit = |v: DVec3| unit_and_length(v).map(|(u, _)| u);
+    let forward = unit(cam.look_at - cam.eye).ok_or_else(|| camera_error("look_at", "equal to eye"))?;
+    let up = unit(cam.up).ok_or_else(|| camera_error("up", "zero length"))?;
+    let right =
+        unit(forward.cross(up)).ok_or_else(|| camera_error("up", "parallel to the view direction"))?;
     Ok(Frame { eye: cam.eye, right, up: right.cross(forward), forward })
 }
 

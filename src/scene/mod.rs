@@ -1,6 +1,6 @@
 //! The scene: what the hidden-surface and shading algorithms draw.
 //!
-//! A scene file says only what it needs (DESIGN.md, "A screen-space scene"); [`Scene::from_spec`]
+//! A scene file says only what it needs; [`Scene::from_spec`]
 //! validates it, fills the defaults and, when there is a camera, projects it to screen space.
 //! Every algorithm then works on the validated [`Scene`]: polygons with at least three distinct
 //! vertices, planar, with finite numbers and unique ids.
@@ -16,11 +16,13 @@ use serde::{Deserialize, Serialize};
 
 pub use camera::project;
 pub use spec::{Camera, PolygonSpec, Projection, SceneSpec, default_viewer};
-pub use validate::{MAX_VIEWPORT, PLANARITY_TOLERANCE, SceneError};
+pub use validate::{
+    MAX_COORDINATE, MAX_LIGHT_POINTS, MAX_VERTICES, MAX_VIEWPORT, PLANARITY_TOLERANCE, SceneError,
+};
 
 use crate::geom::Plane;
 use crate::light::{Light, Material};
-use crate::ron_io::{LoadError, parse_ron, read_text};
+use crate::ron_io::{LoadError, locate, parse_ron, read_text};
 
 /// The size of the image in pixels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -76,10 +78,11 @@ pub struct Scene {
 /// A scene file that could not be loaded: not RON, or not a valid scene.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SceneFileError {
-    #[error("{0}")]
+    #[error(transparent)]
     Load(#[from] LoadError),
-    #[error("{path}: {error}")]
-    Invalid { path: String, error: SceneError },
+    /// `position`: the line and column of the field the error names, where the file writes it.
+    #[error("{path}{}: {error}", position.map(|(l, c)| format!(":{l}:{c}")).unwrap_or_default())]
+    Invalid { path: String, position: Option<(usize, usize)>, error: SceneError },
 }
 
 impl Scene {
@@ -91,8 +94,11 @@ impl Scene {
     /// Parses and validates RON scene text; `path` is used in errors only.
     pub fn from_ron(text: &str, path: &Path) -> Result<Scene, SceneFileError> {
         let spec: SceneSpec = parse_ron(text, path)?;
-        validate::validate_owned(spec)
-            .map_err(|error| SceneFileError::Invalid { path: path.display().to_string(), error })
+        validate::validate_owned(spec).map_err(|(error, at)| SceneFileError::Invalid {
+            path: path.display().to_string(),
+            position: at.and_then(|at| locate(text, &at)),
+            error,
+        })
     }
 
     /// Reads, parses and validates a scene file.

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use super::{DepthConvention, Viewport};
 use crate::light::{Light, Material};
 
-/// A scene as the file writes it (see DESIGN.md, "A screen-space scene").
+/// A scene as the file writes it: only the viewport and the polygons are required.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SceneSpec {
@@ -18,9 +18,10 @@ pub struct SceneSpec {
     /// Default `NearIsSmall`.
     #[serde(default)]
     pub depth: DepthConvention,
-    /// Unit vector towards the viewer; default (0, 0, −1).
-    #[serde(default = "default_viewer")]
-    pub viewer: DVec3,
+    /// Unit vector towards the viewer; by default along the depth axis towards the near side:
+    /// (0, 0, −1) for `NearIsSmall`, (0, 0, 1) for `NearIsLarge` (see [`SceneSpec::viewer`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub viewer: Option<DVec3>,
     /// No lights: each polygon shows its own colour.
     #[serde(default)]
     pub lights: Vec<Light>,
@@ -34,8 +35,8 @@ impl SceneSpec {
     /// A screen-space scene of bare polygons (for tests, benchmarks and measurements): a
     /// `width` × `height` viewport, black background, no lights, no camera; polygon `i` is
     /// `"p{i}"` with the grey colour (i mod 8)/8 (so neighbours differ in an image), no
-    /// normals, no material; the viewer looks along the depth axis towards the near side
-    /// ((0, 0, −1) for `NearIsSmall`, (0, 0, 1) for `NearIsLarge`). Not validated: use
+    /// normals, no material; the default viewer (along the depth axis towards the near side).
+    /// Not validated: use
     /// [`Scene::from_spec`](super::Scene::from_spec).
     pub fn from_polygons(
         width: u32,
@@ -47,10 +48,7 @@ impl SceneSpec {
             viewport: Viewport { width, height },
             background: DVec3::ZERO,
             depth,
-            viewer: match depth {
-                DepthConvention::NearIsSmall => default_viewer(),
-                DepthConvention::NearIsLarge => DVec3::Z,
-            },
+            viewer: None,
             lights: Vec::new(),
             camera: None,
             polygons: polygons
@@ -69,7 +67,18 @@ impl SceneSpec {
     }
 }
 
-/// The viewer of a screen-space scene: towards −z.
+impl SceneSpec {
+    /// The viewer the scene gives, or the default for its depth convention: the depth test,
+    /// the painter's tests (d) and (e), back faces and V in V·R then agree on which side is near.
+    pub fn viewer(&self) -> DVec3 {
+        self.viewer.unwrap_or(match self.depth {
+            DepthConvention::NearIsSmall => default_viewer(),
+            DepthConvention::NearIsLarge => DVec3::Z,
+        })
+    }
+}
+
+/// The viewer of a screen-space `NearIsSmall` scene: towards −z.
 pub fn default_viewer() -> DVec3 {
     DVec3::new(0.0, 0.0, -1.0)
 }

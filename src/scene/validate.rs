@@ -5,11 +5,25 @@ use glam::DVec3;
 use super::spec::{PolygonSpec, SceneSpec};
 use super::{Polygon, Scene, Viewport, camera};
 use crate::geom::{Plane, bounds};
-use crate::light::Material;
+use crate::light::source::unit_and_length;
+use crate::light::{Emitter, FieldError, Light, Material};
+use crate::number::Short;
 use crate::value::{Value, to_value};
 
 /// The largest viewport side, in pixels.
 pub const MAX_VIEWPORT: u32 = 16384;
+
+/// The most vertices a scene may have, over all its polygons.
+pub const MAX_VERTICES: usize = 1_000_000;
+
+/// The largest magnitude of a coordinate (a vertex, a camera's eye or look-at): products of
+/// three coordinates (plane equations, areas, volumes) then stay far from f64's overflow at
+/// 1.8e308, so no test can mistake an overflow for a degenerate polygon.
+pub const MAX_COORDINATE: f64 = 1e50;
+
+/// The most point sources a scene's lights may add up to (a distributed light counts as its
+/// samples): each is evaluated at every lit pixel.
+pub const MAX_LIGHT_POINTS: u64 = 16384;
 
 /// A polygon is planar when no vertex is further from its Newell plane than this fraction of
 /// its bounding-box diagonal (and than this absolute distance for polygons smaller than 1).
@@ -20,16 +34,29 @@ pub const PLANARITY_TOLERANCE: f64 = 1e-6;
 pub enum SceneError {
     #[error("viewport.{field}: {value} is not between 1 and {MAX_VIEWPORT}")]
     Viewport { field: &'static str, value: u32 },
+    /// `field` as a message names it (a polygon by its id), `path` as the file writes it
+    /// (`polygons[2].vertices[1][0]`), for its line and column.
     #[error("{field}: not a finite number")]
-    NonFinite { field: String },
+    NonFinite { field: String, path: String },
+    #[error("{field}: {} is beyond the coordinate limit of ±{}", Short(*value), Short(MAX_COORDINATE))]
+    TooLarge { field: String, path: String, value: f64 },
     #[error("polygons: the scene has none")]
     NoPolygons,
+    #[error("polygons: {count} vertices in all, over the limit of {MAX_VERTICES}")]
+    TooManyVertices { count: usize },
     #[error("polygon {id:?}: vertices: {distinct} distinct vertices, a polygon needs at least 3")]
     TooFewVertices { id: String, distinct: usize },
     #[error("polygon {id:?}: vertices: all collinear (the polygon has no area)")]
     Collinear { id: String },
     #[error(
-        "polygon {id:?}: vertices: not planar (vertex {vertex} is {distance:e} from the plane, tolerance {tolerance:e})"
+        "polygon {id:?}: vertices: the signed areas of its parts cancel (zero area, but not collinear): \
+         the outline crosses itself, as a bow-tie does"
+    )]
+    AreasCancel { id: String },
+    #[error(
+        "polygon {id:?}: vertices: not planar (vertex {vertex} is {} from the plane, tolerance {})",
+        Short(*distance),
+        Short(*tolerance)
     )]
     NonPlanar { id: String, vertex: usize, distance: f64, tolerance: f64 },
     #[error("polygon {id:?}: id: used by an earlier polygon")]
@@ -40,16 +67,55 @@ pub enum SceneError {
     Count { id: String, field: &'static str, got: usize, want: usize },
     #[error("polygon {id:?}: colour and colours: give one of them, not both")]
     TwoColours { id: String },
-    #[error("{field}: {value} is outside [0, 1]")]
-    ColourRange { field: String, value: f64 },
+    #[error("{field}: {} is outside [0, 1]", Short(*value))]
+    ColourRange { field: String, path: String, value: f64 },
     #[error("polygon {id:?}: normals[{index}]: zero length")]
     ZeroNormal { id: String, index: usize },
-    #[error("polygon {id:?}: material.{field}: {value} is negative")]
+    #[error("polygon {id:?}: material.{field}: {} is negative", Short(*value))]
     NegativeMaterial { id: String, field: &'static str, value: f64 },
     #[error("viewer: zero length")]
     ZeroViewer,
     #[error("camera.{field}: {message}")]
     Camera { field: &'static str, message: String },
+    /// A light no model can use (`lights[2].direction: is the zero vector ...`).
+    #[error(transparent)]
+    Light(FieldError),
+    #[error(
+        "lights: {count} point sources in all (a distributed light counts its samples), over the limit of {MAX_LIGHT_POINTS}"
+    )]
+    TooManyLightPoints { count: u64 },
+}
+
+impl SceneError {
+    /// Where the error is in the scene file, as a path ([`crate::ron_io::keys`]), when the
+    /// file can write it: a polygon named by its id is found in `spec` by its index.
+    pub fn path_in(&self, spec: &SceneSpec) -> Option<String> {
+        let polygon = |id: &str, nth: usize, tail: &str| {
+            let i = spec.polygons.iter().enumerate().filter(|(_, p)| p.id == id).nth(nth)?.0;
+            Some(format!("polygons[{i}].{tail}"))
+        };
+        match self {
+            SceneError::Viewport { field, .. } => Some(format!("viewport.{field}")),
+            SceneError::NonFinite { path, .. }
+            | SceneError::TooLarge { path, .. }
+            | SceneError::ColourRange { path, .. } => Some(path.clone()),
+            SceneError::NoPolygons | SceneError::TooManyVertices { .. } => Some("polygons".to_owned()),
+            SceneError::TooFewVertices { id, .. }
+            | SceneError::Collinear { id }
+            | SceneError::AreasCancel { id } => polygon(id, 0, "vertices"),
+            SceneError::NonPlanar { id, vertex, .. } => polygon(id, 0, &format!("vertices[{vertex}]")),
+            SceneError::DuplicateId { id } => polygon(id, 1, "id"),
+            SceneError::EmptyId { id } => Some(format!("polygons[{}].id", id.trim_start_matches('#'))),
+            SceneError::Count { id, field, .. } => polygon(id, 0, field),
+            SceneError::TwoColours { id } => polygon(id, 0, "colours"),
+            SceneError::ZeroNormal { id, index } => polygon(id, 0, &format!("normals[{index}]")),
+            SceneError::NegativeMaterial { id, field, .. } => polygon(id, 0, &format!("material.{field}")),
+            SceneError::ZeroViewer => Some("viewer".to_owned()),
+            SceneError::Camera { field, .. } => Some(format!("camera.{field}")),
+            SceneError::Light(e) => Some(e.field.clone()),
+            SceneError::TooManyLightPoints { .. } => Some("lights".to_owned()),
+        }
+    }
 }
 
 /// Validates a spec into a screen-space scene.
@@ -59,11 +125,16 @@ pub fn validate(spec: &SceneSpec) -> Result<Scene, SceneError> {
 }
 
 /// [`validate`] for a spec the caller no longer needs (a file just parsed): its polygons'
-/// ids and vertices move into the scene instead of being copied.
-pub fn validate_owned(mut spec: SceneSpec) -> Result<Scene, SceneError> {
-    let (viewer, planes) = check(&spec)?;
+/// ids and vertices move into the scene instead of being copied. An error comes with its
+/// path in the file ([`SceneError::path_in`]).
+pub fn validate_owned(mut spec: SceneSpec) -> Result<Scene, (SceneError, Option<String>)> {
+    let located = |e: SceneError, spec: &SceneSpec| {
+        let path = e.path_in(spec);
+        (e, path)
+    };
+    let (viewer, planes) = check(&spec).map_err(|e| located(e, &spec))?;
     let polygons = std::mem::take(&mut spec.polygons);
-    assemble(&spec, viewer, polygons.into_iter().zip(planes))
+    assemble(&spec, viewer, polygons.into_iter().zip(planes)).map_err(|e| located(e, &spec))
 }
 
 /// Every check, in the order the errors are reported; on success, the unit viewer and each
@@ -73,19 +144,25 @@ fn check(spec: &SceneSpec) -> Result<(DVec3, Vec<Plane>), SceneError> {
     // one, the serialised tree to name its field (building that tree for every scene took
     // half the loading time of a 100 000-polygon scene).
     if has_non_finite(spec)
-        && let Some(field) = first_non_finite(&to_value(spec), spec)
+        && let Some((field, path)) = first_non_finite(&to_value(spec), spec)
     {
-        return Err(SceneError::NonFinite { field });
+        return Err(SceneError::NonFinite { field, path });
     }
     for (field, value) in [("width", spec.viewport.width), ("height", spec.viewport.height)] {
         if value == 0 || value > MAX_VIEWPORT {
             return Err(SceneError::Viewport { field, value });
         }
     }
-    check_colour(spec.background, || "background".to_owned())?;
-    let viewer = spec.viewer.try_normalize().ok_or(SceneError::ZeroViewer)?;
+    check_colour(spec.background, || ("background".to_owned(), "background".to_owned()))?;
+    let viewer = unit_and_length(spec.viewer()).ok_or(SceneError::ZeroViewer)?.0;
+    check_coordinates(spec)?;
+    check_lights(&spec.lights)?;
     if spec.polygons.is_empty() {
         return Err(SceneError::NoPolygons);
+    }
+    let count = spec.polygons.iter().map(|p| p.vertices.len()).sum::<usize>();
+    if count > MAX_VERTICES {
+        return Err(SceneError::TooManyVertices { count });
     }
     let mut planes = Vec::with_capacity(spec.polygons.len());
     // A set, not a scan of the earlier polygons: a 100 000-polygon scene loads in well under a second.
@@ -97,7 +174,7 @@ fn check(spec: &SceneSpec) -> Result<(DVec3, Vec<Plane>), SceneError> {
         if !seen.insert(p.id.as_str()) {
             return Err(SceneError::DuplicateId { id: p.id.clone() });
         }
-        planes.push(check_polygon(p)?);
+        planes.push(check_polygon(p, i)?);
     }
     Ok((viewer, planes))
 }
@@ -123,26 +200,75 @@ fn assemble(
     Ok(scene)
 }
 
+/// Every coordinate (vertices, the camera's eye and look-at) within ±[`MAX_COORDINATE`].
+fn check_coordinates(spec: &SceneSpec) -> Result<(), SceneError> {
+    let beyond = |v: &DVec3| v.to_array().into_iter().position(|c| c.abs() > MAX_COORDINATE);
+    let too_large =
+        |field: String, path: String, v: &DVec3, k: usize| SceneError::TooLarge { field, path, value: v[k] };
+    if let Some(cam) = &spec.camera {
+        for (name, v) in [("eye", &cam.eye), ("look_at", &cam.look_at)] {
+            if let Some(k) = beyond(v) {
+                let field = format!("camera.{name}[{k}]");
+                return Err(too_large(field.clone(), field, v, k));
+            }
+        }
+    }
+    for (i, p) in spec.polygons.iter().enumerate() {
+        for (j, v) in p.vertices.iter().enumerate() {
+            if let Some(k) = beyond(v) {
+                let field = format!("polygon {:?}: vertices[{j}][{k}]", p.id);
+                return Err(too_large(field, format!("polygons[{i}].vertices[{j}][{k}]"), v, k));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Every light usable by the model, whether or not this run shades (a scene is valid or not
+/// whatever the flags), and their samples within [`MAX_LIGHT_POINTS`] in all.
+fn check_lights(lights: &[Light]) -> Result<(), SceneError> {
+    let mut points = 0u64;
+    for (i, light) in lights.iter().enumerate() {
+        light.validate().map_err(|e| SceneError::Light(e.within(&format!("lights[{i}]"))))?;
+        points += match light {
+            Light::Ambient { .. } => 0,
+            Light::Distributed {
+                emitter: Emitter::Rectangle { samples, .. } | Emitter::Disc { samples, .. },
+                ..
+            } => u64::from(samples.0) * u64::from(samples.1),
+            _ => 1,
+        };
+    }
+    if points > MAX_LIGHT_POINTS {
+        return Err(SceneError::TooManyLightPoints { count: points });
+    }
+    Ok(())
+}
+
 /// Checks one polygon; its plane (Newell) when it is valid.
-fn check_polygon(p: &PolygonSpec) -> Result<Plane, SceneError> {
+fn check_polygon(p: &PolygonSpec, index: usize) -> Result<Plane, SceneError> {
     let id = || p.id.clone();
     let n = p.vertices.len();
-    let distinct = p.vertices.iter().enumerate().filter(|(i, v)| !p.vertices[..*i].contains(v)).count();
+    // Distinct vertices by a set of their bits (-0 counted as 0): linear, where a scan of the
+    // earlier vertices took 76 s for a 400 000-vertex polygon.
+    let key = |v: &DVec3| (*v + DVec3::ZERO).to_array().map(f64::to_bits);
+    let distinct = p.vertices.iter().map(key).collect::<std::collections::HashSet<_>>().len();
     if distinct < 3 {
         return Err(SceneError::TooFewVertices { id: id(), distinct });
     }
-    let plane = Plane::newell(&p.vertices).ok_or_else(|| SceneError::Collinear { id: id() })?;
+    let plane = Plane::newell(&p.vertices).ok_or_else(|| no_area(p))?;
     check_planar(&p.id, &p.vertices, &plane)?;
 
+    let field = |name: String| (format!("polygon {:?}: {name}", p.id), format!("polygons[{index}].{name}"));
     match (&p.colour, &p.colours) {
         (Some(_), Some(_)) => return Err(SceneError::TwoColours { id: id() }),
-        (Some(c), None) => check_colour(*c, || format!("polygon {:?}: colour", p.id))?,
+        (Some(c), None) => check_colour(*c, || field("colour".to_owned()))?,
         (None, Some(cs)) => {
             if cs.len() != n {
                 return Err(SceneError::Count { id: id(), field: "colours", got: cs.len(), want: n });
             }
             for (k, c) in cs.iter().enumerate() {
-                check_colour(*c, || format!("polygon {:?}: colours[{k}]", p.id))?;
+                check_colour(*c, || field(format!("colours[{k}]")))?;
             }
         }
         (None, None) => {}
@@ -163,6 +289,24 @@ fn check_polygon(p: &PolygonSpec) -> Result<Plane, SceneError> {
         }
     }
     Ok(plane)
+}
+
+/// Why a polygon of at least three distinct vertices has no Newell plane: its vertices are
+/// collinear, or (not collinear) the signed areas of its parts cancel, as a bow-tie's do.
+fn no_area(p: &PolygonSpec) -> SceneError {
+    let id = p.id.clone();
+    let a = p.vertices[0];
+    let far = p
+        .vertices
+        .iter()
+        .copied()
+        .max_by(|u, v| (*u - a).length_squared().total_cmp(&(*v - a).length_squared()));
+    let Some(b) = far else { return SceneError::Collinear { id } };
+    let ab = b - a;
+    // Collinear: every vertex within round-off of the line through a and its farthest vertex.
+    let tolerance = 1e-12 * ab.length_squared();
+    let collinear = p.vertices.iter().all(|&v| (v - a).cross(ab).length() <= tolerance);
+    if collinear { SceneError::Collinear { id } } else { SceneError::AreasCancel { id } }
 }
 
 /// A checked polygon with its defaults filled: one colour per vertex (the polygon's colour,
@@ -197,10 +341,14 @@ pub(super) fn check_planar(id: &str, vertices: &[DVec3], plane: &Plane) -> Resul
     Ok(())
 }
 
-/// Checks that each component of `c` is in [0, 1]; `field` names it, formatted only for an error.
-fn check_colour(c: DVec3, field: impl FnOnce() -> String) -> Result<(), SceneError> {
+/// Checks that each component of `c` is in [0, 1]; `field` names it (as a message and as a
+/// path), formatted only for an error.
+fn check_colour(c: DVec3, field: impl FnOnce() -> (String, String)) -> Result<(), SceneError> {
     match c.to_array().into_iter().find(|v| !(0.0..=1.0).contains(v)) {
-        Some(value) => Err(SceneError::ColourRange { field: field(), value }),
+        Some(value) => {
+            let (field, path) = field();
+            Err(SceneError::ColourRange { field, path, value })
+        }
         None => Ok(()),
     }
 }
@@ -219,7 +367,7 @@ fn has_non_finite(spec: &SceneSpec) -> bool {
         polygons,
     } = spec;
     !background.is_finite()
-        || !viewer.is_finite()
+        || viewer.is_some_and(|v| !v.is_finite())
         || find_non_finite(&to_value(lights)).is_some()
         || find_non_finite(&to_value(camera)).is_some()
         || polygons.iter().any(polygon_has_non_finite)
@@ -237,9 +385,9 @@ fn polygon_has_non_finite(p: &PolygonSpec) -> bool {
         })
 }
 
-/// The path of the first non-finite number in a serialised spec, with `polygons[i]` written as
-/// the polygon's id.
-fn first_non_finite(value: &Value, spec: &SceneSpec) -> Option<String> {
+/// The path of the first non-finite number in a serialised spec, as a message writes it
+/// (`polygons[i]` as the polygon's id) and as the file does.
+fn first_non_finite(value: &Value, spec: &SceneSpec) -> Option<(String, String)> {
     let mut parts = find_non_finite(value)?;
     parts.reverse();
     let mut path = String::new();
@@ -254,9 +402,9 @@ fn first_non_finite(value: &Value, spec: &SceneSpec) -> Option<String> {
         let (index, tail) = rest.split_once(']')?;
         let id = index.parse::<usize>().ok().and_then(|i| spec.polygons.get(i)).map(|p| p.id.as_str());
         let tail = tail.trim_start_matches('.');
-        return Some(format!("polygon {:?}: {tail}", id.unwrap_or(index)));
+        return Some((format!("polygon {:?}: {tail}", id.unwrap_or(index)), path.clone()));
     }
-    Some(path)
+    Some((path.clone(), path))
 }
 
 /// One step of a path into a value tree.
@@ -411,9 +559,9 @@ mod tests {
             let bad = if k % 2 == 0 { "NaN" } else { "-inf" };
             let text = format!("{}{bad}{}", &FULL[..span.start], &FULL[span.end..]);
             match Scene::from_ron(&text, Path::new("s.ron")) {
-                Err(SceneFileError::Invalid { error: super::SceneError::NonFinite { field }, .. }) => {
-                    named.push(field)
-                }
+                Err(SceneFileError::Invalid {
+                    error: super::SceneError::NonFinite { field, .. }, ..
+                }) => named.push(field),
                 other => panic!("float {k} at {span:?} made {bad}: {other:?}"),
             }
         }
@@ -443,12 +591,13 @@ mod tests {
 
     #[test]
     fn viewport_of_zero_or_too_large_is_refused() {
-        for (w, h, want) in [(0, 8, "viewport.width: 0"), (8, 16385, "viewport.height: 16385")] {
+        // The position is the value's: after "(viewport: (width: " and "..., height: ".
+        for (w, h, want) in [(0, 8, "1:20: viewport.width: 0"), (8, 16385, "1:31: viewport.height: 16385")] {
             let text = format!(
                 "(viewport: (width: {w}, height: {h}), polygons: [(id: \"A\", vertices: [(0.0, 0.0, 1.0), (4.0, 0.0, 1.0), (0.0, 4.0, 1.0)])])"
             );
             let e = Scene::from_ron(&text, Path::new("s.ron")).unwrap_err().to_string();
-            assert!(e.starts_with(&format!("s.ron: {want} is not between 1 and 16384")), "{e}");
+            assert!(e.starts_with(&format!("s.ron:{want} is not between 1 and 16384")), "{e}");
         }
     }
 

@@ -50,7 +50,7 @@ proptest! {
             viewport: Viewport { width: 64, height: 64 },
             background: DVec3::ZERO,
             depth: Default::default(),
-            viewer: default_viewer(),
+            viewer: Some(default_viewer()),
             lights: Vec::new(),
             camera: Some(Camera {
                 eye,

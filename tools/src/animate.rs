@@ -25,6 +25,10 @@ use crate::output::write_bytes;
 
 /// The most frames one run may ask for.
 const MAX_FRAMES: u32 = 10_000;
+/// The frame rates accepted: from one frame in 1000 s to 1000 frames a second (a GIF shows
+/// at most 100; each frame's time i / fps is then a delay any player can hold).
+const MIN_FPS: f64 = 0.001;
+const MAX_FPS: f64 = 1000.0;
 
 /// Arguments of `chiaro animate`.
 #[derive(clap::Args)]
@@ -66,8 +70,11 @@ enum Output {
 
 /// Runs `chiaro animate`.
 pub fn run(args: AnimateArgs) -> Result<ExitCode> {
-    if !args.fps.is_finite() || args.fps <= 0.0 {
-        bail!("--fps: must be a positive number, not {}", args.fps);
+    if !(MIN_FPS..=MAX_FPS).contains(&args.fps) {
+        bail!(
+            "--fps: {} is outside {MIN_FPS}..={MAX_FPS} frames per second",
+            chiaro::number::Short(args.fps)
+        );
     }
     let options = Render {
         method: args.method,
@@ -102,8 +109,7 @@ pub fn run(args: AnimateArgs) -> Result<ExitCode> {
         None => 1, // the animation's own check names the duration
     };
     let until = f64::from(frames - 1) / args.fps;
-    let mut animation = Animation::from_spec(spec, until)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", args.animation.display()))?;
+    let mut animation = Animation::from_spec(spec, until).map_err(|e| e.located(&text, &args.animation))?;
 
     // Every frame, in memory first.
     let mut progress = Progress::new(frames);
@@ -230,7 +236,7 @@ fn gif(images: &[RgbImage], fps: f64) -> Result<Vec<u8>> {
     {
         let mut encoder = GifEncoder::new_with_speed(&mut bytes, 10);
         encoder.set_repeat(Repeat::Infinite)?;
-        let delay = Delay::from_saturating_duration(Duration::from_secs_f64(1.0 / fps));
+        let delay = Delay::from_saturating_duration(Duration::try_from_secs_f64(1.0 / fps)?);
         for image in images {
             let rgba: RgbaImage = image::DynamicImage::ImageRgb8(image.clone()).into_rgba8();
             encoder.encode_frame(Frame::from_parts(rgba, 0, 0, delay))?;

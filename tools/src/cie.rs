@@ -14,13 +14,14 @@
 //! - `xy-to-xyz x y Y [--json]`: `X Y Z` (`{"X": .., "Y": .., "Z": ..}`).
 //!
 //! Bad input — a chromaticity outside [0, 1], x + y > 1, NaN or inf, a negative X, Y, Z or
-//! luminance, black (X + Y + Z = 0), y = 0, a malformed or outside `--white` — is one line
-//! naming the field, exit 2.
+//! luminance, black (X + Y + Z = 0), y = 0, an X or Z past the largest double, a malformed or
+//! outside `--white` — is one line naming the field, exit 2. Numbers print short (`1e308`).
 
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
 use chiaro::colour::cie::{self, Dominance, Gamut, RgbSystem, WhitePoint, Xyy};
+use chiaro::number::Short;
 use chiaro::trace::NoTrace;
 use glam::{DVec2, DVec3};
 
@@ -176,14 +177,14 @@ pub fn xyz_to_xy(args: TripleArgs) -> Result<ExitCode> {
     let v = triple(&args, ["X", "Y", "Z"], "xyz-to-xy")?;
     for (field, value) in ["X", "Y", "Z"].into_iter().zip(v) {
         if value < 0.0 {
-            bail!("{field} must not be negative, got {value}");
+            bail!("{field} must not be negative, got {}", Short(value));
         }
     }
     let c = cie::xyz_to_xyy(DVec3::from_array(v), &mut NoTrace)?;
     if args.json {
         println!("{{\"x\": {}, \"y\": {}, \"Y\": {}}}", num(c.x), num(c.y), num(c.luminance));
     } else {
-        println!("{} {} {}", c.x, c.y, c.luminance);
+        println!("{} {} {}", Short(c.x), Short(c.y), Short(c.luminance));
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -193,13 +194,13 @@ pub fn xy_to_xyz(args: TripleArgs) -> Result<ExitCode> {
     let v = triple(&args, ["x", "y", "Y"], "xy-to-xyz")?;
     let xy = cie::check_chromaticity(v[0], v[1])?;
     if v[2] < 0.0 {
-        bail!("Y must not be negative, got {}", v[2]);
+        bail!("Y must not be negative, got {}", Short(v[2]));
     }
     let xyz = cie::xyy_to_xyz(Xyy { x: xy.x, y: xy.y, luminance: v[2] }, &mut NoTrace)?;
     if args.json {
         println!("{{\"X\": {}, \"Y\": {}, \"Z\": {}}}", num(xyz.x), num(xyz.y), num(xyz.z));
     } else {
-        println!("{} {} {}", xyz.x, xyz.y, xyz.z);
+        println!("{} {} {}", Short(xyz.x), Short(xyz.y), Short(xyz.z));
     }
     Ok(ExitCode::SUCCESS)
 }

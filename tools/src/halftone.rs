@@ -54,9 +54,9 @@ pub struct HalftoneArgs {
     /// With --compare: the side of the square test images.
     #[arg(long, default_value_t = 256, requires = "compare")]
     pub size: usize,
-    /// With --compare: timed runs per method and image (the median is reported).
-    #[arg(long, default_value_t = 5, requires = "compare")]
-    pub repeat: usize,
+    /// With --compare: timed runs per method and image (the median is reported), 1 to 10 000.
+    #[arg(long, default_value_t = 5, requires = "compare", value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    pub repeat: u32,
     /// With --compare: one JSON object on stdout instead of the table.
     #[arg(long, requires = "compare")]
     pub json: bool,
@@ -65,7 +65,7 @@ pub struct HalftoneArgs {
 /// Runs `chiaro halftone`.
 pub fn run(args: HalftoneArgs) -> Result<ExitCode> {
     if args.compare {
-        return print_comparison(args.size, args.repeat, args.json);
+        return print_comparison(args.size, args.repeat as usize, args.json);
     }
     let Some(input) = args.input.as_deref() else {
         bail!("INPUT: give the image to halftone (or --compare)")
@@ -94,16 +94,18 @@ pub fn layout(method: BilevelMethod, same_size: bool) -> Result<Layout> {
     Ok(if same_size { Layout::SameSize } else { Layout::Grow })
 }
 
-/// Reads an image file as grey intensities, checking its size from the header first.
+/// Reads an image file as grey intensities (through the one input reader: a regular file of
+/// bounded size), checking its size from the header first.
 pub fn read_grey(path: &Path) -> Result<GreyImage> {
     let shown = path.display();
-    let reader = image::ImageReader::open(path)
-        .with_context(|| format!("{shown}: cannot read"))?
+    let bytes = chiaro::ron_io::read_input(path)?;
+    let not_an_image = |e: image::ImageError| {
+        anyhow::anyhow!("{shown}: not an image chiaro can read (PNG or GIF): {}", image_error(&e))
+    };
+    let reader = image::ImageReader::new(Cursor::new(bytes))
         .with_guessed_format()
         .with_context(|| format!("{shown}: cannot read"))?;
-    let decoder = reader
-        .into_decoder()
-        .map_err(|e| anyhow::anyhow!("{shown}: not an image chiaro can read (PNG or GIF): {e}"))?;
+    let decoder = reader.into_decoder().map_err(not_an_image)?;
     let (w, h) = decoder.dimensions();
     let pixels = u64::from(w) * u64::from(h);
     if w > MAX_SIDE || h > MAX_SIDE || pixels > MAX_PIXELS {
@@ -112,9 +114,32 @@ pub fn read_grey(path: &Path) -> Result<GreyImage> {
              (2048×2048) and {MAX_SIDE} per side"
         );
     }
-    let image = image::DynamicImage::from_decoder(decoder)
-        .map_err(|e| anyhow::anyhow!("{shown}: not an image chiaro can read (PNG or GIF): {e}"))?;
+    let image = image::DynamicImage::from_decoder(decoder).map_err(not_an_image)?;
     grey_of(&image).with_context(|| format!("{shown}: not a grey image"))
+}
+
+/// An image decoder's error as one readable line: the `image` crate's messages for PNG and GIF
+/// print the decoder's internal state (`Format error decoding Png: CorruptFlateStream
+/// { err: .. }`, `FormatErrors { .. }`), so only the kind of problem is kept.
+fn image_error(e: &image::ImageError) -> String {
+    use image::ImageError as E;
+    match e {
+        E::Unsupported(_) => "the format is not PNG or GIF".to_owned(),
+        E::Limits(_) => "the image is larger than the decoder allows".to_owned(),
+        E::IoError(e) if e.kind() == std::io::ErrorKind::UnexpectedEof => {
+            "the file ends early (truncated)".to_owned()
+        }
+        E::IoError(e) => e.to_string(),
+        E::Decoding(_) | E::Parameter(_) | E::Encoding(_) => {
+            let m = e.to_string();
+            let readable = m.split(['{', '(']).next().unwrap_or(&m).trim().trim_end_matches(':');
+            if readable.is_empty() {
+                "the image data is damaged".to_owned()
+            } else {
+                format!("{readable} (the image data is damaged)")
+            }
+        }
+    }
 }
 
 /// An image as grey intensities, luma / 255.

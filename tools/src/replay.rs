@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use chiaro::corpus::{discover, load_case};
+use chiaro::corpus::{discover_all, load_case};
 use chiaro::trace::write_text;
 
 /// Arguments of `chiaro replay`.
@@ -34,13 +34,12 @@ pub fn corpus_root() -> PathBuf {
 /// case could not be loaded (the others still run and are reported).
 pub fn replay(args: ReplayArgs) -> Result<ExitCode> {
     let roots = if args.paths.is_empty() { vec![corpus_root()] } else { args.paths };
-    let mut files = Vec::new();
     for root in &roots {
         if !root.exists() {
             anyhow::bail!("{}: no such file or folder", root.display());
         }
-        files.extend(discover(root).with_context(|| format!("cannot read {}", root.display()))?);
     }
+    let files = discover_all(&roots).context("cannot read a folder of cases")?;
     let (mut passed, mut failed, mut invalid) = (0, 0, 0);
     for file in &files {
         match load_case(file) {

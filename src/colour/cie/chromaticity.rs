@@ -46,14 +46,30 @@ pub fn xyz_to_xyy<T: Tracer>(xyz: DVec3, t: &mut T) -> Result<Xyy, CieError> {
     finite("X", xyz.x)?;
     finite("Y", xyz.y)?;
     finite("Z", xyz.z)?;
-    // Normalise: divide each amount by the sum X + Y + Z.
-    let sum = xyz.x + xyz.y + xyz.z;
-    if sum == 0.0 {
+    // Normalise: divide each amount by the sum X + Y + Z, all three first scaled by a power
+    // of two (exact) that brings the largest near 1, so that a sum past f64's range (X = Y = Z
+    // = 1e308) or below it still gives the ratios.
+    let (a, b) = power_of_two_near(xyz.abs().max_element());
+    let scaled = xyz * a * b;
+    let scaled_sum = scaled.x + scaled.y + scaled.z;
+    if scaled_sum == 0.0 {
         return Err(CieError::ZeroSum);
     }
-    let c = xyz / sum;
+    let c = scaled / scaled_sum;
+    let sum = scaled_sum / a / b;
     t.emit(|| Step::Cie(CieStep::Normalise { xyz: xyz.to_array(), sum, chromaticity: c.to_array() }));
     Ok(Xyy { x: c.x, y: c.y, luminance: xyz.y })
+}
+
+/// A power of two near `m`'s reciprocal, as two factors (its square root's neighbours, so that
+/// neither overflows for the smallest subnormal `m`): multiplying by them is exact and brings
+/// `m` into [0.25, 1]. (1, 1) for 0.
+fn power_of_two_near(m: f64) -> (f64, f64) {
+    if m == 0.0 {
+        return (1.0, 1.0);
+    }
+    let e = m.log2().floor() as i32 + 1;
+    (2f64.powi(-e / 2), 2f64.powi(-e + e / 2))
 }
 
 /// The chromaticity (x, y) of a colour given by X, Y, Z (see [`xyz_to_xyy`]).
@@ -72,10 +88,16 @@ pub fn xyy_to_xyz<T: Tracer>(c: Xyy, t: &mut T) -> Result<DVec3, CieError> {
     if c.y == 0.0 {
         return Err(CieError::ZeroY);
     }
-    // FromChromaticity: the third amount, then scale by Y / y.
+    // FromChromaticity: the third amount, then scale by Y / y — or, where Y / y overflows
+    // (Y = 1e308, y = 0.5), by 1 / y and then Y. An answer past the largest double (y tiny
+    // against Y) is refused, never printed as inf.
     let z = 1.0 - c.x - c.y;
     let k = c.luminance / c.y;
-    let xyz = DVec3::new(c.x * k, c.luminance, z * k);
+    let scaled = |field: &'static str, a: f64| {
+        let v = if k.is_finite() { a * k } else { a / c.y * c.luminance };
+        if v.is_finite() { Ok(v) } else { Err(CieError::Overflow { field }) }
+    };
+    let xyz = DVec3::new(scaled("X", c.x)?, c.luminance, scaled("Z", z)?);
     t.emit(|| {
         Step::Cie(CieStep::FromChromaticity {
             chromaticity: [c.x, c.y, z],
@@ -142,6 +164,35 @@ mod tests {
         assert_eq!(xy_to_xyz(DVec2::new(0.3, 0.0), 1.0), Err(CieError::ZeroY));
         assert_eq!(xy_to_xyz(DVec2::new(0.3, 0.0), 0.0), Err(CieError::ZeroY));
         assert!(matches!(chromaticity_of(DVec3::new(f64::NAN, 1.0, 1.0)), Err(CieError::NotFinite { .. })));
+    }
+
+    /// Hand calculation: X = Y = Z gives x = y = 1/3 whatever their size; 1e308 · 3 would
+    /// overflow the sum, 5e-324 · 3 is still exact in subnormals.
+    #[test]
+    fn chromaticity_at_the_ends_of_the_range() {
+        let third = 1.0 / 3.0;
+        for v in [1e308, f64::MAX, 5e-324, 1e-310, 1.0] {
+            let c = xyz_to_xyy(DVec3::splat(v), &mut NoTrace).unwrap();
+            assert!((c.x - third).abs() < 1e-15 && (c.y - third).abs() < 1e-15, "X = Y = Z = {v}: {c:?}");
+            assert_eq!(c.luminance, v);
+        }
+        // Unchanged where the sum was already in range (the scale is a power of two).
+        let c = xyz_to_xyy(DVec3::new(0.1, 0.7, 0.3), &mut NoTrace).unwrap();
+        assert_eq!((c.x, c.y), (0.1 / (0.1 + 0.7 + 0.3), 0.7 / (0.1 + 0.7 + 0.3)));
+    }
+
+    /// x/y · Y with y = 5e-324 is 6e322, past f64: refused, naming X. With Y as small as y the
+    /// answer is representable (X = 0.3·Y/y = 0.3) and given.
+    #[test]
+    fn xyz_past_the_range_is_refused_not_infinite() {
+        assert_eq!(xy_to_xyz(DVec2::new(0.3, 5e-324), 1.0), Err(CieError::Overflow { field: "X" }));
+        let xyz = xy_to_xyz(DVec2::new(0.3, 5e-324), 5e-324).unwrap();
+        assert!((xyz.x - 0.3).abs() < 1e-15 && xyz.y == 5e-324, "{xyz}");
+        // x = 0.3, y = 0.5, Y = 1e308: X = 0.6e308 is in range, Z = 0.4e308 too.
+        let xyz = xy_to_xyz(DVec2::new(0.3, 0.5), 1e308).unwrap();
+        assert!((xyz.x / 0.6e308 - 1.0).abs() < 1e-15 && (xyz.z / 0.4e308 - 1.0).abs() < 1e-15, "{xyz}");
+        // x = 0.7, y = 0.1, Y = 1e308: X = 7e308 is not.
+        assert_eq!(xy_to_xyz(DVec2::new(0.7, 0.1), 1e308), Err(CieError::Overflow { field: "X" }));
     }
 
     #[test]

@@ -29,6 +29,7 @@ pub(crate) mod models;
 pub mod rgb_system;
 pub mod white;
 
+use crate::number::Short;
 pub use chromaticity::{Xyy, check_chromaticity, chromaticity_of, xy_to_xyz, xyy_to_xyz, xyz_to_xyy};
 pub use dominant::{
     Boundary, Complement, Dominance, Method, complement, dominant_wavelength, dominant_wavelength_with,
@@ -51,7 +52,7 @@ pub enum CieError {
         value: f64,
     },
     /// A chromaticity coordinate lies outside [0, 1].
-    #[error("{field} must lie in [0, 1], got {value}")]
+    #[error("{field} must lie in [0, 1], got {}", Short(*value))]
     OutOfRange {
         /// Which coordinate.
         field: &'static str,
@@ -59,7 +60,7 @@ pub enum CieError {
         value: f64,
     },
     /// x + y > 1, so z = 1 − x − y would be negative.
-    #[error("x + y must not exceed 1 (z = 1 - x - y), got x + y = {sum}")]
+    #[error("x + y must not exceed 1 (z = 1 - x - y), got x + y = {}", Short(*sum))]
     SumAboveOne {
         /// x + y.
         sum: f64,
@@ -67,11 +68,17 @@ pub enum CieError {
     /// X + Y + Z = 0: black has no chromaticity.
     #[error("X + Y + Z = 0: black has no chromaticity")]
     ZeroSum,
+    /// X = x/y·Y or Z = z/y·Y is beyond the largest double (y tiny against Y).
+    #[error("{field} = {field_lower}/y * Y is too large for a double (y is tiny against Y)", field_lower = if *field == "X" { "x" } else { "z" })]
+    Overflow {
+        /// Which output, X or Z.
+        field: &'static str,
+    },
     /// y = 0: X = x/y·Y and Z = z/y·Y are undefined.
     #[error("y = 0: X = x/y * Y and Z = z/y * Y are undefined")]
     ZeroY,
     /// A white point that is not strictly inside the spectral locus.
-    #[error("the white point ({x}, {y}) is not strictly inside the spectral locus")]
+    #[error("the white point ({}, {}) is not strictly inside the spectral locus", Short(*x), Short(*y))]
     WhiteOutsideLocus {
         /// Its x.
         x: f64,
