@@ -6,14 +6,18 @@
 //! polygon that the viewer sees drawn counter-clockwise has a Newell normal pointing towards the
 //! viewer: the notes' "light side" rule makes the Newell normal the outward normal.
 
+mod area;
 mod overlap;
 mod plane;
 mod polygon;
+mod simple;
 mod split;
 mod triangulate;
 
-pub use overlap::{Rect, Relation, classify_rect, is_convex_xy, projections_overlap};
+pub use area::{AreaPolygon, PixelArea};
+pub use overlap::{Rect, Relation, is_convex_xy, projections_overlap};
 pub use plane::{Plane, newell_normal};
 pub use polygon::{bounds, centroid, signed_area_xy, xy};
+pub use simple::{EdgesMeet, self_intersection};
 pub use split::{PieceVertex, Side, Split, split_by_plane};
 pub use triangulate::triangulate_xy;

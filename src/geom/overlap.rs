@@ -1,7 +1,7 @@
 //! Overlap of polygons' projections on the screen: polygon against polygon (the painter's test
-//! (f)) and polygon against an axis-aligned rectangle (Warnock's four relations).
+//! (f)). (A polygon against Warnock's areas is `area.rs`.)
 //!
-//! Both are separating-axis tests (the hyperplane separation theorem): two convex shapes in the
+//! It is a separating-axis test (the hyperplane separation theorem): two convex shapes in the
 //! plane are disjoint exactly when their projections on the normal of one of their edges are.
 //! Touching counts as disjoint (the projections may share an end point): two shapes whose
 //! interiors do not meet never cover one pixel centre both under the top-left rule, because the
@@ -11,9 +11,12 @@
 //! proves the shapes disjoint) but not complete: an L and a square in its notch have no
 //! separating axis. So when it finds none and a polygon is not convex,
 //! [`projections_overlap`] cuts the non-convex ones into triangles ([`triangulate_xy`]) and
-//! asks the test of every pair: exact for simple polygons. [`classify_rect`] stays
-//! conservative for non-convex polygons (never "surrounding"), which is safe: Warnock
-//! subdivides further, so the answer stays right, only slower. (Rejected: bounding boxes as
+//! asks the test of every pair: exact for simple polygons.
+//!
+//! **Cost.** The axes test projects every vertex on every edge normal, O((n_a + n_b)²), and
+//! ear clipping is O(n³); past [`EXACT_OVERLAP_VERTICES`] the answer is "overlap" when the
+//! boxes overlap. That is safe for the painter: a failed test (f) only makes it swap or split
+//! where it need not, and the picture stays right. (Rejected: bounding boxes as
 //! the test (f) — the notes ask whether the *projections* overlap, and boxes of two triangles
 //! that share a diagonal always do.)
 
@@ -43,6 +46,10 @@ impl Rect {
         ]
     }
 }
+
+/// The most vertices of two polygons together for which [`projections_overlap`] is exact;
+/// past it, their boxes decide (conservatively).
+pub const EXACT_OVERLAP_VERTICES: usize = 256;
 
 /// The interval of `points` projected on `axis`.
 #[inline]
@@ -81,12 +88,21 @@ fn separated(a: &[DVec3], b: &[DVec3]) -> bool {
 
 /// Whether the projections of two polygons on the screen overlap (share interior points).
 ///
-/// Exact (up to rounding) for simple polygons, convex or not; for a polygon that crosses
+/// Exact (up to rounding) for simple polygons, convex or not, of at most
+/// [`EXACT_OVERLAP_VERTICES`] vertices together (past it, `true` when the boxes overlap); for a polygon that crosses
 /// itself it may answer `true` for disjoint projections (see the module docs), never `false`
 /// for overlapping ones. Polygons with fewer than three vertices or no projected area overlap
 /// nothing they only touch.
 pub fn projections_overlap(a: &[DVec3], b: &[DVec3]) -> bool {
-    if a.is_empty() || b.is_empty() || separated(a, b) {
+    if a.is_empty() || b.is_empty() {
+        return false;
+    }
+    if a.len() + b.len() > EXACT_OVERLAP_VERTICES {
+        let (alo, ahi) = (project(xy_points(a), DVec2::X), project(xy_points(a), DVec2::Y));
+        let (blo, bhi) = (project(xy_points(b), DVec2::X), project(xy_points(b), DVec2::Y));
+        return alo.1 > blo.0 && blo.1 > alo.0 && ahi.1 > bhi.0 && bhi.1 > ahi.0;
+    }
+    if separated(a, b) {
         return false;
     }
     let (convex_a, convex_b) = (is_convex_xy(a), is_convex_xy(b));
@@ -120,45 +136,6 @@ pub fn is_convex_xy(vertices: &[DVec3]) -> bool {
     pos != neg
 }
 
-/// The relation of a polygon's projection to a rectangle (closed), as in the notes' four
-/// cases. `convex` says whether the polygon's projection is convex ([`is_convex_xy`]); a
-/// non-convex polygon is never called surrounding (the answer is then `Intersecting`, which
-/// is safe: Warnock subdivides further).
-///
-/// Degenerate cases: a polygon with no projected area is never surrounding; one touching the
-/// rectangle only along its boundary is disjoint (it covers no pixel centre inside).
-pub fn classify_rect(vertices: &[DVec3], convex: bool, rect: &Rect) -> Relation {
-    let corners = rect.corners();
-    let rect_pts = corners.iter().copied();
-    // The rectangle's own axes (x and y), then the polygon's edge normals.
-    let (lo, hi) = vertices.iter().fold((DVec2::INFINITY, DVec2::NEG_INFINITY), |(lo, hi), v| {
-        (lo.min(DVec2::new(v.x, v.y)), hi.max(DVec2::new(v.x, v.y)))
-    });
-    if hi.x <= rect.x0 || lo.x >= rect.x1 || hi.y <= rect.y0 || lo.y >= rect.y1 {
-        return Relation::Disjoint;
-    }
-    if lo.x >= rect.x0 && hi.x <= rect.x1 && lo.y >= rect.y0 && hi.y <= rect.y1 {
-        return Relation::Contained;
-    }
-    let mut all_corners_inside = convex;
-    let orientation = super::signed_area_xy(vertices);
-    for axis in edge_axes(vertices) {
-        if axis == DVec2::ZERO {
-            continue;
-        }
-        let (plo, phi) = project(xy_points(vertices), axis);
-        let (rlo, rhi) = project(rect_pts.clone(), axis);
-        if phi <= rlo || rhi <= plo {
-            return Relation::Disjoint;
-        }
-        // Inside a convex polygon: within [plo, phi] on every edge normal.
-        if rlo < plo || rhi > phi {
-            all_corners_inside = false;
-        }
-    }
-    if all_corners_inside && orientation != 0.0 { Relation::Surrounding } else { Relation::Intersecting }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -187,27 +164,6 @@ mod tests {
         assert!(!projections_overlap(&notch, &l));
         let into = poly(&[(0.5, 0.5), (3.0, 1.0), (3.0, 3.0), (1.0, 3.0)]);
         assert!(projections_overlap(&l, &into));
-    }
-
-    #[test]
-    fn the_four_relations_of_a_polygon_to_a_rectangle() {
-        let rect = Rect { x0: 2.0, y0: 2.0, x1: 4.0, y1: 4.0 };
-        let big = poly(&[(0.0, 0.0), (8.0, 0.0), (8.0, 8.0), (0.0, 8.0)]);
-        let small = poly(&[(2.5, 2.5), (3.5, 2.5), (3.0, 3.5)]);
-        let across = poly(&[(3.0, 0.0), (8.0, 0.0), (8.0, 8.0), (3.0, 8.0)]);
-        let away = poly(&[(5.0, 0.0), (8.0, 0.0), (8.0, 1.0)]);
-        // A triangle whose box meets the rectangle but whose hypotenuse passes it by.
-        let diagonal = poly(&[(0.0, 0.0), (3.9, 0.0), (0.0, 3.9)]);
-        assert_eq!(classify_rect(&big, true, &rect), Relation::Surrounding);
-        assert_eq!(classify_rect(&small, true, &rect), Relation::Contained);
-        assert_eq!(classify_rect(&across, true, &rect), Relation::Intersecting);
-        assert_eq!(classify_rect(&away, true, &rect), Relation::Disjoint);
-        assert_eq!(classify_rect(&diagonal, true, &rect), Relation::Disjoint);
-        assert_eq!(
-            classify_rect(&big, false, &rect),
-            Relation::Intersecting,
-            "non-convex: never surrounding"
-        );
     }
 
     #[test]

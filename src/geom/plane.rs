@@ -27,12 +27,12 @@ impl Plane {
     }
 
     /// The plane of a polygon by Newell's method, oriented by the right-hand rule (for the
-    /// notes' counter-clockwise light side, the outward normal). `None` when the polygon has no
-    /// area (fewer than three vertices, or all collinear).
+    /// notes' counter-clockwise light side, the outward normal), through its first vertex: the
+    /// plane of `raster::DepthPlane::from_vertices`, so the depths every method draws and the
+    /// painter's side tests are of one plane. `None` when the polygon has no area (fewer than
+    /// three vertices, or all collinear).
     pub fn newell(vertices: &[DVec3]) -> Option<Plane> {
-        let n = newell_normal(vertices);
-        let centroid = vertices.iter().copied().sum::<DVec3>() / vertices.len().max(1) as f64;
-        Plane::from_point_normal(centroid, n)
+        Plane::from_point_normal(*vertices.first()?, newell_normal(vertices))
     }
 
     /// The signed distance of `p` from the plane: positive on the side the normal points to.

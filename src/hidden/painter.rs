@@ -31,10 +31,17 @@
 //! "moving this again means a cycle", and the split may have broken that cycle (kept, a stale
 //! mark on a three-polygon cycle cut through one member forbade the order the other two then
 //! needed, and one was painted over a nearer one). Splits are bounded by [`split_bound`]
-//! (8 n + 16 for n polygons, or [`PainterOptions::max_splits`]): at the bound the trace says
-//! `SplitBoundReached` and from then on P is painted wherever a split would be needed (a wrong
-//! picture, said so; corpus `split-bound-reached.ron`). So the loop ends on every input: cycles, interpenetration, coplanar and degenerate
-//! polygons. A piece whose area is below [`SLIVER_AREA`] is dropped (`SliverDropped`).
+//! (n²/2 + 8 n + 16 for n polygons, at most [`MAX_SPLITS`], or [`PainterOptions::max_splits`]):
+//! at the bound the trace says `SplitBoundReached`, `PainterStats::split_bound_reached` is set,
+//! and from then on P is painted wherever a split would be needed: a wrong picture, which the
+//! command line refuses to hand back (exit 2; corpus `split-bound-reached.ron` shows what the
+//! bound does). So the loop ends on every input: cycles, interpenetration, coplanar and
+//! degenerate polygons. A piece whose area is below [`SLIVER_AREA`] is dropped (`SliverDropped`).
+//!
+//! **How many splits.** Interpenetrating polygons need about quadratically many: n random
+//! triangles that all pierce each other in 64 × 64 pixels need about 0.1 n² splits (measured in
+//! BENCHMARKS.md, "The algorithms' limits"), so the bound grows as n²/2; each split keeps two
+//! pieces of about 0.5 kB, so [`MAX_SPLITS`] holds the sort under about 100 MB.
 //!
 //! **Ties.** Coplanar polygons (every vertex of each within the side tolerance of the other's
 //! plane) are ordered by the scene's one tie rule: at equal depth the polygon listed first
@@ -69,14 +76,25 @@ use crate::trace::{NoTrace, PainterStep, PainterTest, PieceStep, Step, Tracer};
 /// Pieces of a split with a smaller area (in square pixels, in 3-D) are dropped as slivers.
 pub const SLIVER_AREA: f64 = 1e-9;
 
-/// The side tolerance: a vertex within `SIDE_EPS · (1 + the scene's largest coordinate)` of a
-/// plane counts as on it, in tests (d) and (e) and in splitting.
+/// The side tolerance: a vertex within `SIDE_EPS · (1 + s)` of a plane counts as on it, in
+/// tests (b)–(e) and in splitting, where s is the largest coordinate magnitude of the two
+/// polygons compared (the scale of the rounding in their signed distances): a polygon far
+/// away elsewhere in the scene changes nothing ([`pair_tolerance`]).
 pub const SIDE_EPS: f64 = 1e-9;
 
-/// The most splits for `n` polygons: 8 n + 16. Cycles and interpenetration need a few splits
-/// each; the bound only stops a runaway of numerically degenerate cuts.
+/// The side tolerance of a pair whose largest coordinate magnitudes are `a` and `b`.
+pub fn pair_tolerance(a: f64, b: f64) -> f64 {
+    SIDE_EPS * (1.0 + a.max(b))
+}
+
+/// The most splits of any scene: each keeps two pieces (their vertices, cuts and names, about
+/// 0.5 kB), so the sort stays under about 100 MB.
+pub const MAX_SPLITS: usize = 200_000;
+
+/// The most splits for `n` polygons: n²/2 + 8 n + 16, at most [`MAX_SPLITS`]. Interpenetration
+/// needs about 0.1 n² (BENCHMARKS.md); the rest is room for cycles and degenerate cuts.
 pub fn split_bound(n: usize) -> usize {
-    8 * n + 16
+    n.saturating_mul(n).saturating_div(2).saturating_add(8 * n + 16).min(MAX_SPLITS)
 }
 
 /// Options of the depth sort.
@@ -166,6 +184,8 @@ struct Entry {
     kmax: f64,
     lo: DVec2,
     hi: DVec2,
+    /// The largest coordinate magnitude of its vertices (its tolerance's scale).
+    scale: f64,
     swapped: bool,
 }
 
@@ -206,7 +226,6 @@ struct Sorter<'s, T: Tracer> {
     front: Vec<usize>,
     /// Towards the viewer, in screen space.
     view: DVec3,
-    eps: f64,
     bound: usize,
     out: Vec<PaintedPiece>,
     stats: PainterStats,
@@ -228,18 +247,12 @@ pub fn depth_sort_with<T: Tracer>(
         DepthConvention::NearIsSmall => DVec3::NEG_Z,
         DepthConvention::NearIsLarge => DVec3::Z,
     };
-    let scale = scene
-        .polygons
-        .iter()
-        .flat_map(|p| p.vertices.iter())
-        .fold(0.0f64, |m, v| m.max(v.abs().max_element()));
     let mut s = Sorter {
         scene,
         entries: Vec::with_capacity(scene.polygons.len()),
         sorted: BTreeSet::new(),
         front: Vec::new(),
         view,
-        eps: SIDE_EPS * (1.0 + scale),
         bound: options.max_splits.unwrap_or_else(|| split_bound(scene.polygons.len())),
         out: Vec::with_capacity(scene.polygons.len()),
         stats: PainterStats::default(),
@@ -275,7 +288,9 @@ impl<T: Tracer> Sorter<'_, T> {
     fn entry(&self, source: usize, name: String, vertices: Vec<DVec3>, cuts: Vec<Cut>) -> Entry {
         let (mut kmin, mut kmax) = (f64::INFINITY, f64::NEG_INFINITY);
         let (mut lo, mut hi) = (DVec2::INFINITY, DVec2::NEG_INFINITY);
+        let mut scale = 0.0f64;
         for v in &vertices {
+            scale = scale.max(v.abs().max_element());
             let k = self.depth_key(v.z);
             kmin = kmin.min(k);
             kmax = kmax.max(k);
@@ -283,7 +298,7 @@ impl<T: Tracer> Sorter<'_, T> {
             hi = hi.max(DVec2::new(v.x, v.y));
         }
         let plane = self.scene.polygons[source].plane;
-        Entry { source, name, vertices, plane, cuts, kmin, kmax, lo, hi, swapped: false }
+        Entry { source, name, vertices, plane, cuts, kmin, kmax, lo, hi, scale, swapped: false }
     }
 
     fn key(&self, i: usize) -> Key {
@@ -383,7 +398,8 @@ impl<T: Tracer> Sorter<'_, T> {
 
     /// Tests (a)–(f) in order: whether one passes (Q does not obscure P).
     fn tests(&mut self, p: usize, q: usize) -> bool {
-        let (ep, eq, eps) = (&self.entries[p], &self.entries[q], self.eps);
+        let (ep, eq) = (&self.entries[p], &self.entries[q]);
+        let eps = pair_tolerance(ep.scale, eq.scale);
         let results: [(PainterTest, &dyn Fn() -> bool); 6] = [
             (PainterTest::A, &|| eq.kmax < ep.kmin),
             (PainterTest::B, &|| eq.hi.y <= ep.lo.y + eps || ep.hi.y <= eq.lo.y + eps),
@@ -433,15 +449,16 @@ impl<T: Tracer> Sorter<'_, T> {
     }
 
     fn one_side(&self, a: &Entry, b: &Entry, want: f64, tie: bool) -> bool {
+        let eps = pair_tolerance(a.scale, b.scale);
         let dist: Vec<f64> = a.vertices.iter().map(|&v| b.plane.signed_distance(v)).collect();
-        if dist.iter().all(|d| d.abs() <= self.eps) {
+        if dist.iter().all(|d| d.abs() <= eps) {
             return tie;
         }
         let s = self.viewer_side(&b.plane);
         if s == 0.0 {
             return false;
         }
-        dist.iter().all(|d| want * s * d >= -self.eps)
+        dist.iter().all(|d| want * s * d >= -eps)
     }
 
     /// Step 3b: every test failed for Q.
@@ -508,7 +525,8 @@ impl<T: Tracer> Sorter<'_, T> {
     fn try_split(&mut self, x: usize, by: usize) -> bool {
         let plane = self.entries[by].plane;
         let ex = &self.entries[x];
-        let split = split_by_plane(&ex.vertices, &plane, self.eps);
+        let eps = pair_tolerance(ex.scale, self.entries[by].scale);
+        let split = split_by_plane(&ex.vertices, &plane, eps);
         if split.side != Side::Spanning {
             return false;
         }
@@ -521,7 +539,7 @@ impl<T: Tracer> Sorter<'_, T> {
                 a: n.x + n.z * dp.dz_dx,
                 b: n.y + n.z * dp.dz_dy,
                 c: n.z * dp.z0 + plane.d,
-                tol: self.eps,
+                tol: eps,
                 negative: false,
             },
             // An edge-on source covers no pixel: any cut will do.

@@ -5,7 +5,7 @@
 //! 1. Take an **area** (`Area`): first the whole viewport, then quadrants, with the polygons the
 //!    parent area did not find disjoint.
 //! 2. **Classify** each polygon against it (`Classify`): surrounding, intersecting, contained or
-//!    disjoint ([`classify_rect`]).
+//!    disjoint ([`AreaPolygon::classify`]).
 //! 3. **Decide** (`Decide`), in the notes' order:
 //!    - every polygon disjoint: the background;
 //!    - exactly one polygon intersecting or contained (no other): background, then that polygon
@@ -26,20 +26,27 @@
 //! same picture. The recursion is bounded by the pixel size: a 1 × 1 area is never split, so its
 //! depth is at most ⌈log2 max(width, height)⌉.
 //!
+//! The relations are decided on the rasteriser's snapped outline, exactly, for convex and
+//! concave polygons alike ([`AreaPolygon`]): a surrounding polygon covers every pixel centre
+//! of the area, so filling the area with it is the z-buffer's answer there.
+//!
 //! Cost: an area stops subdividing as soon as at most one polygon meets it or a surrounding one
 //! hides the rest, so areas are visited along the visible edges (about the edges' length in
 //! pixels times the depth), not once per pixel; each area classifies only the polygons its
-//! parent kept. Limits: a non-convex polygon is never classified surrounding (the test is
-//! convex-only), so its interior is subdivided down to where another case applies.
-//! (Rejected: classifying by bounding boxes only, which calls a triangle "intersecting" every
-//! area its hypotenuse passes by and subdivides them all to pixels.)
+//! parent kept, each by the edges that crossed the parent, and a contained or intersecting
+//! polygon alone is filled row by row from its edge crossings. So an n-vertex polygon costs
+//! about n per area it reaches, not n² (a circle of 4 000 vertices and a triangle at 256 × 256:
+//! 31 s before, see BENCHMARKS.md). (Rejected: classifying by bounding boxes only, which calls
+//! a triangle "intersecting" every area its hypotenuse passes by and subdivides them all to
+//! pixels.)
 
 use serde::{Deserialize, Serialize};
 
-use crate::geom::{Rect, Relation, classify_rect, is_convex_xy};
+use crate::geom::{AreaPolygon, PixelArea, Rect, Relation};
 use crate::hidden::zbuffer::Shader;
-use crate::raster::{DepthPlane, Outline};
+use crate::raster::{DepthPlane, Outline, for_each_span_in};
 use crate::scene::{DepthConvention, Scene};
+use crate::trace::NoTrace;
 use crate::trace::{Decision, Step, Tracer, WarnockStep};
 
 /// What the subdivision did, counted (the `--stats` of `chiaro render`).
@@ -65,7 +72,7 @@ pub struct WarnockFrame {
 
 /// A polygon prepared once.
 struct Prepared {
-    convex: bool,
+    area: AreaPolygon,
     outline: Outline,
     depth: Option<DepthPlane>,
     /// Its z-extent in "far is large" units.
@@ -89,11 +96,14 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
     let prepared: Vec<Prepared> = scene
         .polygons
         .iter()
-        .map(|p| Prepared {
-            convex: is_convex_xy(&p.vertices),
-            outline: Outline::new(&p.vertices),
-            depth: DepthPlane::from_vertices(&p.vertices),
-            kmin: p.vertices.iter().map(|v| key(v.z)).fold(f64::INFINITY, f64::min),
+        .map(|p| {
+            let outline = Outline::new(&p.vertices);
+            Prepared {
+                area: AreaPolygon::new(outline.fixed()),
+                outline,
+                depth: DepthPlane::from_vertices(&p.vertices),
+                kmin: p.vertices.iter().map(|v| key(v.z)).fold(f64::INFINITY, f64::min),
+            }
         })
         .collect();
     let (vw, vh) = (scene.viewport.width, scene.viewport.height);
@@ -104,7 +114,11 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
     };
     let name = |i: usize| scene.polygons[i].id.clone();
     let root = Area { x: 0, y: 0, w: vw, h: vh, level: 0 };
-    let mut stack: Vec<(Area, Vec<usize>)> = vec![(root, (0..scene.polygons.len()).collect())];
+    // Each area with its candidates: each with its relation to the enclosing area and the
+    // edges that crossed it (a polygon surrounding an area surrounds its quadrants).
+    let all =
+        prepared.iter().enumerate().map(|(i, p)| (i, Relation::Intersecting, p.area.all_edges())).collect();
+    let mut stack: Vec<(Area, Vec<(usize, Relation, Vec<u32>)>)> = vec![(root, all)];
     while let Some((area, candidates)) = stack.pop() {
         // Step 1: the area.
         let Area { x, y, w, h, level } = area;
@@ -116,27 +130,39 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
         stats.areas_by_level[level as usize] += 1;
         // Step 2: classify.
         let rect = Rect { x0: f64::from(x), y0: f64::from(y), x1: f64::from(x + w), y1: f64::from(y + h) };
+        let pixels = PixelArea { x0: x, y0: y, x1: x + w, y1: y + h };
         let mut kept: Vec<(usize, Relation)> = Vec::new();
-        for &i in &candidates {
-            let relation = classify_rect(&scene.polygons[i].vertices, prepared[i].convex, &rect);
+        let mut crossing: Vec<Vec<u32>> = Vec::new();
+        let mut edges = Vec::new();
+        for (i, parent, from) in &candidates {
+            let i = *i;
+            let relation = match parent {
+                Relation::Surrounding => Relation::Surrounding,
+                _ => prepared[i].area.classify(from, &pixels, &mut edges),
+            };
             stats.classifications += 1;
             t.emit(|| Step::Warnock(WarnockStep::Classify { polygon: name(i), relation }));
             if relation != Relation::Disjoint {
                 kept.push((i, relation));
+                crossing.push(std::mem::take(&mut edges));
             }
         }
         // Step 3: decide.
         let fill = |frame: &mut WarnockFrame, i: usize, only_covered: bool| {
             let p = &prepared[i];
             let Some(dp) = p.depth else { return };
-            for j in y..y + h {
-                for k in x..x + w {
-                    if !only_covered || p.outline.covers(i64::from(k), i64::from(j)) {
-                        let at = j as usize * vw as usize + k as usize;
-                        frame.ids[at] = Some(i);
-                        frame.depth[at] = dp.at_pixel(k, j);
-                    }
-                }
+            let mut set = |k: u32, j: u32| {
+                let at = j as usize * vw as usize + k as usize;
+                frame.ids[at] = Some(i);
+                frame.depth[at] = dp.at_pixel(k, j);
+            };
+            if only_covered {
+                // The polygon's spans on the area's rows, clipped to its columns.
+                for_each_span_in(&p.outline, x + w, y..y + h, &mut NoTrace, |span| {
+                    (span.x_first.max(x)..=span.x_last).for_each(|k| set(k, span.y));
+                });
+            } else {
+                (y..y + h).for_each(|j| (x..x + w).for_each(|k| set(k, j)));
             }
         };
         let decision = if kept.is_empty() {
@@ -177,7 +203,8 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
         frame.stats.decisions[decision.0 as usize] += 1;
         t.emit(|| Step::Warnock(WarnockStep::Decide { decision: decision.0, polygon: decision.1.map(name) }));
         if decision.0 == Decision::Subdivide {
-            let ids: Vec<usize> = kept.iter().map(|k| k.0).collect();
+            let ids: Vec<(usize, Relation, Vec<u32>)> =
+                kept.iter().zip(crossing).map(|(&(i, relation), edges)| (i, relation, edges)).collect();
             let (wl, ht) = (w - w / 2, h - h / 2);
             let quads = [
                 Area { x, y, w: wl, h: ht, level: level + 1 },

@@ -80,8 +80,11 @@ pub fn project(scene: &mut Scene, cam: &Camera) -> Result<(), SceneError> {
     let mut projected = Vec::with_capacity(scene.polygons.len());
     for polygon in scene.polygons.drain(..) {
         let Some(clipped) = clip_to(polygon, near_plane.as_ref()) else { continue };
-        let vertices: Vec<DVec3> = clipped.world.iter().map(|&p| to_screen(p)).collect();
-        let Some(plane) = Plane::newell(&vertices) else { continue };
+        let mut vertices: Vec<DVec3> = clipped.world.iter().map(|&p| to_screen(p)).collect();
+        let Some(plane) = super::validate::onto_plane(&mut vertices).or_else(|| Plane::newell(&vertices))
+        else {
+            continue;
+        };
         projected.push(Polygon { vertices, plane, ..clipped });
     }
     scene.polygons = projected;

@@ -4,15 +4,19 @@ use glam::DVec3;
 
 use super::spec::{PolygonSpec, SceneSpec};
 use super::{Polygon, Scene, Viewport, camera};
-use crate::geom::{Plane, bounds};
+use crate::geom::{Plane, bounds, self_intersection};
 use crate::light::Material;
+use crate::raster::DepthPlane;
 use crate::value::{Value, to_value};
 
 /// The largest viewport side, in pixels.
 pub const MAX_VIEWPORT: u32 = 16384;
 
-/// A polygon is planar when no vertex is further from its Newell plane than this fraction of
-/// its bounding-box diagonal (and than this absolute distance for polygons smaller than 1).
+/// The one planarity rule: a polygon is planar when no vertex is further from its plane
+/// (Newell's normal through its first vertex) than this fraction of its bounding-box diagonal
+/// (and than this absolute distance for polygons smaller than 1). A planar polygon is then
+/// taken as that plane: each vertex's depth is moved onto it ([`onto_plane`]), so the
+/// z-buffer, the painter's and Warnock see one polygon.
 pub const PLANARITY_TOLERANCE: f64 = 1e-6;
 
 /// Why a scene is not valid. The messages name the polygon and the field.
@@ -28,6 +32,10 @@ pub enum SceneError {
     TooFewVertices { id: String, distinct: usize },
     #[error("polygon {id:?}: vertices: all collinear (the polygon has no area)")]
     Collinear { id: String },
+    #[error(
+        "polygon {id:?}: vertices: self-intersecting (the edge from vertex {first} meets the edge from vertex {second})"
+    )]
+    SelfIntersecting { id: String, first: usize, second: usize },
     #[error(
         "polygon {id:?}: vertices: not planar (vertex {vertex} is {distance:e} from the plane, tolerance {tolerance:e})"
     )]
@@ -131,6 +139,9 @@ fn check_polygon(p: &PolygonSpec) -> Result<Plane, SceneError> {
     if distinct < 3 {
         return Err(SceneError::TooFewVertices { id: id(), distinct });
     }
+    if let Some(meet) = self_intersection(&p.vertices) {
+        return Err(SceneError::SelfIntersecting { id: id(), first: meet.first, second: meet.second });
+    }
     let plane = Plane::newell(&p.vertices).ok_or_else(|| SceneError::Collinear { id: id() })?;
     check_planar(&p.id, &p.vertices, &plane)?;
 
@@ -166,22 +177,39 @@ fn check_polygon(p: &PolygonSpec) -> Result<Plane, SceneError> {
 }
 
 /// A checked polygon with its defaults filled: one colour per vertex (the polygon's colour,
-/// or white when it gives none).
+/// or white when it gives none), its vertices on its plane.
 fn polygon(p: PolygonSpec, plane: Plane) -> Polygon {
     let n = p.vertices.len();
+    let world = p.vertices.clone();
+    let mut vertices = p.vertices;
+    let plane = onto_plane(&mut vertices).unwrap_or(plane);
     Polygon {
         colours: match (p.colour, p.colours) {
             (Some(c), _) => vec![c; n],
             (None, Some(cs)) => cs,
             (None, None) => vec![DVec3::ONE; n],
         },
-        world: p.vertices.clone(),
+        world,
         id: p.id,
-        vertices: p.vertices,
+        vertices,
         normals: p.normals,
         material: p.material,
         plane,
     }
+}
+
+/// Moves each vertex's depth z onto the polygon's plane at its (x, y), the plane every method
+/// takes depths from ([`DepthPlane::from_vertices`]): the outline on the screen is unchanged,
+/// and a vertex moves by at most the planarity tolerance over the plane's slope. So the
+/// painter's tests on the vertices and the z-buffer's and Warnock's depths on the plane agree
+/// about a polygon that is planar only within the tolerance. Returns the plane of the moved
+/// vertices; `None` (nothing moved) for a polygon edge-on to the screen.
+pub(crate) fn onto_plane(vertices: &mut [DVec3]) -> Option<Plane> {
+    let depth = DepthPlane::from_vertices(vertices)?;
+    for v in vertices.iter_mut() {
+        v.z = depth.at(v.x, v.y);
+    }
+    Plane::newell(vertices)
 }
 
 /// Checks that every vertex lies on the plane within [`PLANARITY_TOLERANCE`].

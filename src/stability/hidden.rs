@@ -284,7 +284,7 @@ pub fn painter_cycles() -> Table {
          the tilt per pixel along each; with a tiny tilt the sticks are nearly coplanar), two \
          triangles that pierce each other (planes sloping by ± the slope per pixel in x), and the \
          twenty random triangles of the jitter table. The sort must split to break each cycle. \
-         It always terminates (splits are bounded by 8 n + 16); *differ* counts the pixels where \
+         It always terminates (splits are bounded by n²/2 + 8 n + 16); *differ* counts the pixels where \
          the picture is not the z-buffer's. Where the sticks' depths differ by less than the \
          painter's side tolerance (a vertex within 1e-9 · (1 + the largest coordinate), here \
          about 1e-7, of a plane is on it), tests (d) and (e) take them for coplanar and the tie \

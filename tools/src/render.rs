@@ -352,6 +352,14 @@ pub fn render_frame<T: Tracer>(
                 Some(sh) => painter::painter_shaded(scene, &mut stage(sh), t),
                 None => (painter::painter(scene, t), Vec::new()),
             };
+            if f.stats.split_bound_reached {
+                anyhow::bail!(
+                    "--method painter: the depth sort reached its bound of {} splits for {} polygons, so its \
+                     picture would be wrong (the polygons interpenetrate too much); use --method zbuffer or warnock",
+                    painter::split_bound(scene.polygons.len()),
+                    scene.polygons.len()
+                );
+            }
             (visible_frame(scene, &f.ids, &f.depth, colour), serde_json::to_value(&f.stats)?)
         }
         Method::Warnock => {
