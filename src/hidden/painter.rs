@@ -67,7 +67,7 @@ use std::collections::BTreeSet;
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
-use crate::geom::{Plane, Side, newell_normal, projections_overlap, split_by_plane};
+use crate::geom::{Plane, Side, newell_normal, projections_overlap, side_tolerance, split_by_plane};
 use crate::hidden::zbuffer::{Fragment, Shader};
 use crate::raster::{DepthPlane, Outline, for_each_span};
 use crate::scene::{DepthConvention, Scene};
@@ -82,9 +82,10 @@ pub const SLIVER_AREA: f64 = 1e-9;
 /// away elsewhere in the scene changes nothing ([`pair_tolerance`]).
 pub const SIDE_EPS: f64 = 1e-9;
 
-/// The side tolerance of a pair whose largest coordinate magnitudes are `a` and `b`.
+/// The side tolerance of a pair whose largest coordinate magnitudes are `a` and `b`
+/// ([`side_tolerance`] of the larger).
 pub fn pair_tolerance(a: f64, b: f64) -> f64 {
-    SIDE_EPS * (1.0 + a.max(b))
+    side_tolerance(a.max(b))
 }
 
 /// The most splits of any scene: each keeps two pieces (their vertices, cuts and names, about

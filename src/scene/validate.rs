@@ -4,7 +4,7 @@ use glam::DVec3;
 
 use super::spec::{PolygonSpec, SceneSpec};
 use super::{Polygon, Scene, Viewport, camera};
-use crate::geom::{Plane, bounds, self_intersection};
+use crate::geom::{Plane, bounds, self_intersection, side_tolerance};
 use crate::light::Material;
 use crate::raster::DepthPlane;
 use crate::value::{Value, to_value};
@@ -203,9 +203,16 @@ fn polygon(p: PolygonSpec, plane: Plane) -> Polygon {
 /// and a vertex moves by at most the planarity tolerance over the plane's slope. So the
 /// painter's tests on the vertices and the z-buffer's and Warnock's depths on the plane agree
 /// about a polygon that is planar only within the tolerance. Returns the plane of the moved
-/// vertices; `None` (nothing moved) for a polygon edge-on to the screen.
+/// vertices; `None` (nothing moved) for a polygon edge-on to the screen. A polygon planar up
+/// to rounding ([`side_tolerance`]) is left as it is, so vertices that polygons share stay
+/// equal (a closed solid stays closed).
 pub(crate) fn onto_plane(vertices: &mut [DVec3]) -> Option<Plane> {
     let depth = DepthPlane::from_vertices(vertices)?;
+    let plane = Plane::newell(vertices)?;
+    let scale = vertices.iter().fold(0.0f64, |m, v| m.max(v.abs().max_element()));
+    if vertices.iter().all(|&v| plane.signed_distance(v).abs() <= side_tolerance(scale)) {
+        return Some(plane);
+    }
     for v in vertices.iter_mut() {
         v.z = depth.at(v.x, v.y);
     }
