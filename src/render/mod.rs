@@ -224,7 +224,7 @@ pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Ans
         }
         Method::Warnock => {
             let (drawn, counts) = drawn(scene, request.cull_back_faces, t);
-            let f = warnock::warnock_of(scene, drawn, t);
+            let f = warnock::warnock_of(scene, &drawn, t);
             let colour = match &mut Stage::of(scene, request.colouring) {
                 Stage::Own(_) => Vec::new(),
                 stage => deferred::shade_visible(scene, &f.ids, &f.depth, stage, t),

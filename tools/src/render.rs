@@ -20,23 +20,24 @@
 //!   cannot write);
 //! - `--stats`: one JSON object on stdout ([`crate::render_stats`], documented in the README).
 
-use std::path::{Path, PathBuf};
+use std::io::Write;
+use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use chiaro::hidden::auto;
-use chiaro::hidden::painter::PainterOptions;
+use chiaro::hidden::painter::{self, PainterOptions};
 use chiaro::hidden::zbuffer::BACKGROUND;
 use chiaro::light::Overflow;
-use chiaro::render::{self, Answer, Colouring, Outputs, Request};
+use chiaro::render::{self, Answer, Colouring, Outputs, Report, Request};
 use chiaro::scene::{DepthConvention, Scene};
 use chiaro::shade::{self, BilevelMethod};
 use chiaro::trace::NoTrace;
 use clap::ValueEnum;
-use serde_json::json;
 
-use crate::output::{write_atomic, write_bytes};
+use crate::budget;
+use crate::output::{Format, Plan, encode_png};
 
 /// A hidden-surface method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -212,9 +213,22 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
         args.halftone.as_deref().map(str::parse::<BilevelMethod>).transpose().context("--halftone")?;
     let halftone =
         halftone.map(|m| crate::halftone::layout(m, args.same_size).map(|l| (m, l))).transpose()?;
+    // Every output checked, and its temporary made, before the work.
+    let mut plan = Plan::new(&[&args.scene]);
+    let png = plan.file("-o", &args.output, Format::PNG)?;
+    let ids = args.ids.as_ref().map(|p| plan.file("--ids", p, Format::JSON)).transpose()?;
+    let depth = args.depth_out.as_ref().map(|p| plan.file("--depth-out", p, Format::JSON)).transpose()?;
     let start = Instant::now();
     let scene = Scene::load(&args.scene)?;
     let load_seconds = start.elapsed().as_secs_f64();
+    let asked = budget::Asked {
+        method: args.method,
+        shaded: args.shading.is_some(),
+        halftone: halftone.map(|(m, l)| m.scale(l) as u64),
+        extra: 0,
+    };
+    budget::check(scene.viewport.width, scene.viewport.height, asked)
+        .with_context(|| args.scene.display().to_string())?;
     let name = || args.scene.display().to_string();
     let shading =
         prepare_shading(&scene, args.shading, args.tolerance, args.cull_back_faces).with_context(name)?;
@@ -238,32 +252,39 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
     let mut times = Vec::with_capacity(args.repeat as usize);
     let mut answer = None;
     for _ in 0..args.repeat {
+        drop(answer.take()); // one frame in memory at a time
         let start = Instant::now();
         answer = Some(render::render(&scene, &request, &mut NoTrace));
         times.push(start.elapsed().as_secs_f64());
     }
-    let answer = answer.context("no render")?;
+    let answer = checked(answer.context("no render")?)?;
     times.sort_by(f64::total_cmp);
     let render_seconds = times[times.len() / 2];
 
+    // The PNG's bytes (timed apart from writing them).
     let start = Instant::now();
-    let png = match halftone {
+    let mut bytes = Vec::new();
+    match halftone {
         Some((method, layout)) => {
             let colour = answer.colour.as_deref().context("the colour buffer")?;
             let bilevel =
                 render::halftone(colour, answer.width, answer.height, method, layout, &mut NoTrace)?;
-            crate::halftone::bilevel_png(&bilevel)?
+            encode_png(&mut bytes, &crate::halftone::bilevel_grey8(&bilevel)?)?;
         }
-        None => png_rgba8(answer.width, answer.height, answer.image.as_deref().context("the image")?)?,
-    };
+        None => encode_png(&mut bytes, &rgb_image(&answer)?)?,
+    }
     let encode_seconds = start.elapsed().as_secs_f64();
-    write_bytes(&args.output, &png)?;
-    if let Some(path) = &args.ids {
-        write_json(path, &ids_json(&answer, &scene))?;
+    let mut written = vec![png.bytes(&bytes)?];
+    drop(bytes);
+    if let Some(mut w) = ids {
+        write_ids_json(&mut w, &answer, &scene)?;
+        written.push(w.finish()?);
     }
-    if let Some(path) = &args.depth_out {
-        write_json(path, &depth_json(&answer, scene.depth))?;
+    if let Some(mut w) = depth {
+        write_depth_json(&mut w, &answer, scene.depth)?;
+        written.push(w.finish()?);
     }
+    plan.commit(written)?;
     if args.stats {
         let times = crate::render_stats::Times {
             repeat: args.repeat,
@@ -287,60 +308,63 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// `{"width", "height", "ids"}`: the id strings row-major from the top, null for background.
-pub fn ids_json(answer: &Answer, scene: &Scene) -> serde_json::Value {
-    let names: Vec<Option<&str>> = answer
-        .ids
-        .iter()
-        .flatten()
-        .map(|&i| (i != BACKGROUND).then(|| scene.polygons[i as usize].id.as_str()))
-        .collect();
-    json!({ "width": answer.width, "height": answer.height, "ids": names })
+/// The answer, unless the method reached a limit that makes its picture wrong: the painter's
+/// split bound.
+pub fn checked(answer: Answer) -> Result<Answer> {
+    if let Report::Painter(p) = &answer.report
+        && p.split_bound_reached
+    {
+        let c = answer.counts;
+        let drawn = (c.polygons - c.culled - c.edge_on) as usize;
+        bail!(
+            "--method painter: the depth sort reached its bound of {} splits for {drawn} polygons, so its \
+             picture would be wrong (the polygons interpenetrate too much); use --method zbuffer or warnock",
+            painter::split_bound(drawn),
+        );
+    }
+    Ok(answer)
 }
 
-/// `{"width", "height", "convention", "depth"}`: null where no polygon shows.
-pub fn depth_json(answer: &Answer, convention: DepthConvention) -> serde_json::Value {
-    // The background's depth is the farthest, ±∞; every polygon's is finite.
-    let depth: Vec<Option<f64>> =
-        answer.depth.iter().flatten().map(|&z| z.is_finite().then_some(z)).collect();
+/// The answer's 8-bit image as RGB (alpha is always 255).
+pub fn rgb_image(answer: &Answer) -> Result<image::RgbImage> {
+    let image = answer.image.as_deref().context("the image")?;
+    let rgb: Vec<u8> = image.iter().flat_map(|&[r, g, b, _]| [r, g, b]).collect();
+    image::RgbImage::from_raw(answer.width, answer.height, rgb).context("the image buffer")
+}
+
+/// Writes `{"width", "height", "ids"}` as it goes: the id strings row-major from the top,
+/// null for the background.
+pub fn write_ids_json(w: &mut dyn Write, answer: &Answer, scene: &Scene) -> Result<()> {
+    write!(w, "{{\"width\":{},\"height\":{},\"ids\":[", answer.width, answer.height)?;
+    for (at, &id) in answer.ids.iter().flatten().enumerate() {
+        if at > 0 {
+            w.write_all(b",")?;
+        }
+        match id {
+            BACKGROUND => w.write_all(b"null")?,
+            id => serde_json::to_writer(&mut *w, &scene.polygons[id as usize].id)?,
+        }
+    }
+    Ok(w.write_all(b"]}\n")?)
+}
+
+/// Writes `{"width", "height", "convention", "depth"}` as it goes: null for the background,
+/// whose depth is the farthest, ±∞ (every polygon's is finite).
+pub fn write_depth_json(w: &mut dyn Write, answer: &Answer, convention: DepthConvention) -> Result<()> {
     let convention = match convention {
         DepthConvention::NearIsSmall => "NearIsSmall",
         DepthConvention::NearIsLarge => "NearIsLarge",
     };
-    json!({
-        "width": answer.width,
-        "height": answer.height,
-        "convention": convention,
-        "depth": depth,
-    })
-}
-
-fn write_json(path: &Path, value: &serde_json::Value) -> Result<()> {
-    write_atomic(path, |w| {
-        serde_json::to_writer(&mut *w, value)?;
-        Ok(w.write_all(b"\n")?)
-    })
-}
-
-/// An 8-bit RGBA image as an 8-bit RGB PNG (alpha is always 255): the one PNG encoder of
-/// rendered frames (`chiaro render`, each frame of `chiaro animate`).
-pub fn png_rgba8(width: u32, height: u32, image: &[chiaro::hidden::zbuffer::Rgba8]) -> Result<Vec<u8>> {
-    let rgb: Vec<u8> = image.iter().flat_map(|&[r, g, b, _]| [r, g, b]).collect();
-    png_rgb8(width, height, &rgb)
-}
-
-/// 8-bit RGB pixels (row-major from the top row) as PNG: fast compression with adaptive
-/// filters, which keeps the encoding small beside the render (BENCHMARKS.md).
-pub fn png_rgb8(width: u32, height: u32, rgb: &[u8]) -> Result<Vec<u8>> {
-    use image::ImageEncoder;
-    let mut bytes = Vec::new();
-    let encoder = image::codecs::png::PngEncoder::new_with_quality(
-        &mut bytes,
-        image::codecs::png::CompressionType::Fast,
-        image::codecs::png::FilterType::Adaptive,
-    );
-    encoder
-        .write_image(rgb, width, height, image::ExtendedColorType::Rgb8)
-        .context("cannot encode the PNG")?;
-    Ok(bytes)
+    write!(
+        w,
+        "{{\"width\":{},\"height\":{},\"convention\":\"{convention}\",\"depth\":[",
+        answer.width, answer.height
+    )?;
+    for (at, &z) in answer.depth.iter().flatten().enumerate() {
+        if at > 0 {
+            w.write_all(b",")?;
+        }
+        serde_json::to_writer(&mut *w, &z.is_finite().then_some(z))?;
+    }
+    Ok(w.write_all(b"]}\n")?)
 }
