@@ -1,7 +1,7 @@
 //! The z-buffer's 1920×1080 benchmark scenes (`benches/zbuffer.rs`, `benches/command.rs`, and
 //! `scripts/time-render.py`, which draws the same triangles with the same generator).
 
-use chiaro::scene::{PolygonSpec, SceneSpec, Viewport, default_viewer};
+use chiaro::scene::{DepthConvention, SceneSpec};
 use glam::DVec3;
 
 /// The viewport's width.
@@ -49,28 +49,15 @@ pub fn colour(i: usize) -> DVec3 {
     DVec3::new((i % 7) as f64 / 7.0, (i % 11) as f64 / 11.0, 0.5)
 }
 
-/// The scene of `tris`, each its own colour.
+/// The scene of `tris`, triangle `i` named `t{i}` and coloured [`colour`]`(i)`.
 pub fn spec(tris: &[[DVec3; 3]]) -> SceneSpec {
-    SceneSpec {
-        viewport: Viewport { width: W, height: H },
-        background: DVec3::ZERO,
-        depth: Default::default(),
-        viewer: Some(default_viewer()),
-        lights: Vec::new(),
-        camera: None,
-        polygons: tris
-            .iter()
-            .enumerate()
-            .map(|(i, t)| PolygonSpec {
-                id: format!("t{i}"),
-                colour: Some(colour(i)),
-                colours: None,
-                vertices: t.to_vec(),
-                normals: None,
-                material: None,
-            })
-            .collect(),
+    let mut spec =
+        SceneSpec::from_polygons(W, H, DepthConvention::NearIsSmall, tris.iter().map(|t| t.to_vec()));
+    for (i, p) in spec.polygons.iter_mut().enumerate() {
+        p.id = format!("t{i}");
+        p.colour = Some(colour(i));
     }
+    spec
 }
 
 /// The scene of `tris` as a RON scene file's text.

@@ -79,6 +79,10 @@ struct Prepared {
     kmin: f64,
 }
 
+/// An area's candidate polygons: each with its relation to the enclosing area and the edges
+/// that crossed it.
+type Candidates = Vec<(usize, Relation, Vec<u32>)>;
+
 #[derive(Debug, Clone, Copy)]
 struct Area {
     x: u32,
@@ -123,7 +127,7 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Warno
     // Each area with its candidates: each with its relation to the enclosing area and the
     // edges that crossed it (a polygon surrounding an area surrounds its quadrants).
     let all = drawn.iter().map(|&i| (i, Relation::Intersecting, prepared[i].area.all_edges())).collect();
-    let mut stack: Vec<(Area, Vec<(usize, Relation, Vec<u32>)>)> = vec![(root, all)];
+    let mut stack: Vec<(Area, Candidates)> = vec![(root, all)];
     while let Some((area, candidates)) = stack.pop() {
         // Step 1: the area.
         let Area { x, y, w, h, level } = area;

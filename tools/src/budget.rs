@@ -33,6 +33,8 @@ pub struct Asked {
 
 /// The bytes per pixel of the frame every method returns ([`Frame`]: colour, id, depth).
 fn frame_bytes() -> u64 {
+    // The field types checked at compile time: a change to the frame breaks this line.
+    #[allow(clippy::type_complexity)]
     let _: fn(&Frame) -> (&Vec<DVec3>, &Vec<u32>, &Vec<f64>) = |f| (&f.colour, &f.ids, &f.depth);
     (std::mem::size_of::<DVec3>() + std::mem::size_of::<u32>() + std::mem::size_of::<f64>()) as u64
 }
