@@ -112,6 +112,7 @@ impl SceneError {
             | SceneError::Collinear { id }
             | SceneError::AreasCancel { id } => polygon(id, 0, "vertices"),
             SceneError::NonPlanar { id, vertex, .. } => polygon(id, 0, &format!("vertices[{vertex}]")),
+            SceneError::SelfIntersecting { id, first, .. } => polygon(id, 0, &format!("vertices[{first}]")),
             SceneError::DuplicateId { id } => polygon(id, 1, "id"),
             SceneError::EmptyId { id } => Some(format!("polygons[{}].id", id.trim_start_matches('#'))),
             SceneError::Count { id, field, .. } => polygon(id, 0, field),

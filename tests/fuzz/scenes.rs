@@ -156,9 +156,9 @@ pub fn scene_ron(spec: &SceneSpec) -> String {
         spec.viewport.width,
         spec.viewport.height,
         spec.depth,
-        spec.viewer.x,
-        spec.viewer.y,
-        spec.viewer.z,
+        spec.viewer().x,
+        spec.viewer().y,
+        spec.viewer().z,
         polygons.concat()
     )
 }
