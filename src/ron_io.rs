@@ -438,5 +438,8 @@ mod tests {
             parse_ron::<(u32, u32)>("\u{feff}(16, 8)", Path::new("v.ron")).is_ok(),
             "a byte order mark is skipped"
         );
+        let deep = format!("{}{}", "[".repeat(200), "]".repeat(200));
+        let e = parse_ron::<serde::de::IgnoredAny>(&deep, Path::new("v.ron")).unwrap_err().to_string();
+        assert!(e.ends_with("nested too deeply (more than 128 levels of brackets)"), "{e}");
     }
 }

@@ -49,8 +49,8 @@ pub enum SceneError {
     #[error("polygon {id:?}: vertices: all collinear (the polygon has no area)")]
     Collinear { id: String },
     #[error(
-        "polygon {id:?}: vertices: the signed areas of its parts cancel (zero area, but not collinear): \
-         the outline crosses itself, as a bow-tie does"
+        "polygon {id:?}: vertices: the signed areas of its parts cancel (zero area, though the \
+         vertices are not on one line): the outline crosses itself, as a bow-tie's does"
     )]
     AreasCancel { id: String },
     #[error(
@@ -587,6 +587,32 @@ mod tests {
         distinct.sort();
         distinct.dedup();
         assert_eq!(distinct.len(), named.len(), "each float named by its own path: {named:?}");
+    }
+
+    /// 300 000 vertices: a scan of the earlier vertices for each (4.5e10 comparisons) would
+    /// take minutes; the set of their bits takes a pass. -0 and 0 are one vertex.
+    #[test]
+    fn distinct_vertices_are_counted_in_one_pass() {
+        let n = 300_000;
+        let circle = (0..n).map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            glam::DVec3::new(8.0 + 4.0 * a.cos(), 8.0 + 4.0 * a.sin(), 1.0)
+        });
+        let spec = super::SceneSpec::from_polygons(16, 16, Default::default(), [circle.collect()]);
+        assert_eq!(Scene::from_spec(&spec).unwrap().polygons[0].vertices.len(), n);
+        assert_eq!(
+            error("(id: \"A\", vertices: [(0.0, 0.0, 1.0), (-0.0, 0.0, 1.0), (4.0, 0.0, 1.0)])"),
+            "polygon \"A\": vertices: 2 distinct vertices, a polygon needs at least 3"
+        );
+    }
+
+    /// A bow-tie's two triangles have opposite signed areas: no plane, but not collinear.
+    #[test]
+    fn cancelling_areas_are_told_from_collinear_vertices() {
+        let e = error(
+            "(id: \"A\", vertices: [(1.0, 1.0, 5.0), (14.0, 14.0, 5.0), (14.0, 1.0, 5.0), (1.0, 14.0, 5.0)])",
+        );
+        assert!(e.starts_with("polygon \"A\": vertices: the signed areas of its parts cancel"), "{e}");
     }
 
     #[test]

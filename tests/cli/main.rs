@@ -7,6 +7,7 @@ mod colour;
 mod common;
 mod figures;
 mod halftone;
+mod inputs;
 mod motion;
 mod painter;
 mod render;

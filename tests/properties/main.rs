@@ -16,6 +16,7 @@ mod shade;
 mod stability;
 mod storage;
 mod trace;
+mod viewer;
 mod zbuffer;
 
 /// The number of cases for a property: `PROPTEST_CASES` when set (the heavy run), else

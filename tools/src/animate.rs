@@ -38,8 +38,8 @@ pub struct AnimateArgs {
     /// The number of frames (default: duration × fps, at least 1).
     #[arg(long)]
     pub frames: Option<u32>,
-    /// Frames per second; frame i shows t = i / fps.
-    #[arg(long, default_value_t = 24.0)]
+    /// Frames per second, 0.001 to 1000; frame i shows t = i / fps.
+    #[arg(long, default_value_t = 24.0, allow_negative_numbers = true)]
     pub fps: f64,
     /// Where to write: ANIM.gif, or a folder that receives frame-0000.png, frame-0001.png, ...
     #[arg(short, long)]
