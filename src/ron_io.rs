@@ -78,9 +78,7 @@ fn message(code: &ron::Error, text: &str, (line, col): (usize, usize)) -> String
             let field = fraction.unwrap_or_default();
             format!("{field}expected a whole number (an integer), found a number with a fraction or exponent")
         }
-        E::Message(m) if m.starts_with("invalid type: floating point") && m.ends_with("expected u32") => {
-            "expected a whole number (an integer) >= 0, found a number with a fraction".to_owned()
-        }
+        E::InvalidValueForType { expected, found } => format!("expected {}, found {found}", words(expected)),
         E::Message(m) => m.clone(),
         E::NoSuchStructField { expected, found, .. } => {
             format!("unknown field `{found}`; expected one of {}", list(expected))
@@ -107,6 +105,23 @@ fn message(code: &ron::Error, text: &str, (line, col): (usize, usize)) -> String
             let mut chars = m.chars();
             chars.next().map(|c| c.to_lowercase().chain(chars).collect()).unwrap_or(m)
         }
+    }
+}
+
+/// What serde calls a type expected, in the file's words (`u32` is a whole number >= 0).
+fn words(expected: &str) -> String {
+    let unsigned = ["u8", "u16", "u32", "u64", "usize", "a u8", "a u16", "a u32", "a u64"];
+    let signed = ["i8", "i16", "i32", "i64", "isize", "an i8", "an i16", "an i32", "an i64"];
+    if unsigned.contains(&expected) {
+        "a whole number >= 0".to_owned()
+    } else if signed.contains(&expected) {
+        "a whole number".to_owned()
+    } else if ["f64", "f32", "an f64", "an f32"].contains(&expected) {
+        "a number".to_owned()
+    } else if expected.starts_with("struct ") {
+        "a bracketed group of fields, `(name: value, ...)`".to_owned()
+    } else {
+        expected.to_owned()
     }
 }
 
@@ -426,6 +441,14 @@ mod tests {
             height: u32,
         }
         parse_ron::<Viewport>(text, Path::new("v.ron")).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn rust_type_names_become_words() {
+        assert_eq!(words("u32"), "a whole number >= 0");
+        assert_eq!(words("f64"), "a number");
+        assert_eq!(words("struct SceneSpec"), "a bracketed group of fields, `(name: value, ...)`");
+        assert_eq!(words("a sequence"), "a sequence");
     }
 
     #[test]

@@ -129,9 +129,11 @@ impl Animation {
     pub fn from_spec(spec: AnimationSpec, until: f64) -> Result<Animation, AnimationError> {
         finite("duration", spec.duration)?;
         if spec.duration <= 0.0 {
-            return Err(
-                MotionError::new("duration", format!("must be positive, not {}", spec.duration)).into()
-            );
+            return Err(MotionError::new(
+                "duration",
+                format!("must be positive, not {}", Short(spec.duration)),
+            )
+            .into());
         }
         let rest = Scene::from_spec(&spec.scene).map_err(|error| {
             let at = error.path_in(&spec.scene);
@@ -278,6 +280,7 @@ mod tests {
     fn a_polygon_unknown_to_the_scene_is_named() {
         let text = FILE.replace(r#"polygons: ["A"]"#, r#"polygons: ["Z"]"#);
         let e = Animation::from_ron(&text, Path::new("a.ron"), 1.0).unwrap_err();
-        assert_eq!(e.to_string(), "objects[0].polygons[0]: the scene has no polygon \"Z\"");
+        // Line 6 of FILE, after `        objects: [(name: "a", polygons: [`.
+        assert_eq!(e.to_string(), "a.ron:6:42: objects[0].polygons[0]: the scene has no polygon \"Z\"");
     }
 }

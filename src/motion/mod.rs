@@ -42,6 +42,8 @@ pub mod rig;
 use glam::{DMat3, DVec3};
 use serde::{Deserialize, Serialize};
 
+use crate::number::Short;
+
 pub use animation::{Animation, AnimationError, AnimationObject, AnimationSpec};
 pub use geometric::{Interpolation, Key, Keyframes};
 pub use kinematic::Kinematic;
@@ -143,14 +145,18 @@ pub(crate) fn finite(field: &str, x: f64) -> Result<(), MotionError> {
     if x.is_finite() {
         Ok(())
     } else {
-        Err(MotionError::new(field, format!("must be a finite number, not {x}")))
+        Err(MotionError::new(field, format!("must be a finite number, not {}", Short(x))))
     }
 }
 
 /// Rejects a non-finite or negative number at `field`.
 pub(crate) fn non_negative(field: &str, x: f64) -> Result<(), MotionError> {
     finite(field, x)?;
-    if x < 0.0 { Err(MotionError::new(field, format!("must not be negative, not {x}"))) } else { Ok(()) }
+    if x < 0.0 {
+        Err(MotionError::new(field, format!("must not be negative, not {}", Short(x))))
+    } else {
+        Ok(())
+    }
 }
 
 /// Rejects a vector with a non-finite component at `field`.

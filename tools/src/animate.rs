@@ -101,7 +101,8 @@ pub fn run(args: AnimateArgs) -> Result<ExitCode> {
             let n = (spec.duration * args.fps).round().max(1.0);
             if n > f64::from(MAX_FRAMES) {
                 bail!(
-                    "--frames: duration × fps gives {n} frames, at most {MAX_FRAMES}; give --frames or a lower --fps"
+                    "--frames: duration × fps gives {} frames, at most {MAX_FRAMES}; give --frames or a lower --fps",
+                    chiaro::number::Short(n)
                 );
             }
             n as u32
