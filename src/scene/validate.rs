@@ -4,10 +4,11 @@ use glam::DVec3;
 
 use super::spec::{PolygonSpec, SceneSpec};
 use super::{Polygon, Scene, Viewport, camera};
-use crate::geom::{Plane, bounds};
+use crate::geom::{Plane, bounds, self_intersection, side_tolerance};
 use crate::light::source::unit_and_length;
 use crate::light::{Emitter, FieldError, Light, Material};
 use crate::number::Short;
+use crate::raster::DepthPlane;
 use crate::value::{Value, to_value};
 
 /// The largest viewport side, in pixels.
@@ -25,8 +26,11 @@ pub const MAX_COORDINATE: f64 = 1e50;
 /// samples): each is evaluated at every lit pixel.
 pub const MAX_LIGHT_POINTS: u64 = 16384;
 
-/// A polygon is planar when no vertex is further from its Newell plane than this fraction of
-/// its bounding-box diagonal (and than this absolute distance for polygons smaller than 1).
+/// The one planarity rule: a polygon is planar when no vertex is further from its plane
+/// (Newell's normal through its first vertex) than this fraction of its bounding-box diagonal
+/// (and than this absolute distance for polygons smaller than 1). A planar polygon is then
+/// taken as that plane: each vertex's depth is moved onto it ([`onto_plane`]), so the
+/// z-buffer, the painter's and Warnock see one polygon.
 pub const PLANARITY_TOLERANCE: f64 = 1e-6;
 
 /// Why a scene is not valid. The messages name the polygon and the field.
@@ -48,6 +52,10 @@ pub enum SceneError {
     TooFewVertices { id: String, distinct: usize },
     #[error("polygon {id:?}: vertices: all collinear (the polygon has no area)")]
     Collinear { id: String },
+    #[error(
+        "polygon {id:?}: vertices: self-intersecting (the edge from vertex {first} meets the edge from vertex {second})"
+    )]
+    SelfIntersecting { id: String, first: usize, second: usize },
     #[error(
         "polygon {id:?}: vertices: the signed areas of its parts cancel (zero area, though the \
          vertices are not on one line): the outline crosses itself, as a bow-tie's does"
@@ -104,6 +112,7 @@ impl SceneError {
             | SceneError::Collinear { id }
             | SceneError::AreasCancel { id } => polygon(id, 0, "vertices"),
             SceneError::NonPlanar { id, vertex, .. } => polygon(id, 0, &format!("vertices[{vertex}]")),
+            SceneError::SelfIntersecting { id, first, .. } => polygon(id, 0, &format!("vertices[{first}]")),
             SceneError::DuplicateId { id } => polygon(id, 1, "id"),
             SceneError::EmptyId { id } => Some(format!("polygons[{}].id", id.trim_start_matches('#'))),
             SceneError::Count { id, field, .. } => polygon(id, 0, field),
@@ -256,6 +265,9 @@ fn check_polygon(p: &PolygonSpec, index: usize) -> Result<Plane, SceneError> {
     if distinct < 3 {
         return Err(SceneError::TooFewVertices { id: id(), distinct });
     }
+    if let Some(meet) = self_intersection(&p.vertices) {
+        return Err(SceneError::SelfIntersecting { id: id(), first: meet.first, second: meet.second });
+    }
     let plane = Plane::newell(&p.vertices).ok_or_else(|| no_area(p))?;
     check_planar(&p.id, &p.vertices, &plane)?;
 
@@ -310,22 +322,46 @@ fn no_area(p: &PolygonSpec) -> SceneError {
 }
 
 /// A checked polygon with its defaults filled: one colour per vertex (the polygon's colour,
-/// or white when it gives none).
+/// or white when it gives none), its vertices on its plane.
 fn polygon(p: PolygonSpec, plane: Plane) -> Polygon {
     let n = p.vertices.len();
+    let world = p.vertices.clone();
+    let mut vertices = p.vertices;
+    let plane = onto_plane(&mut vertices).unwrap_or(plane);
     Polygon {
         colours: match (p.colour, p.colours) {
             (Some(c), _) => vec![c; n],
             (None, Some(cs)) => cs,
             (None, None) => vec![DVec3::ONE; n],
         },
-        world: p.vertices.clone(),
+        world,
         id: p.id,
-        vertices: p.vertices,
+        vertices,
         normals: p.normals,
         material: p.material,
         plane,
     }
+}
+
+/// Moves each vertex's depth z onto the polygon's plane at its (x, y), the plane every method
+/// takes depths from ([`DepthPlane::from_vertices`]): the outline on the screen is unchanged,
+/// and a vertex moves by at most the planarity tolerance over the plane's slope. So the
+/// painter's tests on the vertices and the z-buffer's and Warnock's depths on the plane agree
+/// about a polygon that is planar only within the tolerance. Returns the plane of the moved
+/// vertices; `None` (nothing moved) for a polygon edge-on to the screen. A polygon planar up
+/// to rounding ([`side_tolerance`]) is left as it is, so vertices that polygons share stay
+/// equal (a closed solid stays closed).
+pub(crate) fn onto_plane(vertices: &mut [DVec3]) -> Option<Plane> {
+    let depth = DepthPlane::from_vertices(vertices)?;
+    let plane = Plane::newell(vertices)?;
+    let scale = vertices.iter().fold(0.0f64, |m, v| m.max(v.abs().max_element()));
+    if vertices.iter().all(|&v| plane.signed_distance(v).abs() <= side_tolerance(scale)) {
+        return Some(plane);
+    }
+    for v in vertices.iter_mut() {
+        v.z = depth.at(v.x, v.y);
+    }
+    Plane::newell(vertices)
 }
 
 /// Checks that every vertex lies on the plane within [`PLANARITY_TOLERANCE`].
@@ -606,13 +642,26 @@ mod tests {
         );
     }
 
-    /// A bow-tie's two triangles have opposite signed areas: no plane, but not collinear.
+    /// A bow-tie's two triangles have opposite signed areas: no plane, but not collinear (the
+    /// self-intersection rule refuses it first; this is the message of a plane that is missing).
     #[test]
     fn cancelling_areas_are_told_from_collinear_vertices() {
+        let polygon = |vertices: &[[f64; 3]]| super::PolygonSpec {
+            id: "A".into(),
+            colour: None,
+            colours: None,
+            vertices: vertices.iter().map(|&v| glam::DVec3::from_array(v)).collect(),
+            normals: None,
+            material: None,
+        };
+        let bow_tie = polygon(&[[1.0, 1.0, 5.0], [14.0, 14.0, 5.0], [14.0, 1.0, 5.0], [1.0, 14.0, 5.0]]);
+        assert!(matches!(super::no_area(&bow_tie), super::SceneError::AreasCancel { .. }));
+        let line = polygon(&[[0.0, 0.0, 1.0], [1.0, 1.0, 1.0], [3.0, 3.0, 1.0]]);
+        assert!(matches!(super::no_area(&line), super::SceneError::Collinear { .. }));
         let e = error(
             "(id: \"A\", vertices: [(1.0, 1.0, 5.0), (14.0, 14.0, 5.0), (14.0, 1.0, 5.0), (1.0, 14.0, 5.0)])",
         );
-        assert!(e.starts_with("polygon \"A\": vertices: the signed areas of its parts cancel"), "{e}");
+        assert!(!e.contains("collinear"), "{e}");
     }
 
     #[test]

@@ -216,7 +216,7 @@ fn overflow_and_cancelling_areas_are_not_called_collinear_or_zero() {
         "polygon \"A\": vertices:",
     );
     assert!(
-        !err.contains("all collinear") && err.contains("crosses itself"),
+        !err.contains("collinear") && err.contains("self-intersecting"),
         "a bow-tie is not collinear: {err}"
     );
     render_fails(

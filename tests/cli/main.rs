@@ -9,6 +9,7 @@ mod figures;
 mod halftone;
 mod inputs;
 mod motion;
+mod outputs;
 mod painter;
 mod render;
 mod replay;
