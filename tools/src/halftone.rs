@@ -106,7 +106,7 @@ pub fn read_grey(path: &Path) -> Result<GreyImage> {
     let not_an_image = |e: image::ImageError| {
         anyhow::anyhow!("{shown}: not an image chiaro can read (PNG or GIF): {}", image_error(&e))
     };
-    let reader = image::ImageReader::new(Cursor::new(bytes))
+    let reader = image::ImageReader::new(std::io::Cursor::new(bytes))
         .with_guessed_format()
         .with_context(|| format!("{shown}: cannot read"))?;
     let decoder = reader.into_decoder().map_err(not_an_image)?;
