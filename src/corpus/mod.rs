@@ -30,9 +30,11 @@ mod replay;
 
 pub use crate::ron_io::{LoadError, parse_ron, ron_options};
 pub use crate::value::{Value, to_value};
-pub use compare::{Difference, first_difference, floats_match};
+pub use compare::{
+    Difference, Tolerance, differences, first_difference, floats_match, short, vacuous_expectations,
+};
 pub use load::{discover, load_case, parse_case};
-pub use replay::{Expect, ExpectSteps, Family, RunError, Verdict, default_tolerance, match_steps, replay};
+pub use replay::{Expect, ExpectSteps, Family, RunError, Verdict, match_steps, replay};
 
 use serde::{Deserialize, Serialize};
 
@@ -55,6 +57,21 @@ macro_rules! cases {
             /// Where the case comes from.
             pub fn source(&self) -> &str {
                 match *self { $(Case::$variant(ref c) => c.source()),* }
+            }
+
+            /// The float tolerance the case is compared with.
+            pub fn tolerance(&self) -> Tolerance {
+                match *self { $(Case::$variant(ref c) => c.tolerance()),* }
+            }
+
+            /// What the case expects, as value trees: the output (if given), then each step.
+            pub fn expected_values(&self) -> Vec<Value> {
+                match *self {
+                    $(Case::$variant(ref c) => {
+                        let e = c.expect();
+                        e.output.iter().map(to_value).chain(e.steps.steps().iter().map(to_value)).collect()
+                    }),*
+                }
             }
 
             /// Replays the case (untraced and traced) against what it expects.

@@ -5,14 +5,9 @@ use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
-use super::compare::{Difference, first_difference};
+use super::compare::{Difference, Tolerance, differences, first_difference};
 use crate::trace::{NoTrace, Recorder, Step, Tracer, kind_of, step_line};
 use crate::value::{Value, to_value};
-
-/// The default tolerance of a case, for cases that do not state one.
-pub fn default_tolerance() -> f64 {
-    1e-9
-}
 
 /// What a case expects.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -77,8 +72,8 @@ pub trait Family {
     type Output: Serialize;
     /// Where in the notes (or which hand calculation) the case comes from.
     fn source(&self) -> &str;
-    /// The absolute tolerance for floats.
-    fn tolerance(&self) -> f64;
+    /// The tolerance for floats.
+    fn tolerance(&self) -> Tolerance;
     /// What the case expects.
     fn expect(&self) -> &Expect<Self::Output>;
     /// Runs the algorithm on the case's input.
@@ -124,16 +119,16 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
         }
         (None, Err(e)) => failures.push(format!("the run failed: {e}")),
         (None, Ok(out)) => {
-            if let Some(want) = &expect.output
-                && let Some(d) = first_difference(&to_value(want), &to_value(out), tol)
-            {
-                failures.push(format!("output (untraced) {d}"));
+            if let Some(want) = &expect.output {
+                for d in differences(&to_value(want), &to_value(out), tol) {
+                    failures.push(format!("output {d}"));
+                }
             }
         }
     }
     match (&untraced, &traced) {
         (Ok(a), Ok(b)) => {
-            if let Some(d) = first_difference(&to_value(a), &to_value(b), 0.0) {
+            if let Some(d) = first_difference(&to_value(a), &to_value(b), Tolerance::EXACT) {
                 failures.push(format!("tracing changed the output: {d}"));
             }
         }
@@ -148,7 +143,7 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
 
 /// Checks recorded steps against the expected ones; `None` when they match, else one
 /// readable account of the first divergence.
-pub fn match_steps(expect: &ExpectSteps, got: &[Step], tol: f64) -> Option<String> {
+pub fn match_steps(expect: &ExpectSteps, got: &[Step], tol: Tolerance) -> Option<String> {
     let want = expect.steps();
     let got_values: Vec<Value> = got.iter().map(to_value).collect();
     let differs = |i: usize, j: usize| first_difference(&to_value(&want[i]), &got_values[j], tol);

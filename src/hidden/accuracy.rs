@@ -245,10 +245,28 @@ mod tests {
         // On overlapping cubes both paths paint the same wrong picture.
         let many = CubeScene { cubes: 12, size: 64, seed: 5 }.scene().unwrap();
         assert_eq!(back_faces_alone_fast(&many).ids, back_faces_alone(&many).ids);
-        // Against the supersampled reference only edge pixels may differ.
+        // Against the supersampled reference only edge pixels differ: a pixel whose 16
+        // subsamples all see one polygon agrees, and every pixel that differs is one whose
+        // subsamples are split (and the cube has edges, so some do).
         let reference = reference_ids(&cubes, 4).unwrap();
+        let big = zbuffer::fast::render(&Scene::from_spec(&cubes.spec(4)).unwrap(), &Default::default());
+        let (w, mut split, mut differing) = (48, 0, 0);
+        for j in 0..w {
+            for i in 0..w {
+                let sub = |a: usize, b: usize| big.ids[(4 * j + b) * 4 * w + 4 * i + a];
+                let unanimous = (0..4).all(|a| (0..4).all(|b| sub(a, b) == sub(0, 0)));
+                let k = j * w + i;
+                if unanimous {
+                    assert_eq!(z.ids[k], sub(0, 0), "pixel ({i}, {j})");
+                } else {
+                    split += 1;
+                }
+                differing += usize::from(z.ids[k] != reference[k]);
+            }
+        }
+        assert!(differing > 0 && differing <= split, "{differing} differ, {split} edge pixels");
         let a = agreement(&z.ids, &reference);
-        assert!(a > 0.9 && a < 1.0, "{a}");
+        assert_eq!(a, 1.0 - differing as f64 / (w * w) as f64);
     }
 
     #[test]
@@ -257,6 +275,8 @@ mod tests {
         let z = zbuffer::fast::render(&cubes.scene().unwrap(), &zbuffer::Options::default());
         assert_eq!(reference_ids(&cubes, 1).unwrap(), z.ids);
         assert!(CubeScene { cubes: 1, size: 0, seed: 0 }.scene().is_err());
-        assert_eq!(agreement(&z.ids, &z.ids), 1.0);
+        // Agreement is the share of equal pixels: 3 of 4 here, all of none.
+        assert_eq!(agreement(&[1, 2, 3, BACKGROUND], &[1, 2, 0, BACKGROUND]), 0.75);
+        assert_eq!(agreement(&[], &[]), 1.0);
     }
 }

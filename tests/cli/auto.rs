@@ -79,7 +79,7 @@ fn auto_paints_separated_layers_in_order_without_a_depth_buffer() {
     assert_eq!(a["depth_buffer"], false);
     assert_eq!(z["depth_buffer"], true);
     assert_eq!(a["depth_tests"], 0, "no depth test ran");
-    assert!(a["analysis_seconds"].as_f64().unwrap() >= 0.0);
+    assert!(a["analysis_seconds"].is_f64(), "the analysis is timed: {a}");
     assert_eq!(a["ran"]["analysis"], true);
     assert_eq!(a["ran"]["depth_sort"], true);
     assert_eq!(a["ran"]["depth_sort_tests"], false, "no tests (a)-(f)");
@@ -169,9 +169,13 @@ fn shading_auto_chooses_per_polygon_within_the_tolerance_of_phong() {
             (sh["flat"].as_u64(), sh["gouraud"].as_u64().unwrap() + sh["phong"].as_u64().unwrap()),
             (Some(1), 1)
         );
-        assert!(sh["analysis_seconds"].as_f64().unwrap() >= 0.0);
-        // Within the tolerance of Phong's image (plus the 8-bit rounding).
+        assert!(sh["analysis_seconds"].is_f64(), "the analysis is timed: {sh}");
+        // Within the largest difference auto measured (no more than the tolerance), plus the
+        // 8-bit rounding; where it chose Phong, Phong's image itself (the flat square is exact).
         let e: f64 = tolerance.parse().unwrap();
+        let measured = sh["polygons"][1]["reason"]["Within"]["max_error"].as_f64().unwrap_or(0.0);
+        assert!(measured <= e, "{sh}");
+        let e = measured;
         let worst = png
             .pixels()
             .zip(phong.pixels())

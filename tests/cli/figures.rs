@@ -3,8 +3,10 @@
 //! written.
 //!
 //! The goldens in `tools/golden/` are snapshots of the figures (not worked cases): after a
-//! deliberate change to a figure, look at it, then re-bless with `CHIARO_BLESS=1 cargo test
-//! --test cli figures`.
+//! deliberate change to a figure, look at it, then re-bless with `scripts/bless-goldens`, a
+//! separate command that no test runs. What each golden shows is also checked on its own,
+//! against the notes, by the figure's unit tests (`tools/src/figs/`): the curves' values, the
+//! cube's colours, the patterns' cells, the painter's cells against the corpus picture.
 
 use std::path::Path;
 
@@ -52,15 +54,16 @@ fn figures_writes_every_figure_and_an_index_citing_the_notes() {
     assert!(!files_in(&out_dir).iter().any(|f| f.ends_with(".tmp")), "no temporary file is left");
 
     let golden = repo_root().join("tools/golden");
+    let mut blessed: Vec<String> = files_in(&golden).into_iter().filter(|f| f.ends_with(".png")).collect();
+    blessed.sort();
+    let mut listed: Vec<String> = GOLDEN.iter().map(|s| s.to_string()).collect();
+    listed.sort();
+    assert_eq!(blessed, listed, "tools/golden/ holds exactly the goldens listed here");
     for name in GOLDEN {
         let got = decode(&out_dir.join(name));
         let path = golden.join(name);
-        if std::env::var_os("CHIARO_BLESS").is_some() {
-            std::fs::create_dir_all(&golden).unwrap();
-            std::fs::copy(out_dir.join(name), &path).unwrap();
-            continue;
-        }
         let want = decode(&path);
+        assert_eq!(got.dimensions(), want.dimensions(), "{name}: the size of {}", path.display());
         let differing = got.pixels().zip(want.pixels()).filter(|(a, b)| a != b).count();
         assert_eq!(differing, 0, "{name}: {differing} pixels differ from {}", path.display());
     }

@@ -14,7 +14,17 @@ fn scene(dir: &std::path::Path, text: &str) -> String {
 #[test]
 fn painter_and_warnock_write_the_z_buffers_ids_and_their_stats() {
     let dir = scratch("painter-ids");
-    let s = scene(&dir, &format!("(viewport: (width: 4, height: 4), polygons: [(id: \"A\", {TRI})])"));
+    // Two triangles through each other (the painter must split, Warnock subdivide to pixels),
+    // over a far square, under a near triangle: the methods can only agree by being right.
+    let s = scene(
+        &dir,
+        "(viewport: (width: 12, height: 12), polygons: [
+          (id: \"far\", vertices: [(0.0, 0.0, 20.0), (12.0, 0.0, 20.0), (12.0, 12.0, 20.0), (0.0, 12.0, 20.0)]),
+          (id: \"a\", vertices: [(0.0, 0.0, 1.0), (12.0, 0.0, 1.0), (6.0, 12.0, 9.0)]),
+          (id: \"b\", vertices: [(0.0, 12.0, 1.0), (6.0, 0.0, 9.0), (12.0, 12.0, 1.0)]),
+          (id: \"near\", vertices: [(4.0, 4.0, 0.5), (8.0, 4.0, 0.5), (6.0, 8.0, 0.5)]),
+        ])",
+    );
     let mut ids = Vec::new();
     for m in ["zbuffer", "painter", "warnock"] {
         let out =
@@ -25,6 +35,10 @@ fn painter_and_warnock_write_the_z_buffers_ids_and_their_stats() {
     }
     assert_eq!(ids[0], ids[1]);
     assert_eq!(ids[0], ids[2]);
+    let z: serde_json::Value = serde_json::from_str(&ids[0]).unwrap();
+    for id in ["far", "a", "b", "near"] {
+        assert!(z["ids"].as_array().unwrap().iter().any(|v| v == id), "{id} shows somewhere: {z}");
+    }
 }
 
 #[test]

@@ -152,7 +152,7 @@ fn the_worked_example_writes_the_image_ids_depth_and_stats() {
     assert_eq!(stats["depth_tests"], 24);
     assert_eq!(stats["pixels_written"], 21);
     assert_eq!(stats["repeat"], 3);
-    assert!(stats["render_seconds"].as_f64().unwrap() >= 0.0);
+    assert!(stats["render_seconds"].is_f64(), "the render is timed: {stats}");
 
     let ids: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("ids.json")).unwrap()).unwrap();

@@ -8,7 +8,20 @@ fn replay_of_the_whole_corpus_passes_and_ends_with_the_closing_line() {
     let text = stdout(&out);
     assert_eq!(code(&out), 0, "{text}{}", stderr(&out));
     let last = text.lines().last().unwrap_or_default();
-    assert!(last.ends_with(" passed, 0 failed"), "closing line: {last:?}");
+    // Every case of the corpus was found and passed: as many as there are files.
+    let cases = chiaro::corpus::discover(&repo_root().join("corpus")).unwrap().len();
+    assert!(cases >= 186, "{cases} cases in corpus/");
+    assert_eq!(last, format!("{cases} passed, 0 failed"));
+    assert_eq!(text.lines().filter(|l| l.starts_with("ok    ")).count(), cases);
+}
+
+#[test]
+fn replay_of_a_folder_with_no_cases_is_exit_2() {
+    let dir = scratch("replay-empty");
+    std::fs::write(dir.join("notes.txt"), "not a case").unwrap();
+    let out = chiaro_in(&dir, &["replay", "."]);
+    assert_eq!(code(&out), 2, "{}", stdout(&out));
+    assert_eq!(stderr(&out).trim(), "chiaro: error: no cases (.ron files) in .: nothing to replay");
 }
 
 #[test]

@@ -9,7 +9,7 @@ use chiaro::trace::{AutoMethod, NoTrace};
 use glam::{DMat3, DVec3};
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::{cases, rejected};
 
 const W: u32 = 32;
 const H: u32 = 24;
@@ -61,9 +61,8 @@ proptest! {
         large in any::<bool>(),
     ) {
         let depth = if large { DepthConvention::NearIsLarge } else { DepthConvention::NearIsSmall };
-        if let Some(s) = scene(&polys, depth) {
-            check(&s, cull)?;
-        }
+        let s = scene(&polys, depth).ok_or_else(rejected)?;
+        check(&s, cull)?;
     }
 
     #[test]
@@ -97,9 +96,8 @@ proptest! {
                 pts.iter().map(|&(x, y)| DVec3::new(x, y, z0 + ax * (x - 16.0) + ay * (y - 12.0))).collect()
             })
             .collect();
-        if let Some(s) = scene(&polys, DepthConvention::NearIsSmall) {
-            let method = check(&s, false)?;
-            prop_assert_eq!(method, AutoMethod::Painter);
-        }
+        let s = scene(&polys, DepthConvention::NearIsSmall).ok_or_else(rejected)?;
+        let method = check(&s, false)?;
+        prop_assert_eq!(method, AutoMethod::Painter);
     }
 }

@@ -13,7 +13,7 @@ use chiaro::trace::{NoTrace, Recorder, SceneStep, ShadingReason, Step};
 use glam::DVec3;
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::{cases, rejected};
 
 const W: u32 = 32;
 const H: u32 = 24;
@@ -104,14 +104,11 @@ fn agree(scene: &Scene, method: Method, same_ids: bool) -> Result<(), TestCaseEr
         if same_ids {
             prop_assert_eq!(ids, &zids, "{} ids", name);
         }
-        let mut compared = 0;
         for i in 0..zids.len() {
             if ids[i] == zids[i] {
-                compared += 1;
                 prop_assert_eq!(colour[i], z.colour[i], "{} {:?} at pixel {}", name, method, i);
             }
         }
-        prop_assert!(!same_ids || compared == zids.len());
     }
     Ok(())
 }
@@ -125,10 +122,9 @@ proptest! {
         extras in proptest::collection::vec(extras(), 5),
         lights in lights(),
     ) {
-        if let Some(s) = scene(&tris, &extras, lights) {
-            for method in Method::ALL {
-                agree(&s, method, true)?;
-            }
+        let s = scene(&tris, &extras, lights).ok_or_else(rejected)?;
+        for method in Method::ALL {
+            agree(&s, method, true)?;
         }
     }
 
@@ -138,9 +134,8 @@ proptest! {
         extras in proptest::collection::vec(extras(), 6),
         lights in lights(),
     ) {
-        if let Some(s) = scene(&tris, &extras, lights) {
-            agree(&s, Method::Phong, false)?;
-        }
+        let s = scene(&tris, &extras, lights).ok_or_else(rejected)?;
+        agree(&s, Method::Phong, false)?;
     }
 
     #[test]
@@ -151,31 +146,30 @@ proptest! {
         tolerance in prop_oneof![Just(0.0), 0.0f64..0.3],
         cull in any::<bool>(),
     ) {
-        if let Some(s) = scene(&tris, &extras, lights) {
-            let options = Options { cull_back_faces: cull };
-            let mut rec = Recorder::new();
-            let (auto_shading, choices) = shade::auto::auto(&s, Overflow::Clamp, tolerance, cull, &mut rec).unwrap();
-            let phong = Shading::new(&s, Method::Phong, Overflow::Clamp, &mut NoTrace).unwrap();
-            let a = render(&s, &options, &mut StageShader::new(&s, &auto_shading), &mut NoTrace);
-            let p = render(&s, &options, &mut StageShader::new(&s, &phong), &mut NoTrace);
-            prop_assert_eq!(&a.ids, &p.ids);
-            for (i, (x, y)) in a.colour.iter().zip(&p.colour).enumerate() {
-                // Flat is exact up to rounding (~1e-16); Gouraud was measured at every pixel.
-                let e = (*x - *y).abs().max_element();
-                prop_assert!(e <= tolerance + 1e-12, "pixel {}: {} > {} ({:?})", i, e, tolerance, choices);
-            }
-            // Each polygon's choice is traced, with its reason; flat exactly when the flat
-            // check passed.
-            let chose = rec.steps().iter().filter(|st| matches!(st, Step::Scene(SceneStep::ShadingChose { .. }))).count();
-            prop_assert_eq!(chose, s.polygons.len());
-            for c in &choices {
-                let consistent = match c.method {
-                    Method::Flat => matches!(c.reason, ShadingReason::Exact | ShadingReason::NoPixels | ShadingReason::Unlit),
-                    Method::Gouraud => matches!(c.reason, ShadingReason::Within { .. } | ShadingReason::Unlit),
-                    Method::Phong => matches!(c.reason, ShadingReason::Beyond { error, .. } if error > tolerance),
-                };
-                prop_assert!(consistent, "{:?}", c);
-            }
+        let s = scene(&tris, &extras, lights).ok_or_else(rejected)?;
+        let options = Options { cull_back_faces: cull };
+        let mut rec = Recorder::new();
+        let (auto_shading, choices) = shade::auto::auto(&s, Overflow::Clamp, tolerance, cull, &mut rec).unwrap();
+        let phong = Shading::new(&s, Method::Phong, Overflow::Clamp, &mut NoTrace).unwrap();
+        let a = render(&s, &options, &mut StageShader::new(&s, &auto_shading), &mut NoTrace);
+        let p = render(&s, &options, &mut StageShader::new(&s, &phong), &mut NoTrace);
+        prop_assert_eq!(&a.ids, &p.ids);
+        for (i, (x, y)) in a.colour.iter().zip(&p.colour).enumerate() {
+            // Flat is exact up to rounding (~1e-16); Gouraud was measured at every pixel.
+            let e = (*x - *y).abs().max_element();
+            prop_assert!(e <= tolerance + 1e-12, "pixel {}: {} > {} ({:?})", i, e, tolerance, choices);
+        }
+        // Each polygon's choice is traced, with its reason; flat exactly when the flat
+        // check passed.
+        let chose = rec.steps().iter().filter(|st| matches!(st, Step::Scene(SceneStep::ShadingChose { .. }))).count();
+        prop_assert_eq!(chose, s.polygons.len());
+        for c in &choices {
+            let consistent = match c.method {
+                Method::Flat => matches!(c.reason, ShadingReason::Exact | ShadingReason::NoPixels | ShadingReason::Unlit),
+                Method::Gouraud => matches!(c.reason, ShadingReason::Within { .. } | ShadingReason::Unlit),
+                Method::Phong => matches!(c.reason, ShadingReason::Beyond { error, .. } if error > tolerance),
+            };
+            prop_assert!(consistent, "{:?}", c);
         }
     }
 
@@ -191,11 +185,10 @@ proptest! {
             Light::Directional { to_light: d, intensity: Intensity::Grey(0.8) },
         ];
         // Triangles share no vertex here (random), so the averaged normals are the planes'.
-        if let Some(s) = scene(&tris, &extras, lights) {
-            let (_, choices) = shade::auto::auto(&s, Overflow::Clamp, 0.0, false, &mut NoTrace).unwrap();
-            for c in &choices {
-                prop_assert_eq!(c.method, Method::Flat, "{:?}", c);
-            }
+        let s = scene(&tris, &extras, lights).ok_or_else(rejected)?;
+        let (_, choices) = shade::auto::auto(&s, Overflow::Clamp, 0.0, false, &mut NoTrace).unwrap();
+        for c in &choices {
+            prop_assert_eq!(c.method, Method::Flat, "{:?}", c);
         }
     }
 }

@@ -7,7 +7,7 @@ use chiaro::trace::{Facing, NoTrace};
 use glam::DVec3;
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::{cases, rejected};
 
 /// The faces of the cube [−1, 1]³, counter-clockwise seen from outside, with their outward axes.
 fn cube() -> Vec<(Vec<DVec3>, DVec3)> {
@@ -71,7 +71,7 @@ proptest! {
                 })
                 .collect(),
         };
-        let Ok(scene) = Scene::from_spec(&spec) else { return Ok(()) };
+        let scene = Scene::from_spec(&spec).map_err(|_| rejected())?;
         // Only faces wholly in front of the near plane keep their index; compare those by id.
         for p in &scene.polygons {
             let i: usize = p.id[1..].parse().unwrap();

@@ -79,7 +79,10 @@ proptest! {
     fn xyz_round_trips_through_xyy(x in 0.0f64..2.0, y in 1e-6f64..2.0, z in 0.0f64..2.0) {
         let xyz = DVec3::new(x, y, z);
         let c = cie::xyz_to_xyy(xyz, &mut NoTrace).unwrap();
-        prop_assert!((c.x + c.y + (1.0 - c.x - c.y) - 1.0).abs() < 1e-15);
+        // The notes' closed form: x = X / (X + Y + Z), y = Y / (X + Y + Z), and Y kept.
+        let sum = x + y + z;
+        prop_assert!((c.x - x / sum).abs() <= 1e-15 && (c.y - y / sum).abs() <= 1e-15, "{xyz}: {c:?}");
+        prop_assert_eq!(c.luminance, y);
         let back = cie::xyy_to_xyz(Xyy { x: c.x, y: c.y, luminance: c.luminance }, &mut NoTrace).unwrap();
         prop_assert!((back - xyz).abs().max_element() < 1e-9 * (1.0 + xyz.max_element() / y), "{xyz} -> {back}");
     }

@@ -74,8 +74,48 @@ fn assert_in_range(m: Model, v: [f64; 3]) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// Hue (degrees), HSV's S and V, HLS's L and S of an RGB colour by the closed forms of Smith's
+/// hexcone (Foley et al. §13.3), written apart from `src/colour`.
+fn closed_forms(c: Rgb) -> (f64, [f64; 2], [f64; 2]) {
+    let [r, g, b] = c.to_array();
+    let (max, min) = (r.max(g).max(b), r.min(g).min(b));
+    let delta = max - min;
+    let hue = if delta == 0.0 {
+        0.0
+    } else if max == r {
+        (60.0 * (g - b) / delta).rem_euclid(360.0)
+    } else if max == g {
+        60.0 * ((b - r) / delta + 2.0)
+    } else {
+        60.0 * ((r - g) / delta + 4.0)
+    };
+    let hsv_s = if max == 0.0 { 0.0 } else { delta / max };
+    let l = (max + min) / 2.0;
+    let hls_s = if delta == 0.0 { 0.0 } else { delta / (1.0 - (2.0 * l - 1.0).abs()) };
+    (hue, [hsv_s, max], [l, hls_s])
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(cases(256)))]
+
+    /// RGB → HSV, HLS (both origins) and CMY against the closed forms: the hue weighted by the
+    /// chroma (see the module doc), Tektronix's 120° further round, CMY = 1 − RGB.
+    #[test]
+    fn conversions_from_rgb_are_the_closed_forms(c in rgb()) {
+        let (hue, [s, v], [l, hs]) = closed_forms(c);
+        let chroma = c.to_array().iter().cloned().fold(0.0, f64::max) - c.to_array().iter().cloned().fold(1.0, f64::min);
+        let hsv = Model::Hsv.from_rgb(c, &mut NoTrace);
+        prop_assert!((hsv[1] - s).abs() * v <= TOL && (hsv[2] - v).abs() <= TOL, "{hsv:?}: S {s}, V {v}");
+        for (m, turn) in [(Model::Hsv, 0.0), (Model::Hls, 0.0), (Model::HlsTektronix, 120.0)] {
+            let got = m.from_rgb(c, &mut NoTrace)[0];
+            let want = if chroma == 0.0 { 0.0 } else { (hue + turn).rem_euclid(360.0) };
+            prop_assert!(circle(got, want) / 60.0 * chroma <= TOL, "{m}: hue {got}, closed form {want}");
+        }
+        let hls = Model::Hls.from_rgb(c, &mut NoTrace);
+        prop_assert!((hls[1] - l).abs() <= TOL && (hls[2] - hs).abs() * l.min(1.0 - l) <= TOL, "{hls:?}: L {l}, S {hs}");
+        let [r, g, b] = c.to_array();
+        assert_close(Model::Cmy.from_rgb(c, &mut NoTrace), [1.0 - r, 1.0 - g, 1.0 - b], 0.0, "CMY")?;
+    }
 
     /// RGB → M → RGB to 1e-12 for every model, never NaN, always in range, and the same with
     /// and without a trace.

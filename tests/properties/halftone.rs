@@ -7,6 +7,7 @@ use chiaro::shade::halftone::{self, CellSize, Layout, is_on, level};
 use chiaro::shade::{BilevelMethod, GreyImage};
 use chiaro::trace::{HalftoneStep, NoTrace, Recorder, Step};
 use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
 
 use super::cases;
 
@@ -178,7 +179,30 @@ proptest! {
         prop_assert_eq!(&untraced, &traced);
         let s = m.scale(layout);
         prop_assert_eq!((untraced.width(), untraced.height()), (img.width() * s, img.height() * s));
-        prop_assert!(!rec.steps().is_empty());
+        // The trace tells the output: every output pixel is told once, as it is.
+        let mut told = vec![0u32; untraced.width() * untraced.height()];
+        let mut tell = |x: usize, y: usize, on: bool| -> Result<(), TestCaseError> {
+            prop_assert!(x < untraced.width() && y < untraced.height(), "({}, {}) off the image", x, y);
+            prop_assert_eq!(untraced.get(x, y), on, "pixel ({}, {})", x, y);
+            told[y * untraced.width() + x] += 1;
+            Ok(())
+        };
+        for step in rec.steps() {
+            match step {
+                Step::Halftone(HalftoneStep::Threshold { x, y, on, .. } | HalftoneStep::Quantise { x, y, on, .. }) => {
+                    tell(*x, *y, *on)?
+                }
+                Step::Halftone(HalftoneStep::Cell { x, y, pattern, .. }) => {
+                    for (r, row) in pattern.iter().enumerate() {
+                        for (c, ch) in row.chars().enumerate() {
+                            tell(x + c, y + r, ch == '#')?;
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        prop_assert!(told.iter().all(|&n| n == 1), "{:?}", told);
     }
 
     #[test]

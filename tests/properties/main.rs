@@ -18,6 +18,13 @@ mod storage;
 mod trace;
 mod zbuffer;
 
+/// A generated input the property does not apply to (an invalid scene): proptest draws
+/// another in its place, so `cases` counts the inputs really checked, and the property fails
+/// when too many are rejected (proptest's rejection limit).
+pub fn rejected() -> proptest::test_runner::TestCaseError {
+    proptest::test_runner::TestCaseError::reject("the generated scene is not a valid one")
+}
+
 /// The number of cases for a property: `PROPTEST_CASES` when set (the heavy run), else
 /// `default` (kept small so that `cargo test` in debug stays fast).
 pub fn cases(default: u32) -> u32 {

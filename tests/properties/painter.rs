@@ -179,8 +179,17 @@ proptest! {
         let scene = Scene::from_spec(&spec).unwrap();
         let pf = painter(&scene, &mut NoTrace);
         prop_assert!(pf.stats.splits <= chiaro::hidden::painter::split_bound(scene.polygons.len()));
-        // Every pixel a polygon covers is painted by exactly one of its pieces.
+        // Every pixel a polygon covers is painted by exactly one of its pieces, but where a
+        // sliver was dropped: a piece under 1e-9 square pixels is thinner than 1e-9 px across
+        // the viewport, so only a centre on (within 1e-6 px of) a cut of the polygon's pieces
+        // may be painted by none; no pixel is ever painted twice.
         for (s, p) in scene.polygons.iter().enumerate() {
+            let on_a_cut = |xc: f64, yc: f64| {
+                pf.order.iter().filter(|piece| piece.source == s).flat_map(|piece| &piece.cuts).any(|c| {
+                    let norm = c.a.hypot(c.b);
+                    norm > 0.0 && (c.a * xc + c.b * yc + c.c).abs() <= 1e-6 * norm
+                })
+            };
             for y in 0..scene.viewport.height {
                 for x in 0..scene.viewport.width {
                     if !chiaro::raster::covers(&p.vertices, i64::from(x), i64::from(y)) {
@@ -188,7 +197,8 @@ proptest! {
                     }
                     let (xc, yc) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
                     let n = pf.order.iter().filter(|piece| piece.source == s && piece.cuts.iter().all(|c| c.keeps(xc, yc))).count();
-                    prop_assert!(n == 1 || pf.stats.slivers_dropped > 0, "polygon {} pixel ({x}, {y}) in {n} pieces; scene:\n{}", p.id, as_ron(&spec));
+                    let sliver = n == 0 && pf.stats.slivers_dropped > 0 && on_a_cut(xc, yc);
+                    prop_assert!(n == 1 || sliver, "polygon {} pixel ({x}, {y}) in {n} pieces; scene:\n{}", p.id, as_ron(&spec));
                 }
             }
         }

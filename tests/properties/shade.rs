@@ -1,7 +1,8 @@
 //! Shading: on a triangle, Gouraud's walk down the edges and along the spans equals
 //! barycentric interpolation of the vertex intensities at pixel centres, and Phong's equals a
 //! per-fragment pipeline (barycentric normal, renormalised, the model) — the standard GPU
-//! pipelines, to rounding.
+//! pipelines, to rounding. The model at each vertex and fragment is Phong's, written out in
+//! the test (not the library's `illuminate`), so a wrong term in either turns it red.
 
 use chiaro::light::{Intensity, Light, Lights, Material, Overflow};
 use chiaro::shade::{Method, PolygonShader, ShadePolygon, SpanEdges};
@@ -25,6 +26,21 @@ fn normal() -> impl Strategy<Value = DVec3> {
     (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..-0.2).prop_map(|(x, y, z)| DVec3::new(x, y, z).normalize())
 }
 
+/// Phong's model for the test's one ambient (0.1) and one directional light (0.9 towards
+/// `to_light`), viewer −z, kd 0.6, ks 0.4, n 10, colour C: I = kd·Ia·C + Ip·(kd·(N·L)·C +
+/// ks·(V·R)^n), both terms only where N·L > 0, the specular only where V·R > 0, clamped.
+fn phong_model(n: DVec3, to_light: DVec3, c: DVec3) -> DVec3 {
+    let (l, v) = (to_light.normalize(), DVec3::NEG_Z);
+    let mut i = 0.6 * 0.1 * c;
+    let nl = n.dot(l);
+    if nl > 0.0 {
+        let r = 2.0 * nl * n - l;
+        let spec = if v.dot(r) > 0.0 { 0.4 * v.dot(r).powf(10.0) } else { 0.0 };
+        i += 0.9 * (0.6 * nl * c + DVec3::splat(spec));
+    }
+    i.clamp(DVec3::ZERO, DVec3::ONE)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(cases(24)))]
 
@@ -44,7 +60,7 @@ proptest! {
         let polygon = ShadePolygon {
             index: 0, vertices: &v, normals: &normals, plane_normal: plane.normalize(), colours: &colours, material: &material,
         };
-        let at_vertex = [0, 1, 2].map(|i| lights.illuminate(v[i], normals[i], &material, colours[i], &mut NoTrace));
+        let at_vertex = [0, 1, 2].map(|i| phong_model(normals[i], -to_light, colours[i]));
         let area = |a: DVec3, b: DVec3, x: f64, y: f64| (b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x);
         let total = area(v[0], v[1], v[2].x, v[2].y);
         for method in [Method::Gouraud, Method::Phong] {
@@ -59,8 +75,7 @@ proptest! {
                         Method::Gouraud => w[0] * at_vertex[0] + w[1] * at_vertex[1] + w[2] * at_vertex[2],
                         _ => {
                             let n = (w[0] * normals[0] + w[1] * normals[1] + w[2] * normals[2]).normalize();
-                            let p = w[0] * v[0] + w[1] * v[1] + w[2] * v[2];
-                            lights.illuminate(p, n, &material, colours[0], &mut NoTrace)
+                            phong_model(n, -to_light, colours[0])
                         }
                     };
                     prop_assert!((got - want).abs().max_element() < 1e-9, "{method:?} ({x}, {}): {got} vs {want}", span.y);

@@ -44,7 +44,9 @@ fn the_red_end_returns_the_wavelength_up_to_699_nm_and_never_nonsense_beyond() {
         if lambda <= 699.0 {
             assert!((wavelength_nm - lambda).abs() < 0.05, "{lambda}: {wavelength_nm}");
         } else {
-            assert!((680.0..=lambda).contains(&wavelength_nm), "{lambda}: {wavelength_nm}");
+            // Beyond 699 nm the locus has ended: the answer is its red end, 699 nm
+            // (698.994-698.999 by a ray cast on the 1 nm polyline, a hand-written check).
+            assert!((wavelength_nm - 699.0).abs() < 0.01, "{lambda}: {wavelength_nm}");
         }
         assert!((purity - 1.0).abs() < 1e-3, "{lambda}: purity {purity}");
     }

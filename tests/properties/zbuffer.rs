@@ -9,7 +9,7 @@ use chiaro::trace::{DepthVerdict, NoTrace, Recorder, Step, ZStep};
 use glam::{DMat3, DVec3};
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::{cases, rejected};
 
 const W: u32 = 32;
 const H: u32 = 24;
@@ -73,7 +73,7 @@ proptest! {
         polys in proptest::collection::vec(polygon(), 2..7),
         seed in any::<u64>(),
     ) {
-        let Some(scene) = scene_of(&polys, DepthConvention::NearIsSmall) else { return Ok(()) };
+        let scene = scene_of(&polys, DepthConvention::NearIsSmall).ok_or_else(rejected)?;
         // Ties aside: at equal depth the polygon listed first wins, so order matters there.
         let mut recorder = Recorder::new();
         render(&scene, &Options::default(), &mut OwnColour, &mut recorder);
@@ -97,7 +97,7 @@ proptest! {
         let (Some(small), Some(large)) =
             (scene_of(&polys, DepthConvention::NearIsSmall), scene_of(&mirrored, DepthConvention::NearIsLarge))
         else {
-            return Ok(());
+            return Err(rejected());
         };
         let a = render(&small, &Options::default(), &mut OwnColour, &mut NoTrace);
         let b = render(&large, &Options::default(), &mut OwnColour, &mut NoTrace);
@@ -128,7 +128,7 @@ proptest! {
             .iter()
             .flat_map(|f| [vec![place(f[0]), place(f[1]), place(f[2])], vec![place(f[0]), place(f[2]), place(f[3])]])
             .collect();
-        let Some(scene) = scene_of(&faces, DepthConvention::NearIsSmall) else { return Ok(()) };
+        let scene = scene_of(&faces, DepthConvention::NearIsSmall).ok_or_else(rejected)?;
         let plain = render(&scene, &Options::default(), &mut OwnColour, &mut NoTrace);
         let culled = render(&scene, &Options { cull_back_faces: true }, &mut OwnColour, &mut NoTrace);
         // The one permitted difference: a centre on the silhouette, where a back face and the
@@ -161,7 +161,7 @@ proptest! {
         cull in any::<bool>(),
     ) {
         let depth = if large { DepthConvention::NearIsLarge } else { DepthConvention::NearIsSmall };
-        let Some(scene) = scene_of(&polys, depth) else { return Ok(()) };
+        let scene = scene_of(&polys, depth).ok_or_else(rejected)?;
         let options = Options { cull_back_faces: cull };
         let fast = fast_matches_the_reference(&scene, &options)?;
         let prepared = fast::Prepared::new(&scene, &options);
@@ -184,15 +184,19 @@ proptest! {
 fn the_fast_path_gives_the_reference_ids_on_every_corpus_case() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus/hidden/zbuffer");
     let files = discover(&root).expect("the corpus folder");
-    assert!(files.len() >= 5, "{} cases", files.len());
-    for file in files {
-        let Ok(Case::ZBuffer(case)) = load_case(&file) else { continue };
+    let mut compared = 0;
+    for file in &files {
+        let Ok(Case::ZBuffer(case)) = load_case(file) else {
+            panic!("{}: not a z-buffer case", file.display())
+        };
         let (scene, options) = case.setup().expect("a valid scene");
         let reference = render(&scene, &options, &mut OwnColour, &mut NoTrace);
         let fast = fast::render(&scene, &options);
         assert_eq!(reference.ids, fast.ids, "{}", file.display());
         assert_eq!(reference.stats, fast.stats, "{}", file.display());
+        compared += 1;
     }
+    assert!(compared >= 7, "{compared} z-buffer cases compared");
 }
 
 proptest! {
@@ -218,7 +222,7 @@ proptest! {
             })
             .collect();
         let Ok(scene) = Scene::from_spec(&SceneSpec::from_polygons(41, 150, depth, polygons)) else {
-            return Ok(());
+            return Err(rejected());
         };
         let options = Options::default();
         let fast = fast_matches_the_reference(&scene, &options)?;
@@ -256,7 +260,7 @@ proptest! {
             })
             .collect();
         let Ok(scene) = Scene::from_spec(&SceneSpec::from_polygons(260, 90, depth, polygons)) else {
-            return Ok(());
+            return Err(rejected());
         };
         let options = Options::default();
         fast_matches_the_reference(&scene, &options)?;
@@ -293,7 +297,7 @@ proptest! {
             })
             .collect();
         let Ok(scene) = Scene::from_spec(&SceneSpec::from_polygons(37, 35, depth, polygons)) else {
-            return Ok(());
+            return Err(rejected());
         };
         let fast = fast_matches_the_reference(&scene, &Options::default())?;
         let baseline = fast::Prepared::new(&scene, &Options::default()).with_vectors(fast::Vectors::Baseline).render();

@@ -31,7 +31,7 @@ pub fn corpus_root() -> PathBuf {
 }
 
 /// Replays cases: a line per case, then `N passed, M failed`. Exit 1 if a case fails, 2 if a
-/// case could not be loaded (the others still run and are reported).
+/// case could not be loaded (the others still run and are reported) or there is no case at all.
 pub fn replay(args: ReplayArgs) -> Result<ExitCode> {
     let roots = if args.paths.is_empty() { vec![corpus_root()] } else { args.paths };
     let mut files = Vec::new();
@@ -40,6 +40,10 @@ pub fn replay(args: ReplayArgs) -> Result<ExitCode> {
             anyhow::bail!("{}: no such file or folder", root.display());
         }
         files.extend(discover(root).with_context(|| format!("cannot read {}", root.display()))?);
+    }
+    if files.is_empty() {
+        let places: Vec<String> = roots.iter().map(|r| r.display().to_string()).collect();
+        anyhow::bail!("no cases (.ron files) in {}: nothing to replay", places.join(", "));
     }
     let (mut passed, mut failed, mut invalid) = (0, 0, 0);
     for file in &files {

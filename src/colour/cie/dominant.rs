@@ -461,7 +461,9 @@ mod tests {
         let d = dominant_wavelength(DVec2::new(0.4, 0.2), WhitePoint::C, &mut NoTrace).unwrap();
         assert_eq!(d.kind(), "complementary");
         let w = d.wavelength_nm().unwrap();
-        assert!((495.0..570.0).contains(&w), "{w}");
+        // 507.585 nm: the ray from C away from (0.4, 0.2) meets the 1 nm polyline between
+        // 507 and 508 nm (a ray cast written apart from the bisection, on the same table).
+        assert!((w - 507.585).abs() < 0.01, "{w}");
         assert!(d.purity() > 0.0 && d.purity() < 1.0);
     }
 

@@ -75,7 +75,9 @@ mod tests {
         let red = properties_of_rgb(DVec3::X, RgbSystem::NTSC, &mut NoTrace).unwrap();
         let (w, p) = red.chromaticity().unwrap();
         // NTSC red (0.67, 0.33) has x + y = 1: a hair outside the 1931 locus (purity 1.0005).
-        assert!((600.0..620.0).contains(&w) && p > 1.0 && p < 1.001, "{w} {p}");
+        // 611.312 nm and purity 1.000544: the ray from C through (0.67, 0.33) meets the 1 nm
+        // polyline between 611 and 612 nm (a ray cast written apart from the bisection).
+        assert!((w - 611.312).abs() < 0.01 && (p - 1.000544).abs() < 1e-5, "{w} {p}");
         // Y of the red primary: 0.298903, colour-science's NTSC (1953) matrix (same white C).
         assert!((red.brightness - 0.298903070).abs() < 1e-9);
     }

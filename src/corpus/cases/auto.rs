@@ -15,7 +15,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::corpus::{Expect, Family, RunError, default_tolerance};
+use crate::corpus::{Expect, Family, RunError, Tolerance};
 use crate::hidden::auto::render;
 use crate::hidden::zbuffer::{Options, OwnColour};
 use crate::light::Overflow;
@@ -38,9 +38,9 @@ pub struct AutoOutput {
 pub struct AutoCase {
     /// Where the case comes from.
     pub source: String,
-    /// The float tolerance.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// Remove back faces first.
     #[serde(default)]
     pub cull_back_faces: bool,
@@ -86,9 +86,9 @@ pub struct AutoShadingOutput {
 pub struct AutoShadingCase {
     /// Where the case comes from.
     pub source: String,
-    /// The float tolerance of the comparison.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// E: how far from Phong Gouraud may be.
     pub within: f64,
     /// Remove back faces first.

@@ -10,7 +10,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::corpus::{Expect, Family, RunError, default_tolerance};
+use crate::corpus::{Expect, Family, RunError, Tolerance};
 use crate::hidden::backface::facing;
 use crate::scene::{Scene, SceneSpec};
 use crate::trace::{Facing, Tracer};
@@ -21,9 +21,9 @@ use crate::trace::{Facing, Tracer};
 pub struct BackFaceCase {
     /// Where the case comes from.
     pub source: String,
-    /// The float tolerance.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The scene (a camera gives the world-space forms of the test).
     pub scene: SceneSpec,
     /// One verdict per polygon.

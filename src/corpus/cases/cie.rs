@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 use crate::colour::cie::{
     self, Boundary, CieError, Dominance, Gamut, RgbSystem, WhitePoint, Xyy, cmf, locus,
 };
-use crate::corpus::{Expect, Family, RunError, default_tolerance};
+use crate::corpus::{Expect, Family, RunError, Tolerance};
 use crate::trace::Tracer;
 
 /// A white point in a case: a name, or any chromaticity.
@@ -82,9 +82,9 @@ pub enum Tristimulus {
 pub struct ChromaticityCase {
     /// Where the case comes from.
     pub source: String,
-    /// Absolute tolerance on every float.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The colour.
     pub colour: Tristimulus,
     /// (x, y, Y) for an `Xyz` input, (X, Y, Z) for an `Xyy` one.
@@ -118,9 +118,9 @@ pub struct SpectralPoint {
 pub struct SpectralCase {
     /// Where the case comes from.
     pub source: String,
-    /// Absolute tolerance on every float.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The wavelengths (nm), 360–830.
     pub wavelengths_nm: Vec<f64>,
     /// One point per wavelength.
@@ -169,9 +169,9 @@ pub struct DominantOutput {
 pub struct DominantCase {
     /// Where the case comes from.
     pub source: String,
-    /// Absolute tolerance on every float.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The colour's chromaticity.
     pub colour: DVec2,
     /// The white point (default C).
@@ -214,9 +214,9 @@ pub struct LightOutput {
 pub struct LightCase {
     /// Where the case comes from.
     pub source: String,
-    /// Absolute tolerance on every float.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The colour's tristimulus values.
     pub xyz: DVec3,
     /// The white point (default C).
@@ -254,9 +254,9 @@ pub struct ComplementOutput {
 pub struct ComplementCase {
     /// Where the case comes from.
     pub source: String,
-    /// Absolute tolerance on every float.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The colour's chromaticity.
     pub colour: DVec2,
     /// The white point (default C).
@@ -293,9 +293,9 @@ pub struct GamutOutput {
 pub struct GamutCase {
     /// Where the case comes from.
     pub source: String,
-    /// Absolute tolerance on every float.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The primaries.
     pub primaries: Primaries,
     /// The points to test.
@@ -317,9 +317,9 @@ family!(GamutCase, GamutOutput, |case, tracer| {
 pub struct MixCase {
     /// Where the case comes from.
     pub source: String,
-    /// Absolute tolerance on every float.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// Colour A.
     pub a: DVec2,
     /// Colour B.
@@ -369,9 +369,9 @@ pub struct RgbSystemOutput {
 pub struct RgbSystemCase {
     /// Where the case comes from.
     pub source: String,
-    /// Absolute tolerance on every float.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The system.
     pub system: System,
     /// XYZ colours to take into RGB.

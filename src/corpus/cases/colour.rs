@@ -13,7 +13,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::colour::{self, Model};
-use crate::corpus::{Expect, Family, RunError, default_tolerance};
+use crate::corpus::{Expect, Family, RunError, Tolerance};
 use crate::trace::{ColourName, MixKind, Tracer};
 
 /// `ColourConvert`: a triple of `from` converted to `to` through RGB, checked (an input out of
@@ -23,9 +23,9 @@ use crate::trace::{ColourName, MixKind, Tracer};
 pub struct ConvertCase {
     /// Where the case comes from.
     pub source: String,
-    /// Absolute tolerance on every float.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The model of `values`.
     pub from: Model,
     /// The model of the output.
@@ -46,9 +46,9 @@ family!(ConvertCase, [f64; 3], |case, tracer| {
 pub struct ComplementCase {
     /// Where the case comes from.
     pub source: String,
-    /// Absolute tolerance on every float.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The model of `values` and of the output.
     pub model: Model,
     /// The colour, in the model's letter order.
@@ -67,9 +67,9 @@ family!(ComplementCase, [f64; 3], |case, tracer| {
 pub struct MixCase {
     /// Where the case comes from.
     pub source: String,
-    /// Absolute tolerance on every float.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// Tint (white only), shade (black only) or tone (both).
     pub kind: MixKind,
     /// The pure hue, degrees.
@@ -120,9 +120,9 @@ family!(MixCase, MixOutput, |case, tracer| {
 pub struct NameCase {
     /// Where the case comes from.
     pub source: String,
-    /// Absolute tolerance on every float.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The model of `values`.
     pub model: Model,
     /// The colour, in the model's letter order.

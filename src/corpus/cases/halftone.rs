@@ -15,7 +15,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::corpus::{Expect, Family, RunError, default_tolerance};
+use crate::corpus::{Expect, Family, RunError, Tolerance};
 use crate::shade::{BilevelMethod, GreyImage, Layout};
 use crate::trace::Tracer;
 
@@ -45,9 +45,9 @@ pub struct BilevelOutput {
 pub struct HalftoneCase {
     /// Where it comes from.
     pub source: String,
-    /// The absolute tolerance for floats in the steps.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The method.
     pub method: BilevelMethod,
     /// The layout of the patterns (ignored by dither and error diffusion).
@@ -64,7 +64,7 @@ impl Family for HalftoneCase {
     fn source(&self) -> &str {
         &self.source
     }
-    fn tolerance(&self) -> f64 {
+    fn tolerance(&self) -> Tolerance {
         self.tolerance
     }
     fn expect(&self) -> &Expect<BilevelOutput> {

@@ -14,7 +14,7 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use crate::corpus::{Expect, Family, RunError, default_tolerance};
+use crate::corpus::{Expect, Family, RunError, Tolerance};
 use crate::light::source::finite;
 use crate::light::{Light, Lights, Material, Overflow, unit};
 use crate::trace::Tracer;
@@ -35,9 +35,9 @@ pub struct LitPoint {
 pub struct IlluminateCase {
     /// Where the case comes from.
     pub source: String,
-    /// The float tolerance.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The scene's lights.
     pub lights: Vec<Light>,
     /// The unit vector towards the viewer (default (0, 0, -1), as in a scene).
@@ -73,7 +73,7 @@ impl Family for IlluminateCase {
         &self.source
     }
 
-    fn tolerance(&self) -> f64 {
+    fn tolerance(&self) -> Tolerance {
         self.tolerance
     }
 

@@ -9,7 +9,7 @@ macro_rules! family {
             fn source(&self) -> &str {
                 &self.source
             }
-            fn tolerance(&self) -> f64 {
+            fn tolerance(&self) -> Tolerance {
                 self.tolerance
             }
             fn expect(&self) -> &Expect<$output> {

@@ -4,7 +4,7 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use crate::corpus::{Expect, Family, RunError, default_tolerance};
+use crate::corpus::{Expect, Family, RunError, Tolerance};
 use crate::motion::physical::{MeasuredPeriod, Simulation};
 use crate::motion::{MotionError, Physical, Rig, RigFrame, RigObject};
 use crate::trace::Tracer;
@@ -16,9 +16,9 @@ use crate::trace::Tracer;
 pub struct MotionCase {
     /// Where in the notes (or which hand calculation) the case comes from.
     pub source: String,
-    /// Absolute tolerance for floats.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The objects (a rig).
     pub objects: Vec<RigObject>,
     /// The times, seconds, in any order.
@@ -42,7 +42,7 @@ impl Family for MotionCase {
     fn source(&self) -> &str {
         &self.source
     }
-    fn tolerance(&self) -> f64 {
+    fn tolerance(&self) -> Tolerance {
         self.tolerance
     }
     fn expect(&self) -> &Expect<Self::Output> {
@@ -61,9 +61,9 @@ impl Family for MotionCase {
 pub struct PeriodCase {
     /// Where in the notes (or which hand calculation) the case comes from.
     pub source: String,
-    /// Absolute tolerance for floats.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The motion.
     pub motion: Physical,
     /// The rest pivot (the start when `motion.position` is not given; default the origin).
@@ -82,7 +82,7 @@ impl Family for PeriodCase {
     fn source(&self) -> &str {
         &self.source
     }
-    fn tolerance(&self) -> f64 {
+    fn tolerance(&self) -> Tolerance {
         self.tolerance
     }
     fn expect(&self) -> &Expect<Self::Output> {

@@ -14,7 +14,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::corpus::{Expect, Family, RunError, default_tolerance};
+use crate::corpus::{Expect, Family, RunError, Tolerance};
 use crate::hidden::painter::{PainterOptions, painter_with};
 use crate::scene::{Scene, SceneSpec};
 use crate::trace::Tracer;
@@ -24,8 +24,8 @@ use crate::trace::Tracer;
 #[serde(deny_unknown_fields)]
 pub struct PainterCase {
     pub source: String,
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    #[serde(default)]
+    pub tolerance: Tolerance,
     pub scene: SceneSpec,
     /// The most splits (default: the bound of [`crate::hidden::painter::split_bound`]).
     #[serde(default)]

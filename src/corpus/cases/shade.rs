@@ -10,7 +10,7 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use crate::corpus::{Expect, Family, RunError, default_tolerance};
+use crate::corpus::{Expect, Family, RunError, Tolerance};
 use crate::light::unit;
 use crate::shade::interpolate::{EdgeWalk, SpanWalk, notes_first_pixel};
 use crate::shade::vertex_normal::average;
@@ -23,7 +23,7 @@ macro_rules! family {
             fn source(&self) -> &str {
                 &self.source
             }
-            fn tolerance(&self) -> f64 {
+            fn tolerance(&self) -> Tolerance {
                 self.tolerance
             }
             fn expect(&self) -> &Expect<Self::Output> {
@@ -41,8 +41,8 @@ macro_rules! family {
 #[serde(deny_unknown_fields)]
 pub struct VertexNormalCase {
     pub source: String,
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// The normals of the polygons sharing the vertex.
     pub normals: Vec<DVec3>,
     /// N_V.
@@ -81,8 +81,8 @@ pub enum Sampling {
 #[serde(deny_unknown_fields)]
 pub struct GouraudSpanCase {
     pub source: String,
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    #[serde(default)]
+    pub tolerance: Tolerance,
     pub sampling: Sampling,
     /// (A_x, A_s).
     pub a: (f64, f64),
@@ -149,8 +149,8 @@ family!(GouraudSpanCase, Vec<(i64, f64)>);
 #[serde(deny_unknown_fields)]
 pub struct PhongEdgeCase {
     pub source: String,
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    #[serde(default)]
+    pub tolerance: Tolerance,
     pub n1: DVec3,
     pub y1: f64,
     pub n2: DVec3,

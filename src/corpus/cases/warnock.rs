@@ -12,7 +12,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::painter::picture;
-use crate::corpus::{Expect, Family, RunError, default_tolerance};
+use crate::corpus::{Expect, Family, RunError, Tolerance};
 use crate::hidden::warnock::warnock;
 use crate::scene::{Scene, SceneSpec};
 use crate::trace::Tracer;
@@ -22,8 +22,8 @@ use crate::trace::Tracer;
 #[serde(deny_unknown_fields)]
 pub struct WarnockCase {
     pub source: String,
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    #[serde(default)]
+    pub tolerance: Tolerance,
     pub scene: SceneSpec,
     pub expect: Expect<WarnockOutput>,
 }

@@ -17,7 +17,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::corpus::{Expect, Family, RunError, default_tolerance};
+use crate::corpus::{Expect, Family, RunError, Tolerance};
 use crate::hidden::zbuffer::{Frame, Options, OwnColour, render};
 use crate::scene::{Scene, SceneSpec};
 use crate::trace::Tracer;
@@ -50,9 +50,9 @@ impl ZOutput {
 pub struct ZBufferCase {
     /// Where the case comes from.
     pub source: String,
-    /// The float tolerance.
-    #[serde(default = "default_tolerance")]
-    pub tolerance: f64,
+    /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
+    #[serde(default)]
+    pub tolerance: Tolerance,
     /// Remove back faces first.
     #[serde(default)]
     pub cull_back_faces: bool,
