@@ -234,9 +234,27 @@ fn diff(expected: &Value, got: &Value, tol: Tolerance, path: &mut String, found:
             diff(ei, gi, tol, path, found);
             path.truncate(len);
         }
+        // A row of a picture (one character per pixel): every differing column.
+        (V::Str(e), V::Str(g))
+            if e != g && is_picture_row(path) && e.chars().count() == g.chars().count() =>
+        {
+            for (col, (a, b)) in e.chars().zip(g.chars()).enumerate().filter(|(_, (a, b))| a != b) {
+                found.push(Difference {
+                    path: format!("{path} column {col}"),
+                    expected: format!("'{a}'"),
+                    got: format!("'{b}'"),
+                    float_difference: None,
+                });
+            }
+        }
         _ if expected == got => {}
         _ => found.push(mismatch(path, expected, got, None)),
     }
+}
+
+/// Whether `path` names a row of a picture: `rows[3]`, `output.rows[0]`.
+fn is_picture_row(path: &str) -> bool {
+    path.rsplit('.').next().is_some_and(|last| last.starts_with("rows[") && last.ends_with(']'))
 }
 
 /// Every finite non-zero float expected in `value` that `tolerance` could not tell from 0,
@@ -306,6 +324,22 @@ mod tests {
         let paths: Vec<String> =
             differences(&e, &g, Tolerance::default()).into_iter().map(|d| d.path).collect();
         assert_eq!(paths, ["[0]", "[1][1]", "[1].len", "[2]"]);
+    }
+
+    #[test]
+    fn a_picture_names_row_and_column() {
+        #[derive(serde::Serialize)]
+        struct Picture {
+            rows: Vec<&'static str>,
+        }
+        let e = to_value(&Picture { rows: vec!["AAAA", "AAAAB"] });
+        let g = to_value(&Picture { rows: vec!["AAAA", "AABAC"] });
+        let lines: Vec<String> =
+            differences(&e, &g, Tolerance::default()).iter().map(|d| d.to_string()).collect();
+        assert_eq!(
+            lines,
+            ["at rows[1] column 2: expected 'A', got 'B'", "at rows[1] column 4: expected 'B', got 'C'"]
+        );
     }
 
     #[test]

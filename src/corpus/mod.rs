@@ -27,6 +27,7 @@ pub mod cases;
 mod compare;
 mod load;
 mod replay;
+mod steps;
 
 pub use crate::ron_io::{LoadError, parse_ron, ron_options};
 pub use crate::value::{Value, to_value};
@@ -34,7 +35,8 @@ pub use compare::{
     Difference, Tolerance, differences, first_difference, floats_match, short, vacuous_expectations,
 };
 pub use load::{discover, load_case, parse_case};
-pub use replay::{Expect, ExpectSteps, Family, RunError, Verdict, match_steps, replay};
+pub use replay::{Expect, ExpectSteps, Family, RunError, Verdict, replay};
+pub use steps::match_steps;
 
 use serde::{Deserialize, Serialize};
 
@@ -77,6 +79,20 @@ macro_rules! cases {
             /// Replays the case (untraced and traced) against what it expects.
             pub fn replay(&self) -> Verdict {
                 match *self { $(Case::$variant(ref c) => replay(c)),* }
+            }
+
+            /// Runs the case with a recorder: its output as RON in the case's `expect` syntax,
+            /// and its steps (for `chiaro show`, a draft to check by hand).
+            pub fn draft(&self) -> Result<(String, Vec<Step>), RunError> {
+                match *self {
+                    $(Case::$variant(ref c) => {
+                        let mut recorder = crate::trace::Recorder::new();
+                        let out = c.run(&mut recorder)?;
+                        let config = ron::ser::PrettyConfig::new().compact_arrays(true).indentor("  ");
+                        let text = ron_options().to_string_pretty(&out, config).map_err(|e| RunError(e.to_string()))?;
+                        Ok((text, recorder.into_steps()))
+                    }),*
+                }
             }
 
             /// Runs the case with a recorder and returns its steps.

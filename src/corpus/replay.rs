@@ -5,9 +5,10 @@ use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
-use super::compare::{Difference, Tolerance, differences, first_difference};
-use crate::trace::{NoTrace, Recorder, Step, Tracer, kind_of, step_line};
-use crate::value::{Value, to_value};
+use super::compare::{Tolerance, differences, first_difference};
+use super::steps::match_steps;
+use crate::trace::{NoTrace, Recorder, Step, Tracer};
+use crate::value::to_value;
 
 /// What a case expects.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -85,6 +86,9 @@ pub trait Family {
 pub struct Verdict {
     /// What failed, a line each, ready to print.
     pub failures: Vec<String>,
+    /// The case's input was refused (a bad scene, a light out of range) and the case did not
+    /// expect it: the case is wrong, not the algorithm (`chiaro replay` exits 2).
+    pub refused: bool,
 }
 
 impl Verdict {
@@ -101,7 +105,7 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
     let tol = case.tolerance();
     if expect.output.is_none() && expect.steps.steps().is_empty() && expect.error.is_none() {
         failures.push("the case expects nothing: give `output`, `steps` or `error`".to_owned());
-        return Verdict { failures };
+        return Verdict { failures, refused: true };
     }
 
     let untraced = case.run(&mut NoTrace);
@@ -117,7 +121,9 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
         (Some(want), Ok(_)) => {
             failures.push(format!("expected an error containing {want:?}, but the run succeeded"))
         }
-        (None, Err(e)) => failures.push(format!("the run failed: {e}")),
+        (None, Err(e)) => {
+            return Verdict { failures: vec![format!("the input is refused: {e}")], refused: true };
+        }
         (None, Ok(out)) => {
             if let Some(want) = &expect.output {
                 for d in differences(&to_value(want), &to_value(out), tol) {
@@ -135,64 +141,6 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
         (Err(a), Err(b)) if a == b => {}
         _ => failures.push("tracing changed whether the run fails".to_owned()),
     }
-    if let Some(line) = match_steps(&expect.steps, recorder.steps(), tol) {
-        failures.push(line);
-    }
-    Verdict { failures }
-}
-
-/// Checks recorded steps against the expected ones; `None` when they match, else one
-/// readable account of the first divergence.
-pub fn match_steps(expect: &ExpectSteps, got: &[Step], tol: Tolerance) -> Option<String> {
-    let want = expect.steps();
-    let got_values: Vec<Value> = got.iter().map(to_value).collect();
-    let differs = |i: usize, j: usize| first_difference(&to_value(&want[i]), &got_values[j], tol);
-    let report = |i: usize, j: Option<usize>, d: Option<Difference>, what: &str| {
-        let mut s = format!("{what}\n    expected step {i}: {}", step_line(&want[i]));
-        match j {
-            Some(j) => s.push_str(&format!("\n    got      step {j}: {}", step_line(&got[j]))),
-            None => s.push_str("\n    got      nothing"),
-        }
-        if let Some(d) = d {
-            s.push_str(&format!("\n    {d}"));
-        }
-        s
-    };
-    match expect {
-        ExpectSteps::Exact(_) | ExpectSteps::Prefix(_) => {
-            for (i, _) in want.iter().enumerate() {
-                if i >= got.len() {
-                    return Some(report(i, None, None, &format!("the trace ends after {} steps", got.len())));
-                }
-                if let Some(d) = differs(i, i) {
-                    return Some(report(i, Some(i), Some(d), &format!("steps diverge at step {i}")));
-                }
-            }
-            if matches!(expect, ExpectSteps::Exact(_)) && got.len() > want.len() {
-                let extra = step_line(&got[want.len()]);
-                return Some(format!(
-                    "the trace has {} steps, {} expected; the first extra one: {extra}",
-                    got.len(),
-                    want.len()
-                ));
-            }
-            None
-        }
-        ExpectSteps::Contains(_) => {
-            let mut from = 0;
-            for (i, step) in want.iter().enumerate() {
-                match (from..got.len()).find(|&j| differs(i, j).is_none()) {
-                    Some(j) => from = j + 1,
-                    None => {
-                        // The nearest candidate: the next step of the same kind.
-                        let kind = kind_of(step);
-                        let near = (from..got.len()).find(|&j| kind_of(&got[j]) == kind);
-                        let what = format!("expected step {i} is not in the trace after step {from}");
-                        return Some(report(i, near, near.and_then(|j| differs(i, j)), &what));
-                    }
-                }
-            }
-            None
-        }
-    }
+    failures.extend(match_steps(&expect.steps, recorder.steps(), tol));
+    Verdict { failures, refused: false }
 }

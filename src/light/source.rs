@@ -1,7 +1,7 @@
 //! The light sources and surface materials of a scene, as the scene file writes them, and
 //! their validation (notes, Light Sources, Ambient light, Warn Model).
 //!
-//! A scene writes lights in screen space (x right, y down, z depth) as DESIGN.md's interface
+//! A scene writes lights in screen space (x right, y down, z depth) as docs/scenes.md's scene format
 //! section shows; [`Light::validate`] rejects what no model can use (a non-finite number, a
 //! zero direction, a negative intensity) with a [`FieldError`] that names the field, and
 //! [`Material::validate`] does the same for coefficients. Normalising directions is the job

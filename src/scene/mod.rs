@@ -1,6 +1,6 @@
 //! The scene: what the hidden-surface and shading algorithms draw.
 //!
-//! A scene file says only what it needs (DESIGN.md, "A screen-space scene"); [`Scene::from_spec`]
+//! A scene file says only what it needs (docs/scenes.md, "A screen-space scene"); [`Scene::from_spec`]
 //! validates it, fills the defaults and, when there is a camera, projects it to screen space.
 //! Every algorithm then works on the validated [`Scene`]: polygons with at least three distinct
 //! vertices, planar, with finite numbers and unique ids.

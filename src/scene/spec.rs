@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use super::{DepthConvention, Viewport};
 use crate::light::{Light, Material};
 
-/// A scene as the file writes it (see DESIGN.md, "A screen-space scene").
+/// A scene as the file writes it (docs/scenes.md, "A screen-space scene").
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SceneSpec {

@@ -14,7 +14,7 @@
 //! ```
 //!
 //! where x_c is the first pixel centre of the span. The notes sample at integer x, so for
-//! them x_c − A_x = 1 − frac(A_x); chiaro samples at pixel centres (DESIGN.md, Numerics), so the
+//! them x_c − A_x = 1 − frac(A_x); chiaro samples at pixel centres (docs/scenes.md, Numbers), so the
 //! offset is (first + 0.5) − A_x. The two are the same formula on grids half a pixel apart:
 //! the notes' C_s at integer x equals chiaro's at centre x + 0.5 for a polygon moved half a
 //! pixel right ([`notes_first_pixel`] and its corpus case show the integer form).

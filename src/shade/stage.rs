@@ -12,7 +12,7 @@
 //! for span in spans { let mut s = shader.span(&span, t); for x in span.first..=span.last { s.next(x, span.row, t) } }
 //! ```
 //!
-//! No lights (DESIGN.md: "no lights = each polygon shows its own colour"): the model is the
+//! No lights (docs/scenes.md: "no lights: each polygon shows its own colour"): the model is the
 //! identity on the colour, so flat gives the mean colour and Gouraud interpolates the vertex
 //! colours — the stage does no lighting pass for an unlit scene.
 //!

@@ -1,6 +1,7 @@
 //! The command line, end to end: exit codes, error lines, files written or not.
 
 mod auto;
+mod cases_guide;
 mod chart;
 mod cie;
 mod colour;

@@ -91,7 +91,13 @@ fn closed_forms(c: Rgb) -> (f64, [f64; 2], [f64; 2]) {
     };
     let hsv_s = if max == 0.0 { 0.0 } else { delta / max };
     let l = (max + min) / 2.0;
-    let hls_s = if delta == 0.0 { 0.0 } else { delta / (1.0 - (2.0 * l - 1.0).abs()) };
+    let hls_s = if delta == 0.0 {
+        0.0
+    } else if l <= 0.5 {
+        delta / (max + min)
+    } else {
+        delta / (2.0 - max - min)
+    };
     (hue, [hsv_s, max], [l, hls_s])
 }
 

@@ -116,7 +116,7 @@ fn convert(args: ConvertArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// `{"model": "hsv", "values": [h, s, v]}`, spaced as DESIGN.md writes it.
+/// `{"model": "hsv", "values": [h, s, v]}`, a space after each colon and comma (the interface scripts read).
 fn json(model: Model, values: [f64; 3]) -> String {
     let num = |v: f64| serde_json::to_string(&v).unwrap_or_else(|_| "null".to_owned());
     format!(

@@ -16,6 +16,7 @@ mod halftone;
 mod output;
 mod render;
 mod replay;
+mod show;
 mod stability;
 
 use std::process::ExitCode;
@@ -44,6 +45,10 @@ enum Command {
     Replay(replay::ReplayArgs),
     /// Print the steps of a case's trace, one per line.
     Trace(replay::TraceArgs),
+    /// Print (or write with -o) a template of a case kind to fill in by hand.
+    New(show::NewArgs),
+    /// Print what chiaro computes for a case, in the case's `expect` syntax, as a draft to check by hand.
+    Show(show::ShowArgs),
     /// Colour-model conversions and the CIE chromaticity diagram.
     #[command(subcommand)]
     Colour(colour::ColourCommand),
@@ -73,6 +78,8 @@ fn main() -> ExitCode {
         Command::Draw(args) => draw_case::run(args),
         Command::Replay(args) => replay::replay(args),
         Command::Trace(args) => replay::trace(args),
+        Command::New(args) => show::new(args),
+        Command::Show(args) => show::show(args),
         Command::Colour(cmd) => colour::run(cmd),
         Command::Halftone(args) => halftone::run(args),
         Command::Stability(args) => stability::run(args),

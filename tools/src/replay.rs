@@ -54,7 +54,10 @@ pub fn replay(args: ReplayArgs) -> Result<ExitCode> {
             }
             Ok(case) => {
                 let verdict = case.replay();
-                if verdict.passed() {
+                if verdict.refused {
+                    invalid += 1;
+                    println!("error {}: {}", file.display(), verdict.failures.join("; "));
+                } else if verdict.passed() {
                     passed += 1;
                     println!("ok    {}", file.display());
                 } else {

@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 /// crossing the maximum limit").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum Overflow {
-    /// The sum, per channel, limited to [0, 1] (DESIGN.md's default).
+    /// The sum, per channel, limited to [0, 1] (the default; docs/scenes.md).
     #[default]
     Clamp,
     /// The notes' "set the maximum limit to each term": each term (ambient, and each light's

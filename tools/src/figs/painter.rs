@@ -529,12 +529,23 @@ mod tests {
             for (j, row) in rows.iter().enumerate() {
                 for (i, ch) in row.chars().enumerate() {
                     let want = scene.index_of(&ch.to_string()).map_or(WHITE, polygon_colour);
-                    // Points of the cell away from its middle (numbers) and its edges
-                    // (outlines), which the labels keep off where they can; an outline or a
-                    // label may still cover one or two of them, not all three.
-                    let hits =
-                        probes(&g, i, j).iter().filter(|p| c.pixel(p.0 as u32, p.1 as u32) == want).count();
-                    assert!(hits >= 1, "{name}: pixel ({i}, {j}) is {ch}");
+                    // Every pixel of the cell inside its outline: the expected polygon's colour
+                    // (or the background's) is the one most of them have, ahead of every other
+                    // polygon's; a number, a label or a splitting line covers only part of it.
+                    let (x0, y0, side) = g.rect(i, j);
+                    let mut count = |colour| {
+                        let inside = (2..side.saturating_sub(2))
+                            .flat_map(|dy| (2..side.saturating_sub(2)).map(move |dx| (dx, dy)));
+                        inside.filter(|&(dx, dy)| c.pixel(x0 as u32 + dx, y0 as u32 + dy) == colour).count()
+                    };
+                    let mine = count(want);
+                    let others =
+                        (0..scene.polygons.len()).map(polygon_colour).chain([WHITE]).filter(|&o| o != want);
+                    let rival = others.map(&mut count).max().unwrap_or(0);
+                    assert!(
+                        mine > rival,
+                        "{name}: pixel ({i}, {j}) is {ch}: {mine} pixels of its colour, {rival} of another"
+                    );
                 }
             }
         }

@@ -1,0 +1,110 @@
+//! The case author's guide (docs/cases.md) is a test: its tutorial's case passes, its scene is
+//! the template's (`chiaro new Painter`), its table names every case kind; `chiaro new` and
+//! `chiaro show` behave as the guide says.
+
+use super::common::*;
+
+fn guide() -> String {
+    std::fs::read_to_string(repo_root().join("docs/cases.md")).expect("docs/cases.md")
+}
+
+/// The RON blocks of the guide (```ron fences, possibly indented in a list).
+fn ron_blocks(text: &str) -> Vec<String> {
+    let mut blocks = Vec::new();
+    let mut current: Option<(usize, Vec<String>)> = None;
+    for line in text.lines() {
+        let trimmed = line.trim_start();
+        match &mut current {
+            None if trimmed == "```ron" => current = Some((line.len() - trimmed.len(), Vec::new())),
+            Some((_, lines)) if trimmed == "```" => {
+                blocks.push(lines.join("\n"));
+                current = None;
+            }
+            Some((indent, lines)) => lines.push(line.get(*indent..).unwrap_or("").to_owned()),
+            None => {}
+        }
+    }
+    blocks
+}
+
+#[test]
+fn the_tutorials_case_passes_and_its_scene_is_the_templates() {
+    let dir = scratch("guide-tutorial");
+    let blocks = ron_blocks(&guide());
+    assert_eq!(blocks.len(), 1, "the tutorial's one case");
+    std::fs::write(dir.join("two-rectangles.ron"), &blocks[0]).unwrap();
+    let out = chiaro_in(&dir, &["replay", "two-rectangles.ron"]);
+    assert_eq!(code(&out), 0, "{}", stdout(&out));
+    assert_eq!(stdout(&out), "ok    two-rectangles.ron\n1 passed, 0 failed\n");
+    // The template has the same scene, and replaying it unfilled names every wrong pixel.
+    let out = chiaro_in(&dir, &["new", "Painter"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let template = stdout(&out);
+    for line in blocks[0].lines().filter(|l| l.contains("(id: ") || l.contains("viewport:")) {
+        assert!(template.contains(line.trim()), "{line:?} is in the template:\n{template}");
+    }
+    assert!(template.contains("// hand calculation:"), "{template}");
+    let out = chiaro_in(&dir, &["new", "Painter", "-o", "mine.ron"]);
+    assert_eq!((code(&out), stdout(&out)), (0, "wrote mine.ron\n".to_string()));
+    assert_eq!(std::fs::read_to_string(dir.join("mine.ron")).unwrap(), template);
+    let out = chiaro_in(&dir, &["replay", "mine.ron"]);
+    assert_eq!(code(&out), 1, "{}", stdout(&out));
+    let wrong = stdout(&out).lines().filter(|l| l.contains("output at rows[")).count();
+    assert_eq!(wrong, 20, "20 of the 24 pixels are A or B: {}", stdout(&out));
+    // -o onto an existing file is refused.
+    let out = chiaro_in(&dir, &["new", "Painter", "-o", "mine.ron"]);
+    assert_eq!(code(&out), 2);
+    assert!(stderr(&out).contains("mine.ron: exists already"), "{}", stderr(&out));
+}
+
+#[test]
+fn the_guides_table_names_every_case_kind() {
+    // The kinds, from the loader's own message for an unknown one.
+    let dir = scratch("guide-kinds");
+    std::fs::write(dir.join("x.ron"), "NoSuchKind(source: \"x\")").unwrap();
+    let out = chiaro_in(&dir, &["replay", "x.ron"]);
+    let text = stdout(&out);
+    let listed = text.split("expected one of").nth(1).unwrap_or_else(|| panic!("{text}"));
+    let kinds: Vec<&str> = listed.split('`').skip(1).step_by(2).collect();
+    assert_eq!(kinds.len(), 25, "{listed}");
+    let guide = guide();
+    for kind in &kinds {
+        assert!(guide.contains(&format!("| `{kind}` |")), "docs/cases.md has a row for {kind}");
+    }
+    assert_eq!(guide.matches("\n| `").count(), kinds.len(), "and no other");
+}
+
+#[test]
+fn every_template_loads_and_new_of_an_unknown_kind_names_the_known_ones() {
+    let dir = scratch("guide-templates");
+    for kind in ["Painter", "ColourConvert"] {
+        let out = chiaro_in(&dir, &["new", kind, "-o", &format!("{kind}.ron")]);
+        assert_eq!(code(&out), 0, "{}", stderr(&out));
+        // It loads and runs: the replay fails on the placeholders, not on the file.
+        let out = chiaro_in(&dir, &["replay", &format!("{kind}.ron")]);
+        assert_eq!(code(&out), 1, "{kind}: {}", stdout(&out));
+    }
+    let out = chiaro_in(&dir, &["new", "Nonsense"]);
+    assert_eq!(code(&out), 2);
+    assert_eq!(
+        stderr(&out).trim(),
+        "chiaro: error: no template for \"Nonsense\": the kinds with one are Painter, ColourConvert"
+    );
+}
+
+#[test]
+fn show_prints_a_draft_in_the_expect_syntax() {
+    let case = repo_root().join("corpus/hidden/painter/swap.ron");
+    let out = chiaro(&["show", case.to_str().unwrap()]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(text.starts_with("// DRAFT computed by chiaro from "), "{text}");
+    assert!(text.contains("not a hand calculation"), "{text}");
+    // The swap case's hand-written picture and first and last steps are in the draft.
+    assert!(
+        text.contains("  output: (\n    rows: [\"AAAAAAAA\", \"BBBBBBBB\", \"BBBBBBBB\", \"AAAAAAAA\"],"),
+        "{text}"
+    );
+    assert!(text.contains("    Painter(Sorted(order: [\"B\", \"A\"])),"), "{text}");
+    assert!(text.trim_end().ends_with("Painter(Paint(polygon: \"B\")),\n  ]),\n),"), "{text}");
+}
