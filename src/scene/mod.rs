@@ -8,6 +8,7 @@
 mod camera;
 mod spec;
 mod validate;
+mod winding;
 
 use std::path::Path;
 
@@ -17,6 +18,7 @@ use serde::{Deserialize, Serialize};
 pub use camera::project;
 pub use spec::{Camera, PolygonSpec, Projection, SceneSpec, default_viewer};
 pub use validate::{MAX_VIEWPORT, PLANARITY_TOLERANCE, SceneError};
+pub use winding::{SameWayEdge, same_way_edges};
 
 use crate::geom::Plane;
 use crate::light::{Light, Material};

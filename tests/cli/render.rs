@@ -276,3 +276,28 @@ fn an_unknown_halftone_method_is_a_usage_error_and_writes_nothing() {
     let out = chiaro_in(&dir, &["render", &s, "--method", "zbuffer", "--halftone", "5x5", "-o", "out.png"]);
     assert_clean_failure(&out, "--halftone: unknown halftone method \"5x5\"", &dir, &["scene.ron"]);
 }
+
+#[test]
+fn culling_a_solid_with_a_face_wound_inside_out_warns_and_still_renders() {
+    let dir = scratch("render-winding");
+    // A tetrahedron, each face counter-clockwise seen from outside but "d" reversed: it runs
+    // along its three edges the same way as the faces it meets there.
+    let scene = "(viewport: (width: 8, height: 8), polygons: [
+      (id: \"a\", vertices: [(0.0, 0.0, 0.0), (0.0, 4.0, 0.0), (4.0, 0.0, 0.0)]),
+      (id: \"b\", vertices: [(0.0, 0.0, 0.0), (4.0, 0.0, 0.0), (0.0, 0.0, 4.0)]),
+      (id: \"c\", vertices: [(0.0, 0.0, 0.0), (0.0, 0.0, 4.0), (0.0, 4.0, 0.0)]),
+      (id: \"d\", vertices: [(0.0, 0.0, 4.0), (0.0, 4.0, 0.0), (4.0, 0.0, 0.0)]),
+    ])";
+    std::fs::write(dir.join("tetra.ron"), scene).unwrap();
+    let out = chiaro_in(&dir, &["render", "tetra.ron", "--cull-back-faces", "-o", "out.png"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let err = stderr(&out);
+    let warnings: Vec<&str> =
+        err.lines().filter(|l| l.starts_with("chiaro: warning: tetra.ron: polygons")).collect();
+    assert_eq!(warnings.len(), 3, "{err}");
+    assert!(warnings.iter().all(|w| w.contains("and \"d\" both run along the edge")), "{err}");
+    assert!(err.contains("(0, 0, 4) → (0, 4, 0)"), "{err}");
+    // Without culling the winding does not matter: no warning.
+    let out = chiaro_in(&dir, &["render", "tetra.ron", "-o", "out.png"]);
+    assert_eq!((code(&out), stderr(&out)), (0, String::new()));
+}

@@ -172,6 +172,9 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
     let scene = Scene::load(&args.scene)?;
     let options = Options { cull_back_faces: args.cull_back_faces };
     let name = || args.scene.display().to_string();
+    if options.cull_back_faces {
+        warn_of_inconsistent_winding(&scene, &name());
+    }
 
     // Shading: the lights and normals prepared once (errors name the field); for auto, the
     // method of each polygon chosen (timed apart from the render).
@@ -464,4 +467,19 @@ fn write_png(path: &Path, frame: &Frame, halftone: Option<(BilevelMethod, Layout
         image.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)?;
         Ok(w.write_all(&bytes)?)
     })
+}
+
+/// A warning (not an error) for each edge two faces traverse the same way: one of them is
+/// wound inside out, and culling back faces removes it where it faces the viewer.
+fn warn_of_inconsistent_winding(scene: &Scene, name: &str) {
+    for e in chiaro::scene::same_way_edges(scene) {
+        let p = |v: glam::DVec3| format!("({}, {}, {})", v.x, v.y, v.z);
+        eprintln!(
+            "chiaro: warning: {name}: polygons {:?} and {:?} both run along the edge {} → {} the same way: one is wound inside out, and culling back faces removes it where it faces the viewer",
+            e.faces.0,
+            e.faces.1,
+            p(e.from),
+            p(e.to)
+        );
+    }
 }
