@@ -1,11 +1,12 @@
-//! Replaying one case: the run with [`NoTrace`] must give the expected output, the run with a
-//! [`Recorder`] the same output and the expected steps.
+//! Replaying one case: the run with [`NoTrace`] must give the expected output, the traced run
+//! the same output and the expected steps (matched as they come by a [`StepMatcher`]).
 
 use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
 use super::compare::{Tolerance, differences, first_difference};
+use super::matcher::StepMatcher;
 use super::steps::match_steps;
 use crate::trace::{NoTrace, Recorder, Step, Tracer};
 use crate::value::to_value;
@@ -109,8 +110,9 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
     }
 
     let untraced = case.run(&mut NoTrace);
-    let mut recorder = Recorder::new();
-    let traced = case.run(&mut recorder);
+    // The steps are matched as they come, none kept (a trace may have millions).
+    let mut matcher = StepMatcher::new(&expect.steps, tol);
+    let traced = case.run(&mut matcher);
 
     match (&expect.error, &untraced) {
         (Some(want), Err(e)) => {
@@ -141,6 +143,21 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
         (Err(a), Err(b)) if a == b => {}
         _ => failures.push("tracing changed whether the run fails".to_owned()),
     }
-    failures.extend(match_steps(&expect.steps, recorder.steps(), tol));
+    // On a mismatch, the whole account: every missing, extra or differing step, from the
+    // trace recorded again (within the recorder's cap; past it, the first divergence alone).
+    if let Some(first) = matcher.verdict() {
+        let mut recorder = Recorder::new();
+        let _ = case.run(&mut recorder);
+        let all = if recorder.is_truncated() {
+            Vec::new()
+        } else {
+            match_steps(&expect.steps, recorder.steps(), tol)
+        };
+        if all.is_empty() {
+            failures.push(first);
+        } else {
+            failures.extend(all);
+        }
+    }
     Verdict { failures, refused: false }
 }

@@ -8,6 +8,11 @@ use anyhow::{Result, bail};
 use chiaro::corpus::load_case;
 use chiaro::trace::step_line;
 
+use crate::output::{Format, Plan};
+
+/// A case file.
+const RON: Format = Format { name: "RON", extensions: &["ron"] };
+
 /// The kinds with a template, and the template (tools/templates/KIND.ron).
 const TEMPLATES: &[(&str, &str)] = &[
     ("Painter", include_str!("../templates/Painter.ron")),
@@ -48,7 +53,9 @@ pub fn new(args: NewArgs) -> Result<ExitCode> {
             if path.exists() {
                 bail!("{}: exists already; give a new file", path.display());
             }
-            crate::output::write_bytes(&path, text.as_bytes())?;
+            let mut plan = Plan::new(&[]);
+            let file = plan.file("-o", &path, RON)?;
+            plan.commit(vec![file.bytes(text.as_bytes())?])?;
             println!("wrote {}", path.display());
         }
     }
