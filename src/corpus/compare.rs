@@ -57,8 +57,8 @@ impl Default for Tolerance {
 impl fmt::Display for Tolerance {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match (self.rtol, self.atol) {
-            (r, a) if r == 0.0 => write!(f, "atol {}", short(a)),
-            (r, a) if a == 0.0 => write!(f, "rtol {}", short(r)),
+            (0.0, a) => write!(f, "atol {}", short(a)),
+            (r, 0.0) => write!(f, "rtol {}", short(r)),
             (r, a) => write!(f, "rtol {}, atol {}", short(r), short(a)),
         }
     }

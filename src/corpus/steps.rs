@@ -21,11 +21,6 @@ use crate::value::{Value, to_value};
 /// The largest expected × recorded steps aligned by edits.
 pub const ALIGN_LIMIT: usize = 250_000;
 
-/// What differs between one expected and one recorded step: their kinds, or their fields.
-fn compare(want: &Value, got: &Value, tol: Tolerance) -> Vec<Difference> {
-    differences(want, got, tol)
-}
-
 fn fields(ds: &[Difference]) -> String {
     ds.iter().map(|d| format!("\n      {d}")).collect()
 }
@@ -65,7 +60,7 @@ fn ordered(
                     step_line(&want[i])
                 )),
                 Some(g) => {
-                    let ds = compare(&wv[i], &gv[i], tol);
+                    let ds = differences(&wv[i], &gv[i], tol);
                     if !ds.is_empty() {
                         out.push(format!("step {i} differs: got {}{}", step_line(g), fields(&ds)));
                     }
@@ -80,7 +75,7 @@ fn ordered(
     // cost[i][j]: the fewest edits aligning want[i..] with got[j..m_used] (a prefix may leave
     // the rest of the trace unmatched at no cost).
     let same_kind = |i: usize, j: usize| kind_of(&want[i]) == kind_of(&got[j]);
-    let matches = |i: usize, j: usize| same_kind(i, j) && compare(&wv[i], &gv[j], tol).is_empty();
+    let matches = |i: usize, j: usize| same_kind(i, j) && differences(&wv[i], &gv[j], tol).is_empty();
     let mut cost = vec![vec![0usize; m_used + 1]; n + 1];
     let mut equal = vec![vec![false; m_used]; n];
     for i in (0..=n).rev() {
@@ -113,7 +108,7 @@ fn ordered(
         } else if equal[i][j] && cost[i][j] == cost[i + 1][j + 1] {
             (i, j) = (i + 1, j + 1);
         } else if !equal[i][j] && same_kind(i, j) && cost[i][j] == cost[i + 1][j + 1] + 1 {
-            let ds = compare(&wv[i], &gv[j], tol);
+            let ds = differences(&wv[i], &gv[j], tol);
             out.push(format!("expected step {i} differs from step {j} of the trace{}", fields(&ds)));
             (i, j) = (i + 1, j + 1);
         } else if cost[i][j] == cost[i + 1][j] + 1 {
@@ -134,7 +129,7 @@ fn contains(want: &[Step], got: &[Step], wv: &[Value], gv: &[Value], tol: Tolera
     let found_at = |i: usize, range: std::ops::Range<usize>| {
         range
             .into_iter()
-            .find(|&j| kind_of(&want[i]) == kind_of(&got[j]) && compare(&wv[i], &gv[j], tol).is_empty())
+            .find(|&j| kind_of(&want[i]) == kind_of(&got[j]) && differences(&wv[i], &gv[j], tol).is_empty())
     };
     for i in 0..want.len() {
         if let Some(j) = found_at(i, from..got.len()) {
@@ -157,7 +152,7 @@ fn contains(want: &[Step], got: &[Step], wv: &[Value], gv: &[Value], tol: Tolera
         // where it was looked for.
         let nearest = (0..got.len())
             .filter(|&j| kind_of(&want[i]) == kind_of(&got[j]))
-            .map(|j| (compare(&wv[i], &gv[j], tol), j))
+            .map(|j| (differences(&wv[i], &gv[j], tol), j))
             .min_by_key(|(ds, j)| (ds.len(), j.abs_diff(from), *j));
         let mut line = format!("expected step {i} is missing from the trace{after}: {}", step_line(&want[i]));
         match nearest {

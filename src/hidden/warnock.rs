@@ -118,6 +118,7 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
     // edges that crossed it (a polygon surrounding an area surrounds its quadrants).
     let all =
         prepared.iter().enumerate().map(|(i, p)| (i, Relation::Intersecting, p.area.all_edges())).collect();
+    #[allow(clippy::type_complexity)] // an area and its polygons (index, relation, crossing edges)
     let mut stack: Vec<(Area, Vec<(usize, Relation, Vec<u32>)>)> = vec![(root, all)];
     while let Some((area, candidates)) = stack.pop() {
         // Step 1: the area.

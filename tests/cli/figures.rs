@@ -124,7 +124,7 @@ fn figures_into_an_unwritable_folder_is_exit_2_with_a_clear_error() {
     let out = chiaro_in(&dir, &["figures", "-o", "a-file/figs"]);
     assert_eq!(code(&out), 2);
     let err = stderr(&out);
-    assert!(err.contains("cannot create the folder a-file/figs"), "{err}");
+    assert!(err.contains("cannot use the folder a-file/figs"), "{err}");
     assert_eq!(files_in(&dir), vec!["a-file".to_string()]);
 }
 

@@ -289,7 +289,10 @@ fn culling_a_solid_with_a_face_wound_inside_out_warns_and_still_renders() {
       (id: \"d\", vertices: [(0.0, 0.0, 4.0), (0.0, 4.0, 0.0), (4.0, 0.0, 0.0)]),
     ])";
     std::fs::write(dir.join("tetra.ron"), scene).unwrap();
-    let out = chiaro_in(&dir, &["render", "tetra.ron", "--cull-back-faces", "-o", "out.png"]);
+    let out = chiaro_in(
+        &dir,
+        &["render", "tetra.ron", "--method", "zbuffer", "--cull-back-faces", "-o", "out.png"],
+    );
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     let err = stderr(&out);
     let warnings: Vec<&str> =
@@ -298,6 +301,6 @@ fn culling_a_solid_with_a_face_wound_inside_out_warns_and_still_renders() {
     assert!(warnings.iter().all(|w| w.contains("and \"d\" both run along the edge")), "{err}");
     assert!(err.contains("(0, 0, 4) → (0, 4, 0)"), "{err}");
     // Without culling the winding does not matter: no warning.
-    let out = chiaro_in(&dir, &["render", "tetra.ron", "-o", "out.png"]);
+    let out = chiaro_in(&dir, &["render", "tetra.ron", "--method", "zbuffer", "-o", "out.png"]);
     assert_eq!((code(&out), stderr(&out)), (0, String::new()));
 }

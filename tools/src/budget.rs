@@ -33,6 +33,7 @@ pub struct Asked {
 
 /// The bytes per pixel of the frame every method returns ([`Frame`]: colour, id, depth).
 fn frame_bytes() -> u64 {
+    #[allow(clippy::type_complexity)] // the frame's three buffers, named to pin their types
     let _: fn(&Frame) -> (&Vec<DVec3>, &Vec<u32>, &Vec<f64>) = |f| (&f.colour, &f.ids, &f.depth);
     (std::mem::size_of::<DVec3>() + std::mem::size_of::<u32>() + std::mem::size_of::<f64>()) as u64
 }
