@@ -7,7 +7,7 @@
 //! expected step is found (and, for `Prefix`, once the list is passed) later steps are only
 //! counted. The verdicts and their wording are those of comparing a whole recorded trace.
 
-use super::compare::{Difference, first_difference};
+use super::compare::{Difference, Tolerance, first_difference};
 use super::replay::ExpectSteps;
 use crate::trace::{Step, StepKind, Tracer, kind_of, step_line};
 use crate::value::{Value, to_value};
@@ -17,7 +17,7 @@ use crate::value::{Value, to_value};
 pub struct StepMatcher<'a> {
     expect: &'a ExpectSteps,
     want: Vec<(Value, StepKind)>,
-    tol: f64,
+    tol: Tolerance,
     /// Steps received so far.
     seen: usize,
     /// `Contains`: expected steps found so far, and the trace index after the last one found.
@@ -33,7 +33,7 @@ pub struct StepMatcher<'a> {
 
 impl<'a> StepMatcher<'a> {
     /// A matcher for `expect`, floats compared with the case's tolerance `tol`.
-    pub fn new(expect: &'a ExpectSteps, tol: f64) -> StepMatcher<'a> {
+    pub fn new(expect: &'a ExpectSteps, tol: Tolerance) -> StepMatcher<'a> {
         let want = expect.steps().iter().map(|s| (to_value(s), kind_of(s))).collect();
         StepMatcher { expect, want, tol, seen: 0, found: 0, from: 0, near: None, failure: None, extra: None }
     }

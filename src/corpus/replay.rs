@@ -5,15 +5,11 @@ use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
-use super::compare::first_difference;
+use super::compare::{Tolerance, differences, first_difference};
 use super::matcher::StepMatcher;
-use crate::trace::{NoTrace, Step, Tracer};
+use super::steps::match_steps;
+use crate::trace::{NoTrace, Recorder, Step, Tracer};
 use crate::value::to_value;
-
-/// The default tolerance of a case, for cases that do not state one.
-pub fn default_tolerance() -> f64 {
-    1e-9
-}
 
 /// What a case expects.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -78,8 +74,8 @@ pub trait Family {
     type Output: Serialize;
     /// Where in the notes (or which hand calculation) the case comes from.
     fn source(&self) -> &str;
-    /// The absolute tolerance for floats.
-    fn tolerance(&self) -> f64;
+    /// The tolerance for floats.
+    fn tolerance(&self) -> Tolerance;
     /// What the case expects.
     fn expect(&self) -> &Expect<Self::Output>;
     /// Runs the algorithm on the case's input.
@@ -91,6 +87,9 @@ pub trait Family {
 pub struct Verdict {
     /// What failed, a line each, ready to print.
     pub failures: Vec<String>,
+    /// The case's input was refused (a bad scene, a light out of range) and the case did not
+    /// expect it: the case is wrong, not the algorithm (`chiaro replay` exits 2).
+    pub refused: bool,
 }
 
 impl Verdict {
@@ -107,7 +106,7 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
     let tol = case.tolerance();
     if expect.output.is_none() && expect.steps.steps().is_empty() && expect.error.is_none() {
         failures.push("the case expects nothing: give `output`, `steps` or `error`".to_owned());
-        return Verdict { failures };
+        return Verdict { failures, refused: true };
     }
 
     let untraced = case.run(&mut NoTrace);
@@ -124,36 +123,41 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
         (Some(want), Ok(_)) => {
             failures.push(format!("expected an error containing {want:?}, but the run succeeded"))
         }
-        (None, Err(e)) => failures.push(format!("the run failed: {e}")),
+        (None, Err(e)) => {
+            return Verdict { failures: vec![format!("the input is refused: {e}")], refused: true };
+        }
         (None, Ok(out)) => {
-            if let Some(want) = &expect.output
-                && let Some(d) = first_difference(&to_value(want), &to_value(out), tol)
-            {
-                failures.push(format!("output (untraced) {d}"));
+            if let Some(want) = &expect.output {
+                for d in differences(&to_value(want), &to_value(out), tol) {
+                    failures.push(format!("output {d}"));
+                }
             }
         }
     }
     match (&untraced, &traced) {
         (Ok(a), Ok(b)) => {
-            if let Some(d) = first_difference(&to_value(a), &to_value(b), 0.0) {
+            if let Some(d) = first_difference(&to_value(a), &to_value(b), Tolerance::EXACT) {
                 failures.push(format!("tracing changed the output: {d}"));
             }
         }
         (Err(a), Err(b)) if a == b => {}
         _ => failures.push("tracing changed whether the run fails".to_owned()),
     }
-    if let Some(line) = matcher.verdict() {
-        failures.push(line);
+    // On a mismatch, the whole account: every missing, extra or differing step, from the
+    // trace recorded again (within the recorder's cap; past it, the first divergence alone).
+    if let Some(first) = matcher.verdict() {
+        let mut recorder = Recorder::new();
+        let _ = case.run(&mut recorder);
+        let all = if recorder.is_truncated() {
+            Vec::new()
+        } else {
+            match_steps(&expect.steps, recorder.steps(), tol)
+        };
+        if all.is_empty() {
+            failures.push(first);
+        } else {
+            failures.extend(all);
+        }
     }
-    Verdict { failures }
-}
-
-/// Checks recorded steps against the expected ones; `None` when they match, else one
-/// readable account of the first divergence (as [`StepMatcher`] gives while a case runs).
-pub fn match_steps(expect: &ExpectSteps, got: &[Step], tol: f64) -> Option<String> {
-    let mut matcher = StepMatcher::new(expect, tol);
-    for step in got {
-        matcher.step(step.clone());
-    }
-    matcher.verdict()
+    Verdict { failures, refused: false }
 }

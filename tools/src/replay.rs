@@ -31,7 +31,7 @@ pub fn corpus_root() -> PathBuf {
 }
 
 /// Replays cases: a line per case, then `N passed, M failed`. Exit 1 if a case fails, 2 if a
-/// case could not be loaded (the others still run and are reported).
+/// case could not be loaded (the others still run and are reported) or there is no case at all.
 pub fn replay(args: ReplayArgs) -> Result<ExitCode> {
     let roots = if args.paths.is_empty() { vec![corpus_root()] } else { args.paths };
     for root in &roots {
@@ -40,6 +40,10 @@ pub fn replay(args: ReplayArgs) -> Result<ExitCode> {
         }
     }
     let files = discover_all(&roots).context("cannot read a folder of cases")?;
+    if files.is_empty() {
+        let places: Vec<String> = roots.iter().map(|r| r.display().to_string()).collect();
+        anyhow::bail!("no cases (.ron files) in {}: nothing to replay", places.join(", "));
+    }
     let (mut passed, mut failed, mut invalid) = (0, 0, 0);
     for file in &files {
         match load_case(file) {
@@ -49,7 +53,10 @@ pub fn replay(args: ReplayArgs) -> Result<ExitCode> {
             }
             Ok(case) => {
                 let verdict = case.replay();
-                if verdict.passed() {
+                if verdict.refused {
+                    invalid += 1;
+                    println!("error {}: {}", file.display(), verdict.failures.join("; "));
+                } else if verdict.passed() {
                     passed += 1;
                     println!("ok    {}", file.display());
                 } else {
