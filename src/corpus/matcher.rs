@@ -122,3 +122,55 @@ impl Tracer for StepMatcher<'_> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::corpus::match_steps;
+    use crate::trace::{DepthVerdict, ZStep};
+
+    fn test(x: u32, z: f64) -> Step {
+        Step::Z(ZStep::DepthTest {
+            x,
+            y: 0,
+            polygon: 0,
+            z,
+            stored: f64::INFINITY,
+            verdict: DepthVerdict::Replaced,
+        })
+    }
+
+    fn culled(polygon: usize) -> Step {
+        Step::Z(ZStep::Culled { polygon })
+    }
+
+    #[test]
+    fn each_expectation_is_judged_as_the_steps_come() {
+        let got = [culled(0), test(0, 1.0), test(1, 1.0), culled(1), test(2, 1.0)];
+        let check = |e: ExpectSteps| match_steps(&e, &got, 1e-9);
+        assert_eq!(check(ExpectSteps::Exact(got.to_vec())), None);
+        assert_eq!(check(ExpectSteps::Prefix(got[..2].to_vec())), None);
+        assert_eq!(check(ExpectSteps::Contains(vec![test(1, 1.0 + 1e-12), test(2, 1.0)])), None);
+
+        let e = check(ExpectSteps::Exact(got[..3].to_vec())).unwrap();
+        let extra =
+            format!("the trace has 5 steps, 3 expected; the first extra one: {}", step_line(&culled(1)));
+        assert_eq!(e, extra);
+        let e = check(ExpectSteps::Prefix(vec![culled(0), test(0, 2.0)])).unwrap();
+        assert!(e.starts_with("steps diverge at step 1\n    expected step 1: Z(DepthTest("), "{e}");
+        assert!(e.contains("got      step 1:"), "{e}");
+        let long = [got.to_vec(), vec![culled(2)]].concat();
+        let e = check(ExpectSteps::Exact(long)).unwrap();
+        assert!(
+            e.starts_with("the trace ends after 5 steps\n    expected step 5:")
+                && e.ends_with("got      nothing")
+        );
+        // Contains: in order; the report shows the nearest step of the kind that was missing.
+        let e = check(ExpectSteps::Contains(vec![test(2, 1.0), test(1, 1.0)])).unwrap();
+        assert!(e.starts_with("expected step 1 is not in the trace after step 5"), "{e}");
+        assert!(e.ends_with("got      nothing"), "{e}");
+        let e = check(ExpectSteps::Contains(vec![culled(1), test(2, 3.0)])).unwrap();
+        assert!(e.starts_with("expected step 1 is not in the trace after step 4"), "{e}");
+        assert!(e.contains(&format!("got      step 4: {}", step_line(&got[4]))), "{e}");
+    }
+}

@@ -364,11 +364,9 @@ impl Pending {
             bail!("{e}");
         }
         if let Some(w) = self.writer.take() {
-            let file = w.into_inner().map_err(|e| named(&self.written.shown, e.into_error()))?;
-            // A full disk may show only here (delayed allocation); a device needs no sync.
-            if self.written.tmp.is_some() {
-                file.sync_data().map_err(|e| named(&self.written.shown, e))?;
-            }
+            // Closed here; not synced (chiaro promises no durability, and a sync per frame
+            // doubled `animate`'s time): a full disk shows in the writes.
+            w.into_inner().map_err(|e| named(&self.written.shown, e.into_error()))?;
         }
         let shown = self.written.shown.clone();
         let target = self.written.target.clone();

@@ -14,7 +14,8 @@
 //!   clamped to [0, 1]. With `--halftone`, the image's luma goes through a bilevel method
 //!   (`chiaro::shade::BilevelMethod`).
 //!
-//! Outputs (each written atomically, and only once every render has succeeded):
+//! Outputs (all or nothing, `crate::output`: checked before the work, renamed into place only
+//! when every one is written):
 //! - IMAGE.png: 8-bit RGB, each channel `round(255·clamp(c, 0, 1))`;
 //! - IDS.json: `{"width": W, "height": H, "ids": [...]}`, row-major from the top row, each
 //!   entry the visible polygon's id string or `null` for the background;
