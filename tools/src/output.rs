@@ -255,7 +255,7 @@ impl Plan {
             Ok(m) if m.is_dir() => return Ok(()),
             Ok(_) => bail!("{flag}: {} is not a folder", dir.display()),
             Err(e) if e.kind() == io::ErrorKind::NotFound => {}
-            Err(e) => bail!("{flag}: cannot use the folder {}: {e}", dir.display()),
+            Err(e) => bail!("{flag}: cannot create the folder {}: {e}", dir.display()),
         }
         let mut missing = Vec::new();
         let mut at = Some(dir);
@@ -282,7 +282,7 @@ impl Plan {
         let mut temporaries = TEMPORARIES.lock().unwrap_or_else(|e| e.into_inner());
         let mut renamed = std::collections::HashSet::new();
         let mut failed = None;
-        for w in &mut written.iter_mut() {
+        for w in written.iter_mut() {
             if let Some(tmp) = w.tmp.take() {
                 let result = fs::rename(&tmp, &w.target);
                 renamed.insert(c_path(&tmp));
