@@ -28,6 +28,10 @@ use crate::output::{Format, Pending, Plan, encode_png};
 
 /// The most frames one run may ask for.
 const MAX_FRAMES: u32 = 10_000;
+/// The frame rates accepted: from one frame in 1000 s to 1000 frames a second (a GIF shows
+/// at most 100; each frame's time i / fps is then a delay any player can hold).
+const MIN_FPS: f64 = 0.001;
+const MAX_FPS: f64 = 1000.0;
 
 /// Arguments of `chiaro animate`.
 #[derive(clap::Args)]
@@ -70,8 +74,11 @@ enum Output {
 
 /// Runs `chiaro animate`.
 pub fn run(args: AnimateArgs) -> Result<ExitCode> {
-    if !args.fps.is_finite() || args.fps <= 0.0 {
-        bail!("--fps: must be a positive number, not {}", args.fps);
+    if !(MIN_FPS..=MAX_FPS).contains(&args.fps) {
+        bail!(
+            "--fps: {} is outside {MIN_FPS}..={MAX_FPS} frames per second",
+            chiaro::number::Short(args.fps)
+        );
     }
     if args.trace_cap == 0 || args.trace_cap > Recorder::DEFAULT_CAP {
         bail!("--trace-cap: {} is outside 1..={}", args.trace_cap, Recorder::DEFAULT_CAP);
@@ -116,8 +123,8 @@ pub fn run(args: AnimateArgs) -> Result<ExitCode> {
         None => 1, // the animation's own check names the duration
     };
     let until = f64::from(frames - 1) / args.fps;
-    let mut animation = Animation::from_spec(spec, until)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", args.animation.display()))?;
+    let mut animation =
+        Animation::from_spec(spec, until).map_err(|e| e.located(&text, &args.animation))?;
     let viewport = animation.rest().viewport;
     let asked = budget::Asked {
         method: args.method,
@@ -287,7 +294,7 @@ fn render<T: Tracer>(scene: &Scene, how: &Render, tracer: &mut T) -> Result<RgbI
 fn gif_encoder<W: Write>(w: W, fps: f64) -> Result<(GifEncoder<W>, Delay)> {
     let mut encoder = GifEncoder::new_with_speed(w, 10);
     encoder.set_repeat(Repeat::Infinite)?;
-    Ok((encoder, Delay::from_saturating_duration(Duration::from_secs_f64(1.0 / fps))))
+    Ok((encoder, Delay::from_saturating_duration(Duration::try_from_secs_f64(1.0 / fps)?)))
 }
 
 /// A progress bar on standard error, drawn only on a terminal.
