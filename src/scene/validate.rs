@@ -110,7 +110,8 @@ impl SceneError {
             SceneError::NoPolygons | SceneError::TooManyVertices { .. } => Some("polygons".to_owned()),
             SceneError::TooFewVertices { id, .. }
             | SceneError::Collinear { id }
-            | SceneError::AreasCancel { id } => polygon(id, 0, "vertices"),
+            | SceneError::AreasCancel { id }
+            | SceneError::SelfIntersecting { id, .. } => polygon(id, 0, "vertices"),
             SceneError::NonPlanar { id, vertex, .. } => polygon(id, 0, &format!("vertices[{vertex}]")),
             SceneError::DuplicateId { id } => polygon(id, 1, "id"),
             SceneError::EmptyId { id } => Some(format!("polygons[{}].id", id.trim_start_matches('#'))),

@@ -304,6 +304,7 @@ fn a_vertex_far_off_the_figure_is_drawn_in_bounded_memory() {
 
 /// Runs `chiaro` in `dir` and returns its exit code and peak resident memory in KiB (from
 /// `wait4`, this child's own figure).
+#[allow(clippy::zombie_processes)] // reaped by wait4, which std's wait cannot replace here
 fn peak_kib(dir: &Path, args: &[&str]) -> (i32, i64) {
     let child = Command::new(env!("CARGO_BIN_EXE_chiaro"))
         .args(args)

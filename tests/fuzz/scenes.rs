@@ -151,14 +151,13 @@ pub fn scene_ron(spec: &SceneSpec) -> String {
             format!("    (id: {:?}, vertices: [{}]),\n", p.id, vs.join(", "))
         })
         .collect();
+    let viewer =
+        spec.viewer.map_or(String::new(), |v| format!("    viewer: ({:?}, {:?}, {:?}),\n", v.x, v.y, v.z));
     format!(
-        "(\n    viewport: (width: {}, height: {}),\n    depth: {:?},\n    viewer: ({:?}, {:?}, {:?}),\n    polygons: [\n{}    ],\n  )",
+        "(\n    viewport: (width: {}, height: {}),\n    depth: {:?},\n{viewer}    polygons: [\n{}    ],\n  )",
         spec.viewport.width,
         spec.viewport.height,
         spec.depth,
-        spec.viewer.x,
-        spec.viewer.y,
-        spec.viewer.z,
         polygons.concat()
     )
 }

@@ -123,8 +123,7 @@ pub fn run(args: AnimateArgs) -> Result<ExitCode> {
         None => 1, // the animation's own check names the duration
     };
     let until = f64::from(frames - 1) / args.fps;
-    let mut animation =
-        Animation::from_spec(spec, until).map_err(|e| e.located(&text, &args.animation))?;
+    let mut animation = Animation::from_spec(spec, until).map_err(|e| e.located(&text, &args.animation))?;
     let viewport = animation.rest().viewport;
     let asked = budget::Asked {
         method: args.method,
