@@ -70,9 +70,15 @@ pub struct WarnockFrame {
     pub stats: WarnockStats,
 }
 
+/// Past this many edges a polygon is classified in each area by the edges that crossed the
+/// enclosing one only; below it, by all of them (no list to keep).
+const MANY_EDGES: usize = 16;
+
 /// A polygon prepared once.
 struct Prepared {
     area: AreaPolygon,
+    /// Every edge: what a small polygon is classified by in every area.
+    edges: Vec<u32>,
     outline: Outline,
     depth: Option<DepthPlane>,
     /// Its z-extent in "far is large" units.
@@ -98,8 +104,10 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
         .iter()
         .map(|p| {
             let outline = Outline::new(&p.vertices);
+            let area = AreaPolygon::new(outline.fixed());
             Prepared {
-                area: AreaPolygon::new(outline.fixed()),
+                edges: area.all_edges(),
+                area,
                 outline,
                 depth: DepthPlane::from_vertices(&p.vertices),
                 kmin: p.vertices.iter().map(|v| key(v.z)).fold(f64::INFINITY, f64::min),
@@ -114,11 +122,11 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
     };
     let name = |i: usize| scene.polygons[i].id.clone();
     let root = Area { x: 0, y: 0, w: vw, h: vh, level: 0 };
-    // Each area with its candidates: each with its relation to the enclosing area and the
-    // edges that crossed it (a polygon surrounding an area surrounds its quadrants).
-    let all =
-        prepared.iter().enumerate().map(|(i, p)| (i, Relation::Intersecting, p.area.all_edges())).collect();
-    let mut stack: Vec<(Area, Vec<(usize, Relation, Vec<u32>)>)> = vec![(root, all)];
+    // Each area with its candidates: each with its relation to the enclosing area and, for a
+    // polygon of many vertices, the edges that crossed it (`None`: every edge). A polygon
+    // surrounding an area surrounds its quadrants.
+    let all = (0..prepared.len()).map(|i| (i, Relation::Intersecting, None)).collect();
+    let mut stack: Vec<(Area, Vec<(usize, Relation, Option<Vec<u32>>)>)> = vec![(root, all)];
     while let Some((area, candidates)) = stack.pop() {
         // Step 1: the area.
         let Area { x, y, w, h, level } = area;
@@ -132,19 +140,20 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
         let rect = Rect { x0: f64::from(x), y0: f64::from(y), x1: f64::from(x + w), y1: f64::from(y + h) };
         let pixels = PixelArea { x0: x, y0: y, x1: x + w, y1: y + h };
         let mut kept: Vec<(usize, Relation)> = Vec::new();
-        let mut crossing: Vec<Vec<u32>> = Vec::new();
+        let mut crossing: Vec<Option<Vec<u32>>> = Vec::new();
         let mut edges = Vec::new();
         for (i, parent, from) in &candidates {
-            let i = *i;
+            let (i, p) = (*i, &prepared[*i]);
+            edges.clear();
             let relation = match parent {
                 Relation::Surrounding => Relation::Surrounding,
-                _ => prepared[i].area.classify(from, &pixels, &mut edges),
+                _ => p.area.classify(from.as_deref().unwrap_or(&p.edges), &pixels, &mut edges),
             };
             stats.classifications += 1;
             t.emit(|| Step::Warnock(WarnockStep::Classify { polygon: name(i), relation }));
             if relation != Relation::Disjoint {
                 kept.push((i, relation));
-                crossing.push(std::mem::take(&mut edges));
+                crossing.push((p.edges.len() > MANY_EDGES).then(|| edges.clone()));
             }
         }
         // Step 3: decide.
@@ -203,7 +212,7 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
         frame.stats.decisions[decision.0 as usize] += 1;
         t.emit(|| Step::Warnock(WarnockStep::Decide { decision: decision.0, polygon: decision.1.map(name) }));
         if decision.0 == Decision::Subdivide {
-            let ids: Vec<(usize, Relation, Vec<u32>)> =
+            let ids: Vec<(usize, Relation, Option<Vec<u32>>)> =
                 kept.iter().zip(crossing).map(|(&(i, relation), edges)| (i, relation, edges)).collect();
             let (wl, ht) = (w - w / 2, h - h / 2);
             let quads = [

@@ -21,51 +21,16 @@ use chiaro::hidden::auto;
 use chiaro::hidden::painter::{painter, pair_tolerance};
 use chiaro::hidden::warnock::warnock;
 use chiaro::hidden::zbuffer::{self, OwnColour, fast};
-use chiaro::raster::{DepthPlane, Outline};
-use chiaro::scene::{DepthConvention, Scene, SceneError, SceneSpec};
+use chiaro::scene::{Scene, SceneError, SceneSpec};
 use chiaro::trace::NoTrace;
 use glam::{DVec2, DVec3};
 use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestError, TestRng, TestRunner};
 
+use crate::reference::reference;
 use crate::{Budget, report, scenes, write_failure};
 
 /// Scenes per seed (one proptest run).
 const BATCH: u32 = 16;
-
-/// The brute-force reference: the visible polygon at each pixel, and each polygon's depth at
-/// each centre it covers.
-fn reference(scene: &Scene) -> (Vec<Option<usize>>, Vec<Vec<Option<f64>>>) {
-    let (w, h) = (scene.viewport.width, scene.viewport.height);
-    let prepared: Vec<(Outline, Option<DepthPlane>)> = scene
-        .polygons
-        .iter()
-        .map(|p| (Outline::new(&p.vertices), DepthPlane::from_vertices(&p.vertices)))
-        .collect();
-    let mut ids = Vec::new();
-    let mut depths = Vec::new();
-    for y in 0..h {
-        for x in 0..w {
-            let here: Vec<Option<f64>> = prepared
-                .iter()
-                .map(|(o, d)| d.filter(|_| o.covers(i64::from(x), i64::from(y))).map(|d| d.at_pixel(x, y)))
-                .collect();
-            let mut best: Option<(usize, f64)> = None;
-            for (i, z) in here.iter().enumerate() {
-                let Some(z) = *z else { continue };
-                let nearer = |b: f64| match scene.depth {
-                    DepthConvention::NearIsSmall => z < b,
-                    DepthConvention::NearIsLarge => z > b,
-                };
-                if best.is_none_or(|(_, b)| nearer(b)) {
-                    best = Some((i, z));
-                }
-            }
-            ids.push(best.map(|b| b.0));
-            depths.push(here);
-        }
-    }
-    (ids, depths)
-}
 
 /// Whether two closed segments meet (touching counts).
 fn segments_meet(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {

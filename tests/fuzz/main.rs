@@ -17,6 +17,7 @@
 mod differential;
 mod limits;
 mod mutation;
+mod reference;
 mod scenes;
 
 use std::path::PathBuf;

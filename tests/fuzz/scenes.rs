@@ -9,10 +9,7 @@ use chiaro::scene::{DepthConvention, PLANARITY_TOLERANCE, SceneSpec};
 use glam::DVec3;
 use proptest::prelude::*;
 
-/// A coordinate on the quarter-pixel grid in [lo, hi].
-fn q(lo: i32, hi: i32) -> impl Strategy<Value = f64> + Clone {
-    (lo * 4..=hi * 4).prop_map(|v| f64::from(v) / 4.0)
-}
+use crate::reference::{pinwheel, q};
 
 /// A plane z = z0 + ax·x + ay·y over the screen.
 fn plane() -> impl Strategy<Value = (f64, f64, f64)> + Clone {
@@ -90,27 +87,6 @@ fn polygon(w: i32, h: i32) -> impl Strategy<Value = Vec<DVec3>> {
         1 => far,
         1 => bow_tie,
     ]
-}
-
-/// The pinwheel of four bars, each over the next: a cycle no order of whole polygons paints.
-fn pinwheel() -> impl Strategy<Value = Vec<Vec<DVec3>>> {
-    (q(1, 3), q(1, 3), q(0, 2)).prop_map(|(t, s, o)| {
-        let bar = |x0: f64, y0: f64, x1: f64, y1: f64, z: [f64; 4]| {
-            vec![
-                DVec3::new(x0, y0, z[0] + o),
-                DVec3::new(x1, y0, z[1] + o),
-                DVec3::new(x1, y1, z[2] + o),
-                DVec3::new(x0, y1, z[3] + o),
-            ]
-        };
-        let hi = t * 2.0;
-        vec![
-            bar(0.0, 0.0, 6.0, 2.0, [hi, 0.0, 0.0, hi]),
-            bar(4.0, 0.0, 6.0, 6.0, [hi, hi, 0.0, 0.0]),
-            bar(0.0, 4.0, 6.0, 6.0, [0.0, hi, hi, 0.0]),
-            bar(0.0, 0.0, 2.0, 6.0, [0.0, 0.0, s * 2.0, s * 2.0]),
-        ]
-    })
 }
 
 /// A scene spec with one-letter ids, as a case's picture names them.

@@ -18,7 +18,6 @@
 use chiaro::hidden::painter::painter;
 use chiaro::hidden::warnock::warnock;
 use chiaro::hidden::zbuffer::{self, OwnColour};
-use chiaro::raster::DepthPlane;
 use chiaro::scene::{DepthConvention, Scene, SceneSpec};
 use chiaro::trace::NoTrace;
 use glam::DVec3;
@@ -26,14 +25,12 @@ use proptest::prelude::*;
 
 use crate::cases;
 
+#[path = "../fuzz/reference.rs"]
+mod reference;
+use reference::{pinwheel, q, reference};
+
 /// Depths within this fraction of the scene's scale count as a tie.
 const TIE: f64 = 1e-9;
-
-/// A coordinate on the quarter-pixel grid (exact in binary, so the rasteriser's snapping to
-/// 1/256 leaves it as it is).
-fn q(lo: i32, hi: i32) -> impl Strategy<Value = f64> {
-    (lo * 4..=hi * 4).prop_map(|v| f64::from(v) / 4.0)
-}
 
 fn point(w: i32, h: i32) -> impl Strategy<Value = DVec3> {
     (q(-2, w + 2), q(-2, h + 2), q(0, 8)).prop_map(|(x, y, z)| DVec3::new(x, y, z))
@@ -50,28 +47,6 @@ fn polygon(w: i32, h: i32) -> impl Strategy<Value = Vec<DVec3>> {
             }
         ),
     ]
-}
-
-/// The pinwheel of four bars, each over the next (a cycle no order of whole polygons can
-/// paint), with random tilts and offsets.
-fn pinwheel() -> impl Strategy<Value = Vec<Vec<DVec3>>> {
-    (q(1, 3), q(1, 3), q(0, 2)).prop_map(|(t, s, o)| {
-        let bar = |x0: f64, y0: f64, x1: f64, y1: f64, z: [f64; 4]| {
-            vec![
-                DVec3::new(x0, y0, z[0] + o),
-                DVec3::new(x1, y0, z[1] + o),
-                DVec3::new(x1, y1, z[2] + o),
-                DVec3::new(x0, y1, z[3] + o),
-            ]
-        };
-        let (hi, lo) = (t * 2.0, 0.0);
-        vec![
-            bar(0.0, 0.0, 6.0, 2.0, [hi, lo, lo, hi]),
-            bar(4.0, 0.0, 6.0, 6.0, [hi, hi, lo, lo]),
-            bar(0.0, 4.0, 6.0, 6.0, [lo, hi, hi, lo]),
-            bar(0.0, 0.0, 2.0, 6.0, [lo, lo, s * 2.0, s * 2.0]),
-        ]
-    })
 }
 
 fn spec(w: u32, h: u32, depth: DepthConvention, polygons: Vec<Vec<DVec3>>) -> SceneSpec {
@@ -94,40 +69,6 @@ fn scene() -> impl Strategy<Value = SceneSpec> {
     prop_oneof![4 => random, 1 => cyclic]
         // Collinear or repeated vertices: not a valid scene, not this test's business.
         .prop_filter("a valid scene", |s| Scene::from_spec(s).is_ok())
-}
-
-/// The z-buffer's rule at one pixel: the nearest polygon covering the centre, the first listed
-/// at equal depth (a brute-force reference, so the test trusts none of the three methods; the
-/// z-buffer is checked against it too).
-fn reference(scene: &Scene) -> (Vec<Option<usize>>, Vec<Vec<Option<f64>>>) {
-    let (w, h) = (scene.viewport.width, scene.viewport.height);
-    let planes: Vec<Option<DepthPlane>> =
-        scene.polygons.iter().map(|p| DepthPlane::from_vertices(&p.vertices)).collect();
-    let mut ids = Vec::new();
-    let mut depths = Vec::new();
-    for y in 0..h {
-        for x in 0..w {
-            let mut best: Option<(usize, f64)> = None;
-            let mut here = Vec::new();
-            for (i, p) in scene.polygons.iter().enumerate() {
-                let z = planes[i].filter(|_| chiaro::raster::covers(&p.vertices, i64::from(x), i64::from(y)));
-                let z = z.map(|dp| dp.at_pixel(x, y));
-                here.push(z);
-                if let Some(z) = z {
-                    let nearer = |b: f64| match scene.depth {
-                        DepthConvention::NearIsSmall => z < b,
-                        DepthConvention::NearIsLarge => z > b,
-                    };
-                    if best.is_none_or(|(_, b)| nearer(b)) {
-                        best = Some((i, z));
-                    }
-                }
-            }
-            ids.push(best.map(|b| b.0));
-            depths.push(here);
-        }
-    }
-    (ids, depths)
 }
 
 fn as_ron(spec: &SceneSpec) -> String {
