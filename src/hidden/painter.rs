@@ -36,7 +36,8 @@
 //! and from then on P is painted wherever a split would be needed: a wrong picture, which the
 //! command line refuses to hand back (exit 2; corpus `split-bound-reached.ron` shows what the
 //! bound does). So the loop ends on every input: cycles, interpenetration, coplanar and
-//! degenerate polygons. A piece whose area is below [`SLIVER_AREA`] is dropped (`SliverDropped`).
+//! degenerate polygons. A piece whose area is below [`SLIVER_AREA`] and that paints no pixel
+//! is dropped (`SliverDropped`); one that paints a pixel (a piece of a sliver polygon) is kept.
 //!
 //! **How many splits.** Interpenetrating polygons need about quadratically many: n random
 //! triangles that all pierce each other in 64 × 64 pixels need about 0.1 n² splits (measured in
@@ -522,6 +523,19 @@ impl<T: Tracer> Sorter<'_, T> {
         }
     }
 
+    /// Whether a piece of `source` within `cuts` would paint a pixel: a sliver that would (a
+    /// needle across a pixel centre, or a piece of a sliver polygon) is kept, or its pixels
+    /// would be lost.
+    fn owns_a_pixel(&self, source: usize, cuts: &[Cut]) -> bool {
+        let (w, h) = (self.scene.viewport.width, self.scene.viewport.height);
+        let mut owns = false;
+        for_each_span(&Outline::new(&self.scene.polygons[source].vertices), w, h, &mut NoTrace, |span| {
+            let yc = f64::from(span.y) + 0.5;
+            owns = owns || span.xs().any(|x| cuts.iter().all(|c| c.keeps(f64::from(x) + 0.5, yc)));
+        });
+        owns
+    }
+
     /// Splits entry `x` by the plane of entry `by` if that plane cuts it; the pieces replace it.
     fn try_split(&mut self, x: usize, by: usize) -> bool {
         let plane = self.entries[by].plane;
@@ -560,7 +574,9 @@ impl<T: Tracer> Sorter<'_, T> {
         for (k, (verts, negative)) in pieces.into_iter().enumerate() {
             let name = format!("{base}.{}", k + 1);
             let area = newell_normal(&verts).length() / 2.0;
-            if area < SLIVER_AREA {
+            let mut c = cuts.clone();
+            c.push(Cut { negative, ..cut });
+            if area < SLIVER_AREA && !self.owns_a_pixel(source, &c) {
                 self.stats.slivers_dropped += 1;
                 self.t.emit(|| Step::Painter(PainterStep::SliverDropped { polygon: name.clone(), area }));
                 continue;
@@ -569,8 +585,6 @@ impl<T: Tracer> Sorter<'_, T> {
                 let vertices = verts.iter().map(|v| (v.x, v.y, v.z)).collect();
                 traced.push(PieceStep { polygon: name.clone(), vertices });
             }
-            let mut c = cuts.clone();
-            c.push(Cut { negative, ..cut });
             let e = self.entry(source, name, verts, c);
             self.insert(e);
         }
