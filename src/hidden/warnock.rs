@@ -74,6 +74,10 @@ pub struct WarnockFrame {
 /// enclosing one only; below it, by all of them (no list to keep).
 const MANY_EDGES: usize = 16;
 
+/// A polygon still in the running for an area: its index, its relation to the enclosing area,
+/// and for a polygon of many vertices the edges that crossed that area (`None`: every edge).
+type Candidate = (usize, Relation, Option<Vec<u32>>);
+
 /// A polygon prepared once.
 struct Prepared {
     area: AreaPolygon,
@@ -126,7 +130,7 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
     // polygon of many vertices, the edges that crossed it (`None`: every edge). A polygon
     // surrounding an area surrounds its quadrants.
     let all = (0..prepared.len()).map(|i| (i, Relation::Intersecting, None)).collect();
-    let mut stack: Vec<(Area, Vec<(usize, Relation, Option<Vec<u32>>)>)> = vec![(root, all)];
+    let mut stack: Vec<(Area, Vec<Candidate>)> = vec![(root, all)];
     while let Some((area, candidates)) = stack.pop() {
         // Step 1: the area.
         let Area { x, y, w, h, level } = area;
@@ -212,7 +216,7 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
         frame.stats.decisions[decision.0 as usize] += 1;
         t.emit(|| Step::Warnock(WarnockStep::Decide { decision: decision.0, polygon: decision.1.map(name) }));
         if decision.0 == Decision::Subdivide {
-            let ids: Vec<(usize, Relation, Option<Vec<u32>>)> =
+            let ids: Vec<Candidate> =
                 kept.iter().zip(crossing).map(|(&(i, relation), edges)| (i, relation, edges)).collect();
             let (wl, ht) = (w - w / 2, h - h / 2);
             let quads = [
