@@ -7,8 +7,9 @@
 CHIARO is the chiaro binary (for example target/release/chiaro). `warnock` renders one N-vertex
 circle and a triangle at 256 x 256 and prints Warnock's render_seconds and classifications
 (the z-buffer's time beside it); `splits` renders N random interpenetrating triangles (fixed
-seed) in 64 x 64 and prints the splits the painter's algorithm needs, with its bound raised
-out of the way (CHIARO_PAINTER_MAX_SPLITS), and whether its picture is the z-buffer's.
+seed) in 64 x 64, scattered or each covering most of the square, and prints the splits the
+painter's algorithm needs (or that it refused at its bound), and whether its picture is the
+z-buffer's.
 """
 import json
 import math
@@ -27,7 +28,7 @@ def scene_text(width, height, polygons):
     return f"(viewport: (width: {width}, height: {height}), polygons: [\n{body}\n])\n"
 
 
-def render(chiaro, text, method, env=None):
+def render(chiaro, text, method):
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, "s.ron")
         with open(path, "w") as f:
@@ -35,7 +36,7 @@ def render(chiaro, text, method, env=None):
         run = subprocess.run(
             [chiaro, "render", path, "--method", method, "-o", os.path.join(d, "o.png"),
              "--ids", os.path.join(d, "ids.json"), "--stats"],
-            capture_output=True, text=True, env={**os.environ, **(env or {})})
+            capture_output=True, text=True)
         if run.returncode != 0:
             return None, run.stderr.strip()
         with open(os.path.join(d, "ids.json")) as f:
@@ -56,25 +57,33 @@ def warnock(chiaro, sizes):
 
 
 def splits(chiaro, sizes):
-    print("| triangles | splits | splits / n² | pieces painted | pixels unlike the z-buffer's |")
-    print("| --- | --- | --- | --- | --- |")
-    for n in sizes:
-        rng = random.Random(16 + n)
-        tris = [(f"P{i}", [(rng.uniform(0, 64), rng.uniform(0, 64), rng.uniform(1, 10)) for _ in range(3)])
-                for i in range(n)]
-        text = scene_text(64, 64, tris)
-        p, ids = render(chiaro, text, "painter", {"CHIARO_PAINTER_MAX_SPLITS": str(10**9)})
-        if p is None:
-            print(f"| {n} | refused: {ids} | | | |")
-            continue
-        _, zids = render(chiaro, text, "zbuffer")
-        differ = sum(a != b for a, b in zip(ids, zids))
-        s = p["painter"]["splits"]
-        print(f"| {n} | {s} | {s / n / n:.2f} | {p['painter']['painted']} | {differ} |")
+    print("| triangles | kind | splits | splits / n² | bound n²/2 + 8n + 16 | pieces painted | seconds | pixels unlike the z-buffer's |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for large in (False, True):
+        for n in sizes:
+            rng = random.Random(16 + n)
+            def vertex(k):
+                if large:  # every triangle covers most of the square
+                    a = 2 * math.pi * (k / 3 + 0.2 * rng.random())
+                    return (32 + 64 * math.cos(a), 32 + 64 * math.sin(a), rng.uniform(1, 10))
+                return (rng.uniform(0, 64), rng.uniform(0, 64), rng.uniform(1, 10))
+            tris = [(f"P{i}", [vertex(k) for k in range(3)]) for i in range(n)]
+            text = scene_text(64, 64, tris)
+            kind = "large" if large else "random"
+            bound = n * n // 2 + 8 * n + 16
+            p, ids = render(chiaro, text, "painter")
+            if p is None:
+                print(f"| {n} | {kind} | > {bound} (refused) | | {bound} | | | |")
+                continue
+            _, zids = render(chiaro, text, "zbuffer")
+            differ = sum(a != b for a, b in zip(ids, zids))
+            s = p["painter"]["splits"]
+            print(f"| {n} | {kind} | {s} | {s / n / n:.3f} | {bound} | {p['painter']['painted']} | "
+                  f"{p['render_seconds']:.3f} | {differ} |")
 
 
 if __name__ == "__main__":
     what, chiaro, *rest = sys.argv[1:]
     sizes = [int(a) for a in rest]
     {"warnock": lambda: warnock(chiaro, sizes or [1000, 2000, 4000]),
-     "splits": lambda: splits(chiaro, sizes or [10, 20, 40, 80, 160])}[what]()
+     "splits": lambda: splits(chiaro, sizes or [10, 20, 40, 80, 160, 320])}[what]()

@@ -31,7 +31,8 @@
 //! "moving this again means a cycle", and the split may have broken that cycle (kept, a stale
 //! mark on a three-polygon cycle cut through one member forbade the order the other two then
 //! needed, and one was painted over a nearer one). Splits are bounded by [`split_bound`]
-//! (n²/2 + 8 n + 16 for n polygons, at most [`MAX_SPLITS`], or [`PainterOptions::max_splits`]):
+//! (n²/2 + 8 n + 16 for n polygons, at most [`MAX_SPLITS`] = 10 000, or
+//! [`PainterOptions::max_splits`]):
 //! at the bound the trace says `SplitBoundReached`, `PainterStats::split_bound_reached` is set,
 //! and from then on P is painted wherever a split would be needed: a wrong picture, which the
 //! command line refuses to hand back (exit 2; corpus `split-bound-reached.ron` shows what the
@@ -39,10 +40,11 @@
 //! degenerate polygons. A piece whose area is below [`SLIVER_AREA`] and that paints no pixel
 //! is dropped (`SliverDropped`); one that paints a pixel (a piece of a sliver polygon) is kept.
 //!
-//! **How many splits.** Interpenetrating polygons need about quadratically many: n random
-//! triangles that all pierce each other in 64 × 64 pixels need about 0.1 n² splits (measured in
-//! BENCHMARKS.md, "The algorithms' limits"), so the bound grows as n²/2; each split keeps two
-//! pieces of about 0.5 kB, so [`MAX_SPLITS`] holds the sort under about 100 MB.
+//! **How many splits.** n random triangles that pierce each other in 64 × 64 pixels need 34,
+//! 101 and 447 splits for n = 10, 20, 40 (about 0.3 n²) and more than n²/2 + 8 n + 16 for
+//! n = 80 (BENCHMARKS.md, "The algorithms' limits"): a polygon cut by k planes falls into up
+//! to k² pieces, so the growth tends to n³. The bound keeps the common scenes (every corpus and
+//! stability scene is far below it) and refuses the rest in seconds: [`MAX_SPLITS`].
 //!
 //! **Ties.** Coplanar polygons (every vertex of each within the side tolerance of the other's
 //! plane) are ordered by the scene's one tie rule: at equal depth the polygon listed first
@@ -89,12 +91,15 @@ pub fn pair_tolerance(a: f64, b: f64) -> f64 {
     side_tolerance(a.max(b))
 }
 
-/// The most splits of any scene: each keeps two pieces (their vertices, cuts and names, about
-/// 0.5 kB), so the sort stays under about 100 MB.
-pub const MAX_SPLITS: usize = 200_000;
+/// The most splits of any scene. Memory is not what binds (two pieces of about 0.5 kB a
+/// split: 10 MB), time is: each split adds pieces that every later P's sweep may meet, so
+/// reaching 14 000 splits took 25 s (release build, BENCHMARKS.md).
+pub const MAX_SPLITS: usize = 10_000;
 
-/// The most splits for `n` polygons: n²/2 + 8 n + 16, at most [`MAX_SPLITS`]. Interpenetration
-/// needs about 0.1 n² (BENCHMARKS.md); the rest is room for cycles and degenerate cuts.
+/// The most splits for `n` polygons: n²/2 + 8 n + 16, at most [`MAX_SPLITS`]. Triangles that
+/// pierce each other need about 0.3 n² up to n = 40, and more than n²/2 + 8n + 16 from n = 80
+/// (BENCHMARKS.md): the growth is steeper than quadratic, so the bound refuses such scenes
+/// rather than let the sort run for minutes.
 pub fn split_bound(n: usize) -> usize {
     n.saturating_mul(n).saturating_div(2).saturating_add(8 * n + 16).min(MAX_SPLITS)
 }
