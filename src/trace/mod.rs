@@ -22,7 +22,7 @@ mod text;
 pub use counter::Counter;
 pub use recorder::Recorder;
 pub use steps::*;
-pub use text::{StepKind, kind_of, step_line, write_text};
+pub use text::{Narrator, Sentence, StepKind, kind_of, sentences, step_line, write_sentences, write_text};
 
 /// Receives the steps of an algorithm.
 pub trait Tracer {

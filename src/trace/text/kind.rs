@@ -1,12 +1,11 @@
-//! The readable forms of a step: its kind (for counting) and one line of RON (for reading and
-//! for pasting into a corpus case).
+//! A step's kind, read from its serde shape, and the step as one line of RON.
 
 use std::fmt;
 
 use serde::Serialize;
 use serde::ser::{self, Impossible};
 
-use super::Step;
+use crate::trace::Step;
 
 /// The kind of a step: its family and its variant, as in `Z.DepthTest`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -59,7 +58,7 @@ pub fn step_line(step: &Step) -> String {
     ron::ser::to_string_pretty(step, config).unwrap_or_else(|e| format!("<unprintable step: {e}>"))
 }
 
-/// Writes a trace in its text form: one step per line, numbered from 0.
+/// Writes a trace as RON lines: one step per line, numbered from 0.
 pub fn write_text(steps: &[Step], out: &mut impl fmt::Write) -> fmt::Result {
     let width = steps.len().max(1).to_string().len();
     for (i, step) in steps.iter().enumerate() {
