@@ -17,6 +17,8 @@ mod output;
 mod render;
 mod replay;
 mod stability;
+mod trace;
+mod view;
 
 use std::process::ExitCode;
 
@@ -42,8 +44,10 @@ enum Command {
     Draw(draw_case::DrawArgs),
     /// Replay corpus cases (default: the whole corpus) against their expectations.
     Replay(replay::ReplayArgs),
-    /// Print the steps of a case's trace, one per line.
-    Trace(replay::TraceArgs),
+    /// Print a case's trace: sentences in the notes' words, RON to paste into a case, or JSON Lines.
+    Trace(trace::TraceArgs),
+    /// Write a page that plays a case's trace step by step (one self-contained HTML file).
+    View(view::ViewArgs),
     /// Colour-model conversions and the CIE chromaticity diagram.
     #[command(subcommand)]
     Colour(colour::ColourCommand),
@@ -72,7 +76,8 @@ fn main() -> ExitCode {
         Command::Figures(args) => figures::run(args),
         Command::Draw(args) => draw_case::run(args),
         Command::Replay(args) => replay::replay(args),
-        Command::Trace(args) => replay::trace(args),
+        Command::Trace(args) => trace::run(args),
+        Command::View(args) => view::run(args),
         Command::Colour(cmd) => colour::run(cmd),
         Command::Halftone(args) => halftone::run(args),
         Command::Stability(args) => stability::run(args),

@@ -1,24 +1,16 @@
-//! `chiaro replay` and `chiaro trace`.
+//! `chiaro replay`.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use chiaro::corpus::{discover, load_case};
-use chiaro::trace::write_text;
 
 /// Arguments of `chiaro replay`.
 #[derive(clap::Args, Default)]
 pub struct ReplayArgs {
     /// Case files or folders (default: the corpus).
     pub paths: Vec<PathBuf>,
-}
-
-/// Arguments of `chiaro trace`.
-#[derive(clap::Args)]
-pub struct TraceArgs {
-    /// The case file.
-    pub case: PathBuf,
 }
 
 /// The corpus folder: `./corpus`, or the one in this source tree when run elsewhere.
@@ -69,14 +61,4 @@ pub fn replay(args: ReplayArgs) -> Result<ExitCode> {
         (0, _) => ExitCode::from(1),
         _ => ExitCode::from(2),
     })
-}
-
-/// Prints a case's steps, one per line.
-pub fn trace(args: TraceArgs) -> Result<ExitCode> {
-    let case = load_case(&args.case)?;
-    let steps = case.trace().map_err(|e| anyhow::anyhow!("{}: the run failed: {e}", args.case.display()))?;
-    let mut text = String::new();
-    write_text(&steps, &mut text)?;
-    print!("{text}");
-    Ok(ExitCode::SUCCESS)
 }

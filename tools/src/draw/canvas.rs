@@ -50,6 +50,11 @@ impl Canvas {
         self.pixmap.height()
     }
 
+    /// The pixels, RGBA row by row (to tell two pictures apart without encoding them).
+    pub fn data(&self) -> &[u8] {
+        self.pixmap.data()
+    }
+
     /// The colour of pixel (x, y) (white outside the canvas).
     pub fn pixel(&self, x: u32, y: u32) -> Rgb {
         match self.pixmap.pixel(x, y) {

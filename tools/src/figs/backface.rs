@@ -253,7 +253,7 @@ pub fn draw(c: &mut Canvas, case: &BackFaceCase, steps: &[Step], step: Option<us
     let all = tests(steps, scene.polygons.len());
     let Some(first) = all.iter().flatten().next() else { bail!("the trace has no back-face tests to draw") };
     let title = match step {
-        Some(n) => format!("Back-face detection: N·V > 0 keeps a face (up to step {n})"),
+        Some(_) => "Back-face detection: N·V > 0 keeps a face, step by step".to_string(),
         None => "Back-face detection: N·V > 0 keeps a face".to_string(),
     };
     frame::title(c, &title, frame::section(&case.source));

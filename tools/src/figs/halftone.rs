@@ -192,8 +192,8 @@ pub fn pattern_table(c: &mut Canvas, cell: CellSize, steps: &[Step], step: Optio
     let frame_chosen = chosen.iter().any(|&c| c) && !every;
     let levels = if n == 2 { "five" } else { "ten" };
     let mut title = format!("{n}×{n} pixel patterns for creating {levels} intensity levels");
-    if let Some(k) = step {
-        title.push_str(&format!(", up to step {k}"));
+    if step.is_some() {
+        title.push_str(", step by step");
     }
     frame::title(c, &title, table_section(cell));
     let layout = table_layout(cell);
@@ -368,7 +368,7 @@ fn pixels(
         ),
     };
     let title = match step {
-        Some(k) => format!("{what}, up to step {k}"),
+        Some(_) => format!("{what}, step by step"),
         None => what,
     };
     frame::title(c, &title, section);

@@ -96,7 +96,7 @@ pub fn draw(c: &mut Canvas, case: &IlluminateCase, steps: &[Step], step: Option<
         bail!("the trace has no illumination steps to draw");
     }
     let title = match step {
-        Some(n) => format!("The illumination model's terms, after step {n}"),
+        Some(_) => "The illumination model's terms, step by step".to_string(),
         None => "The illumination model's terms".to_string(),
     };
     frame::title(c, &title, frame::section(&case.source));

@@ -18,6 +18,7 @@ pub mod zbuffer;
 
 use anyhow::{Result, bail};
 use chiaro::corpus::Case;
+use chiaro::trace::Step;
 
 use crate::draw::Canvas;
 use crate::draw::frame;
@@ -270,6 +271,11 @@ pub fn draw_case_at(case: &Case, step: Option<usize>, level: Option<u32>) -> Res
         bail!("--level: only a Warnock figure has levels (this is a {} case)", case.algorithm());
     }
     let steps = case.trace().map_err(|e| anyhow::anyhow!("the run failed: {e}"))?;
+    draw_trace(case, &steps, step, level)
+}
+
+/// [`draw_case_at`] on the case's trace, already run (`chiaro view` draws every step of one).
+pub fn draw_trace(case: &Case, steps: &[Step], step: Option<usize>, level: Option<u32>) -> Result<Canvas> {
     if steps.is_empty() {
         bail!("the {} case's trace is empty: there is nothing to draw", case.algorithm());
     }
@@ -278,7 +284,7 @@ pub fn draw_case_at(case: &Case, step: Option<usize>, level: Option<u32>) -> Res
             bail!("--step {n}: the trace has {} steps, numbered 0 to {}", steps.len(), steps.len() - 1)
         }
         Some(n) => &steps[..=n],
-        None => &steps[..],
+        None => steps,
     };
     let mut c = Canvas::new(WIDTH, HEIGHT);
     match case {

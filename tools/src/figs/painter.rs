@@ -379,7 +379,7 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
     let (w, h) = (scene.viewport.width, scene.viewport.height);
 
     let title = match step {
-        Some(n) => format!("The painter's algorithm, up to step {n}"),
+        Some(_) => "The painter's algorithm, step by step".to_string(),
         None => "The painter's algorithm: the depth sort".to_string(),
     };
     frame::title(c, &title, frame::section(&case.source));

@@ -579,7 +579,7 @@ pub fn draw_gouraud_span(
     };
     let notes_form = notes.is_some();
     let title = match step {
-        Some(n) => format!("A Gouraud span, up to step {n}"),
+        Some(_) => "A Gouraud span, step by step".to_string(),
         None => "A Gouraud span: from A to B by the gradient".into(),
     };
     frame::title(c, &title, frame::section(&case.source));
@@ -683,7 +683,7 @@ pub fn draw_phong_edge(
         bail!("the trace has no edge to draw");
     }
     let title = match step {
-        Some(n) => format!("Phong: a normal down an edge, up to step {n}"),
+        Some(_) => "Phong: a normal down an edge, step by step".to_string(),
         None => "Phong: the normal interpolated down an edge".into(),
     };
     frame::title(c, &title, frame::section(&case.source));
@@ -812,7 +812,7 @@ pub fn draw_vertex_normal(
         }
     }
     let title = match step {
-        Some(n) => format!("The vertex normal N_V, up to step {n}"),
+        Some(_) => "The vertex normal N_V, step by step".to_string(),
         None => "The vertex normal N_V = ΣNᵢ / |ΣNᵢ|".into(),
     };
     frame::title(c, &title, frame::section(&case.source));

@@ -158,10 +158,11 @@ pub fn default_level(all: &[Area], cell: u32, min: u32) -> u32 {
 /// The smallest area side, in canvas pixels, that the default level writes in.
 const WRITABLE: u32 = 150;
 
-/// The figure's title, up to step `step` if given.
+/// The figure's title (with `--step`, the same at every step, so that equal states give equal
+/// pictures and a step-through page stores them once).
 pub fn title(step: Option<usize>) -> String {
     match step {
-        Some(n) => format!("Warnock's area subdivision, up to step {n}"),
+        Some(_) => "Warnock's area subdivision, step by step".to_string(),
         None => TITLE.to_string(),
     }
 }

@@ -134,7 +134,7 @@ pub fn draw(c: &mut Canvas, case: &ZBufferCase, steps: &[Step], step: Option<usi
         all.iter().collect()
     };
     let title = match step {
-        Some(n) => format!("The z-buffer after each polygon, up to step {n}"),
+        Some(_) => "The z-buffer after each polygon, step by step".to_string(),
         None => "The z-buffer after each polygon".to_string(),
     };
     frame::title(c, &title, frame::section(&case.source));

@@ -1,0 +1,130 @@
+use super::*;
+use chiaro::trace::{DepthVerdict, HalftoneStep, PainterStep, ZStep};
+
+fn case(path: &str) -> Case {
+    load_case(&crate::replay::corpus_root().join(path)).expect("the case loads")
+}
+
+#[test]
+fn each_step_shows_the_frame_of_the_state_after_it_and_equal_pictures_are_stored_once() {
+    let case = case("hidden/zbuffer/notes-worked-example.ron");
+    let steps = case.trace().unwrap();
+    let f = frames(&steps, |i| figs::draw_trace(&case, &steps, Some(i), None)).unwrap();
+    assert_eq!(f.of_step.len(), steps.len());
+    assert!(!f.milestones);
+    assert!(f.png.len() < steps.len(), "{} frames for {} steps", f.png.len(), steps.len());
+    for (i, &k) in f.of_step.iter().enumerate() {
+        let want = figs::draw_trace(&case, &steps, Some(i), None).unwrap().png().unwrap();
+        assert!(f.png[k] == want, "step {i} shows frame {k}, which is not the figure after step {i}");
+    }
+    for (a, pa) in f.png.iter().enumerate() {
+        for pb in &f.png[a + 1..] {
+            assert!(pa != pb, "a picture stored twice");
+        }
+    }
+}
+
+/// A z-buffer trace of `polygons` polygons of `tests` depth tests each.
+fn long_z_trace(polygons: usize, tests: u32) -> Vec<Step> {
+    let mut steps =
+        vec![Step::Z(ZStep::Init { width: tests, height: 1, depth: f64::INFINITY, background: [0.0; 3] })];
+    for p in 0..polygons {
+        steps.push(Step::Z(ZStep::Polygon { polygon: p, id: format!("P{p}") }));
+        for x in 0..tests {
+            steps.push(Step::Z(ZStep::DepthTest {
+                x,
+                y: 0,
+                polygon: p,
+                z: 1.0,
+                stored: f64::INFINITY,
+                verdict: DepthVerdict::Replaced,
+            }));
+        }
+    }
+    steps
+}
+
+#[test]
+fn a_long_trace_is_drawn_at_every_milestone_and_nowhere_else() {
+    let steps = long_z_trace(30, 100);
+    let (drawn, milestones) = chosen_steps(&steps);
+    assert!(milestones);
+    // Step 0, the last test of each polygon (the next step begins a polygon) and the last step.
+    let mut want = vec![0];
+    want.extend(
+        (1..steps.len()).filter(|&i| matches!(steps.get(i + 1), Some(Step::Z(ZStep::Polygon { .. })))),
+    );
+    want.push(steps.len() - 1);
+    assert_eq!(drawn, want);
+    // The frame table of a milestone page: a step shows the last milestone at or before it.
+    let f = frames(&steps, |i| {
+        // A different picture at every step: one black pixel at its own place.
+        let mut c = crate::draw::Canvas::new(64, 64);
+        c.cell((i % 64) as i32, (i / 64) as i32, 1, 1, crate::draw::palette::INK);
+        Ok(c)
+    })
+    .unwrap();
+    for (i, &k) in f.of_step.iter().enumerate() {
+        let last = drawn.iter().rposition(|&d| d <= i).unwrap();
+        assert_eq!(k, last, "step {i}");
+    }
+}
+
+#[test]
+fn too_many_milestones_are_thinned_evenly_keeping_the_first_and_last_step() {
+    let steps = long_z_trace(5000, 1);
+    let (drawn, milestones) = chosen_steps(&steps);
+    assert!(milestones);
+    assert!(drawn.len() <= MOST_DRAWN, "{}", drawn.len());
+    assert_eq!(drawn[0], 0);
+    assert_eq!(*drawn.last().unwrap(), steps.len() - 1);
+}
+
+#[test]
+fn milestones_are_what_each_algorithm_settles() {
+    let paint = [
+        Step::Painter(PainterStep::Paint { polygon: "A".into() }),
+        Step::Painter(PainterStep::Paint { polygon: "B".into() }),
+    ];
+    assert!(is_milestone(&paint, 0));
+    let cell = |y| Step::Halftone(HalftoneStep::Cell { x: 0, y, intensity: 0.5, level: 2, pattern: vec![] });
+    let cells = [cell(0), cell(0), cell(2)];
+    assert!(!is_milestone(&cells, 0), "the row goes on");
+    assert!(is_milestone(&cells, 1), "the row is done");
+    assert!(is_milestone(&cells, 2), "the last step");
+}
+
+#[test]
+fn a_family_without_a_figure_still_plays_its_steps() {
+    let case = case("colour/cmy/cyan-ink-subtracts-red.ron");
+    let steps = case.trace().unwrap();
+    let html = page("x", case.source(), &steps, Some(&case)).unwrap();
+    assert!(html.contains("id=\"nofigure\""));
+    assert!(!html.contains("<img"));
+    assert_eq!(html.matches("<li id=\"s").count(), steps.len());
+}
+
+#[test]
+fn the_page_loads_nothing_and_escapes_its_text() {
+    let case = case("hidden/painter/swap.ron");
+    let steps = case.trace().unwrap();
+    let html = page("a <b> & c", "notes & \"hand\"", &steps, Some(&case)).unwrap();
+    assert!(html.contains("<h1>a &lt;b&gt; &amp; c</h1>"));
+    assert!(html.contains("<meta name=\"viewport\""));
+    for external in ["http:", "https:", "src=\"/", "<link", "@import", "url("] {
+        assert!(!html.contains(external), "the page refers to {external}");
+    }
+    assert_eq!(
+        html.matches("data:image/png;base64,").count(),
+        html.split("const FRAMES").nth(1).unwrap().matches("data:").count()
+    );
+}
+
+#[test]
+fn base64_is_rfc_4648() {
+    for (raw, want) in [("", ""), ("f", "Zg=="), ("fo", "Zm8="), ("foo", "Zm9v"), ("foobar", "Zm9vYmFy")] {
+        let mut s = String::new();
+        base64(raw.as_bytes(), &mut s);
+        assert_eq!(s, want);
+    }
+}
