@@ -1,6 +1,7 @@
 //! The command line, end to end: exit codes, error lines, files written or not.
 
 mod auto;
+mod browser;
 mod chart;
 mod cie;
 mod colour;
@@ -14,3 +15,4 @@ mod replay;
 mod shading;
 mod stability;
 mod trace_figures;
+mod trace_view;

@@ -1,8 +1,7 @@
 //! `chiaro figures -o DIR` (the default command): replay the corpus, then write every lecture
-//! figure into DIR with a progress bar, print where each file went, and write `DIR/index.html`
-//! with every figure and a caption citing the notes.
+//! figure into DIR with a progress bar, with a step-through page beside each traced figure,
+//! print where each file went, and write `DIR/index.html`, the lecture deck (`deck.rs`).
 
-use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -13,6 +12,7 @@ use chiaro::corpus::load_case;
 use crate::figs::{self, CASES};
 use crate::output::{write_bytes, write_png};
 use crate::replay;
+use crate::{deck, view};
 
 /// Arguments of `chiaro figures`.
 #[derive(clap::Args)]
@@ -52,6 +52,7 @@ pub fn write_all(dir: &Path) -> Result<()> {
     let builtin = figs::builtin();
     let total = builtin.len() + CASES.len();
     let mut written = Vec::new();
+    let mut stepped = Vec::new();
     let mut done = 0;
     for f in &builtin {
         progress(done, total, f.file);
@@ -68,12 +69,21 @@ pub fn write_all(dir: &Path) -> Result<()> {
         progress(done, total, cf.file);
         let path = replay::corpus_root().join(cf.case);
         let case = load_case(&path)?;
-        let canvas = figs::draw_case(&case, None).with_context(|| path.display().to_string())?;
+        let steps = case.trace().map_err(|e| anyhow::anyhow!("{}: the run failed: {e}", path.display()))?;
+        let canvas =
+            figs::draw_trace(&case, &steps, None, None).with_context(|| path.display().to_string())?;
         write_png(&dir.join(cf.file), &canvas)?;
+        let title = format!("{}: corpus/{}", case.algorithm(), cf.case);
+        // The step-through page beside the figure, drawn by the same code.
+        let page = cf.file.replace(".png", ".html");
+        let html = view::page(&title, case.source(), &steps, Some(&case))
+            .with_context(|| path.display().to_string())?;
+        write_bytes(&dir.join(&page), html.as_bytes())?;
+        stepped.push((cf.file.to_string(), page));
         done += 1;
         written.push(Written {
             file: cf.file.into(),
-            title: format!("{}: corpus/{}", case.algorithm(), cf.case),
+            title,
             section: case.source().into(),
             caption: cf.caption.into(),
         });
@@ -83,8 +93,11 @@ pub fn write_all(dir: &Path) -> Result<()> {
     for w in &written {
         println!("wrote {}", dir.join(&w.file).display());
     }
+    for (_, page) in &stepped {
+        println!("wrote {}", dir.join(page).display());
+    }
     let index = dir.join("index.html");
-    write_bytes(&index, index_html(&written).as_bytes())?;
+    write_bytes(&index, index_with_steps(&written, &stepped).as_bytes())?;
     println!("wrote {}", index.display());
     Ok(())
 }
@@ -98,34 +111,25 @@ fn progress(done: usize, total: usize, what: &str) {
     let _ = std::io::stderr().flush();
 }
 
-/// Escapes text for HTML.
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+/// The index page: the lecture deck ([`deck`]), every figure with its title, caption and the
+/// notes' section.
+fn index_html(figures: &[Written]) -> String {
+    index_with_steps(figures, &[])
 }
 
-/// The index page: every figure with its title, caption and the notes' section.
-fn index_html(figures: &[Written]) -> String {
-    let mut html = String::from(
-        "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>chiaro: lecture figures</title>\n\
-         <style>body{font-family:sans-serif;max-width:1000px;margin:2em auto;padding:0 1em}\
-         figure{margin:2em 0}img{width:100%;border:1px solid #ccc}figcaption{margin-top:.5em}\
-         .notes{color:#555}</style>\n</head>\n<body>\n<h1>chiaro: lecture figures</h1>\n\
-         <p>Written by <code>chiaro figures</code>; each figure names the section of the lecture notes it illustrates.</p>\n",
-    );
-    for f in figures {
-        let _ = write!(
-            html,
-            "<figure id=\"{id}\">\n<img src=\"{file}\" alt=\"{title}\">\n<figcaption><strong>{title}.</strong> {caption} \
-             <span class=\"notes\">(Notes: {section}.)</span></figcaption>\n</figure>\n",
-            id = escape(f.file.trim_end_matches(".png")),
-            file = escape(&f.file),
-            title = escape(&f.title),
-            caption = escape(&f.caption),
-            section = escape(&f.section),
-        );
-    }
-    html.push_str("</body>\n</html>\n");
-    html
+/// The deck, with the step-through page of each traced figure (its PNG, its page).
+fn index_with_steps(figures: &[Written], stepped: &[(String, String)]) -> String {
+    let entries: Vec<deck::Entry> = figures
+        .iter()
+        .map(|f| deck::Entry {
+            file: f.file.clone(),
+            title: f.title.clone(),
+            section: f.section.clone(),
+            caption: f.caption.clone(),
+            steps: stepped.iter().find(|(png, _)| *png == f.file).map(|(_, page)| page.clone()),
+        })
+        .collect();
+    deck::page(&entries)
 }
 
 #[cfg(test)]

@@ -7,6 +7,7 @@ mod animate;
 mod chart;
 mod cie;
 mod colour;
+mod deck;
 #[allow(dead_code)] // the parts the trace figures and `chiaro chart` (issue 9) use as they land
 mod draw;
 mod draw_case;
@@ -67,9 +68,20 @@ enum Command {
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            let _ = e.print(); // --help, --version
+            return ExitCode::SUCCESS;
+        }
         Err(e) => {
-            let _ = e.print();
-            return if e.use_stderr() { ExitCode::from(2) } else { ExitCode::SUCCESS };
+            // A usage error on one line, like every other bad input (clap spreads it over several).
+            let text = e.render().to_string();
+            let lines = text
+                .lines()
+                .map(str::trim)
+                .filter(|l| !l.is_empty() && !l.starts_with("For more information"));
+            let line = lines.filter(|l| !l.starts_with("Usage:")).collect::<Vec<_>>().join(" ");
+            eprintln!("chiaro: {line}");
+            return ExitCode::from(2);
         }
     };
     let result = match cli.command.unwrap_or(Command::Figures(figures::FiguresArgs::default())) {

@@ -145,6 +145,15 @@ pub struct RenderArgs {
     /// dither method, which always keeps the size).
     #[arg(long, requires = "halftone")]
     pub same_size: bool,
+    /// Also write the render's trace to this file (as `chiaro trace` prints a case's).
+    #[arg(long)]
+    pub trace: Option<PathBuf>,
+    /// With --trace: text (sentences), ron (steps to paste into a case) or json (JSON Lines).
+    #[arg(long, value_enum, requires = "trace")]
+    pub format: Option<crate::trace::Format>,
+    /// Also write a page that plays the render's trace step by step (HTML).
+    #[arg(long)]
+    pub view: Option<PathBuf>,
 }
 
 /// What the shading stage was given: the preparation and, for `--shading auto`, the choices.
@@ -169,6 +178,7 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
         args.halftone.as_deref().map(str::parse::<BilevelMethod>).transpose().context("--halftone")?;
     let halftone =
         halftone.map(|m| crate::halftone::layout(m, args.same_size).map(|l| (m, l))).transpose()?;
+    crate::view::check_render_outputs(args.trace.as_deref(), args.view.as_deref())?;
     let scene = Scene::load(&args.scene)?;
     let options = Options { cull_back_faces: args.cull_back_faces };
     let name = || args.scene.display().to_string();
@@ -222,6 +232,10 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
     }
     if let Some(path) = &args.depth_out {
         write_json(path, &depth_json(&frame, &scene))?;
+    }
+    if args.trace.is_some() || args.view.is_some() {
+        let sh = shading.as_ref().map(|p| &p.shading);
+        crate::view::render_outputs(&args, &scene, &options, sh, analysis.as_ref())?;
     }
     if args.stats {
         let s = frame.stats;

@@ -20,15 +20,17 @@
 use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::hash::{Hash, Hasher};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{Result, bail};
-use chiaro::corpus::{Case, load_case};
+use anyhow::{Context, Result, bail};
+use chiaro::corpus::cases::{painter::PainterCase, warnock::WarnockCase, zbuffer::ZBufferCase};
+use chiaro::corpus::{Case, Expect, load_case};
+use chiaro::trace::Recorder;
 use chiaro::trace::{HalftoneStep, PainterStep, Sentence, ShadeStep, Step, WarnockStep, ZStep, sentences};
 
 use crate::figs;
-use crate::output::write_bytes;
+use crate::output::{write_atomic, write_bytes};
 
 /// Arguments of `chiaro view`.
 #[derive(clap::Args)]
@@ -56,24 +58,38 @@ pub fn run(args: ViewArgs) -> Result<ExitCode> {
 }
 
 /// `PAGE.html` must end in .html (or .htm): a page written under another name would not open.
-pub fn check_html(path: &std::path::Path) -> Result<()> {
+pub fn check_html(path: &Path) -> Result<()> {
     match path.extension().and_then(|e| e.to_str()) {
         Some(e) if e.eq_ignore_ascii_case("html") || e.eq_ignore_ascii_case("htm") => Ok(()),
         _ => bail!("{}: a step-through page is written as .html", path.display()),
     }
 }
 
-fn file_stem(path: &std::path::Path) -> String {
+fn file_stem(path: &Path) -> String {
     path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
 }
 
-/// The frames of a trace: the PNG of each distinct picture and, for every step, the frame
-/// that shows the state after it.
+/// One stored picture: whole (a key frame), or the bands of rows where it differs from the
+/// picture stored just before it, each a PNG of that rectangle of the new picture.
+#[derive(Debug, Default, Clone, PartialEq)]
+pub struct Frame {
+    /// Whether the picture is drawn whole (its one part covers the canvas).
+    pub key: bool,
+    /// The rectangles to paint, in order: (x, y, PNG).
+    pub parts: Vec<(u32, u32, Vec<u8>)>,
+}
+
+/// The frames of a trace: each distinct picture once and, for every step, the frame that
+/// shows the state after it.
 #[derive(Debug, Default)]
 pub struct Frames {
-    /// Distinct pictures, PNG-encoded.
-    pub png: Vec<Vec<u8>>,
-    /// For step i, the index of its frame in `png`.
+    /// The pictures' size.
+    pub width: u32,
+    /// Their height.
+    pub height: u32,
+    /// Distinct pictures, in the order first drawn.
+    pub frames: Vec<Frame>,
+    /// For step i, the index of its frame in `frames`.
     pub of_step: Vec<usize>,
     /// The steps that were drawn (all of them unless the trace is drawn at its milestones).
     pub drawn: Vec<usize>,
@@ -81,38 +97,56 @@ pub struct Frames {
     pub milestones: bool,
 }
 
+/// A key frame at least every this many frames, so that showing any frame paints few parts.
+const KEY_EVERY: usize = 24;
+
+/// Two independent 64-bit hashes of a picture: equal pictures are found without keeping them.
+fn fingerprint(data: &[u8]) -> (u64, u64) {
+    let mut a = std::collections::hash_map::DefaultHasher::new();
+    data.hash(&mut a);
+    let mut b = std::collections::hash_map::DefaultHasher::new();
+    (0x9e37_79b9_7f4a_7c15u64, data).hash(&mut b);
+    (a.finish(), b.finish())
+}
+
 /// Draws the frames of `steps` with `draw(i)` (the figure after step i), storing each
-/// distinct picture once.
+/// distinct picture once, as a change from the one stored before it where that is smaller.
 pub fn frames(steps: &[Step], mut draw: impl FnMut(usize) -> Result<crate::draw::Canvas>) -> Result<Frames> {
     let (drawn, milestones) = chosen_steps(steps);
     let mut f = Frames { drawn: drawn.clone(), milestones, ..Frames::default() };
-    let mut by_hash: HashMap<u64, Vec<usize>> = HashMap::new();
+    let mut seen: HashMap<(u64, u64), usize> = HashMap::new();
     let mut frame_at = Vec::with_capacity(drawn.len());
-    let mut previous: Option<(u64, usize)> = None;
+    let mut last: Option<Vec<u8>> = None; // the pixels of the last frame stored
     for &i in &drawn {
         let canvas = draw(i)?;
-        let mut h = std::collections::hash_map::DefaultHasher::new();
-        canvas.data().hash(&mut h);
-        let hash = h.finish();
-        // The same picture as the step before (the common case): no encoding at all.
-        if let Some((ph, pf)) = previous
-            && ph == hash
-        {
-            frame_at.push(pf);
+        let data = canvas.data();
+        let print = fingerprint(data);
+        if let Some(&k) = seen.get(&print) {
+            frame_at.push(k);
             continue;
         }
-        let png = canvas.png()?;
-        let same = by_hash.get(&hash).and_then(|ks| ks.iter().copied().find(|&k| f.png[k] == png));
-        let k = match same {
-            Some(k) => k,
-            None => {
-                f.png.push(png);
-                by_hash.entry(hash).or_default().push(f.png.len() - 1);
-                f.png.len() - 1
+        let (w, h) = (canvas.width(), canvas.height());
+        let bands = match &last {
+            Some(prev) if f.frames.len() % KEY_EVERY != 0 && (w, h) == (f.width, f.height) => {
+                changed_bands(prev, data, w)
             }
+            _ => Vec::new(),
         };
-        previous = Some((hash, k));
-        frame_at.push(k);
+        let area: u64 = bands.iter().map(|&(_, _, bw, bh)| u64::from(bw) * u64::from(bh)).sum();
+        let frame = if bands.is_empty() || area * 10 > u64::from(w) * u64::from(h) * 6 {
+            Frame { key: true, parts: vec![(0, 0, compact_png(data, w, (0, 0, w, h))?)] }
+        } else {
+            let parts = bands
+                .iter()
+                .map(|&(x, y, bw, bh)| Ok((x, y, compact_png(data, w, (x, y, bw, bh))?)))
+                .collect::<Result<_>>()?;
+            Frame { key: false, parts }
+        };
+        (f.width, f.height) = (w, h);
+        seen.insert(print, f.frames.len());
+        frame_at.push(f.frames.len());
+        f.frames.push(frame);
+        last = Some(data.to_vec());
     }
     // Every step shows the frame of the last drawn step at or before it (step 0 is drawn).
     let mut next = 0;
@@ -125,6 +159,78 @@ pub fn frames(steps: &[Step], mut draw: impl FnMut(usize) -> Result<crate::draw:
         f.of_step.push(current);
     }
     Ok(f)
+}
+
+/// The rectangles (x, y, width, height) where `new` differs from `old` (RGBA, `width` pixels a
+/// row): runs of changed rows (joined across gaps of a few rows), each as wide as its changes.
+fn changed_bands(old: &[u8], new: &[u8], width: u32) -> Vec<(u32, u32, u32, u32)> {
+    const GAP: u32 = 8;
+    let stride = width as usize * 4;
+    let mut bands: Vec<(u32, u32, u32, u32)> = Vec::new(); // x0, y0, x1, y1, inclusive
+    for (y, (a, b)) in old.chunks_exact(stride).zip(new.chunks_exact(stride)).enumerate() {
+        if a == b {
+            continue;
+        }
+        let differs = |(p, q): (&[u8], &[u8])| p != q;
+        let first = a.chunks_exact(4).zip(b.chunks_exact(4)).position(differs).unwrap_or(0) as u32;
+        let last = a.chunks_exact(4).zip(b.chunks_exact(4)).rposition(differs).unwrap_or(0) as u32;
+        let y = y as u32;
+        match bands.last_mut() {
+            Some(band) if y <= band.3 + GAP => {
+                band.0 = band.0.min(first);
+                band.2 = band.2.max(last);
+                band.3 = y;
+            }
+            _ => bands.push((first, y, last, y)),
+        }
+    }
+    bands.into_iter().map(|(x0, y0, x1, y1)| (x0, y0, x1 - x0 + 1, y1 - y0 + 1)).collect()
+}
+
+/// The rectangle `(x, y, w, h)` of an RGBA picture `width` pixels wide as a small PNG of the
+/// same pixels: indexed colour when it has at most 256 colours (flat fills and grey text),
+/// else 8-bit RGB. (A figure's canvas is opaque, so its premultiplied pixels are the plain ones.)
+pub fn compact_png(rgba: &[u8], width: u32, (x, y, w, h): (u32, u32, u32, u32)) -> Result<Vec<u8>> {
+    let stride = width as usize * 4;
+    let rows = || {
+        rgba.chunks_exact(stride).skip(y as usize).take(h as usize).flat_map(move |row| {
+            row[x as usize * 4..(x + w) as usize * 4].chunks_exact(4).map(|p| [p[0], p[1], p[2]])
+        })
+    };
+    let mut index: HashMap<[u8; 3], u8> = HashMap::new();
+    let mut palette: Vec<u8> = Vec::new();
+    let mut indices = Vec::with_capacity((w * h) as usize);
+    for c in rows() {
+        let k = match index.get(&c) {
+            Some(&k) => k,
+            None if index.len() < 256 => {
+                let k = index.len() as u8;
+                index.insert(c, k);
+                palette.extend_from_slice(&c);
+                k
+            }
+            None => {
+                palette.clear();
+                break;
+            }
+        };
+        indices.push(k);
+    }
+    let mut out = Vec::new();
+    let mut enc = png::Encoder::new(&mut out, w, h);
+    enc.set_depth(png::BitDepth::Eight);
+    let data = if palette.is_empty() {
+        enc.set_color(png::ColorType::Rgb);
+        rows().flatten().collect()
+    } else {
+        enc.set_color(png::ColorType::Indexed);
+        enc.set_palette(palette);
+        indices
+    };
+    let mut writer = enc.write_header().context("cannot encode a frame")?;
+    writer.write_image_data(&data).context("cannot encode a frame")?;
+    writer.finish().context("cannot encode a frame")?;
+    Ok(out)
 }
 
 /// The steps to draw: all of them, or step 0, the milestones and the last step (thinned
@@ -187,6 +293,85 @@ pub fn page(title: &str, source: &str, steps: &[Step], case: Option<&Case>) -> R
     Ok(html(title, source, &told, &frames, no_figure.as_deref()))
 }
 
+/// The most steps a scene's page keeps (`render --view`); then one `Truncated` step.
+pub const PAGE_CAP: usize = 100_000;
+
+/// `render --trace FILE [--format F]` and `--view PAGE.html`, checked before the render: a
+/// page must be `.html`, and each file's folder must exist.
+pub fn check_render_outputs(trace: Option<&Path>, view: Option<&Path>) -> Result<()> {
+    if let Some(page) = view {
+        check_html(page)?;
+    }
+    for path in trace.into_iter().chain(view) {
+        let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        if !dir.is_dir() {
+            bail!("cannot write {}: the folder {} does not exist", path.display(), dir.display());
+        }
+    }
+    Ok(())
+}
+
+/// Writes a scene's trace (`--trace`, streamed as it is made) and its step-through page
+/// (`--view`) by rendering it again, traced. The page draws the z-buffer's, the painter's or
+/// Warnock's figure of an unshaded render; any other plays the step list alone.
+pub fn render_outputs(
+    args: &crate::render::RenderArgs,
+    scene: &chiaro::scene::Scene,
+    options: &chiaro::hidden::zbuffer::Options,
+    shading: Option<&chiaro::shade::Shading>,
+    analysis: Option<&chiaro::hidden::auto::Analysis>,
+) -> Result<()> {
+    use crate::render::{Method, render_frame};
+    let name = args.scene.display().to_string();
+    if let Some(path) = &args.trace {
+        write_atomic(path, |w| {
+            let mut writer = crate::trace::Writer::new(args.format.unwrap_or_default(), w, &name)?;
+            render_frame(args.method, scene, options, shading, analysis, &mut writer)?;
+            writer.finish()
+        })?;
+    }
+    if let Some(path) = &args.view {
+        let mut recorder = Recorder::with_cap(PAGE_CAP);
+        render_frame(args.method, scene, options, shading, analysis, &mut recorder)?;
+        let steps = recorder.into_steps();
+        let spec: chiaro::scene::SceneSpec = {
+            // The file was read and validated by `Scene::load` just before.
+            let text = std::fs::read_to_string(&args.scene).with_context(|| name.clone())?;
+            chiaro::corpus::parse_ron(&text, &args.scene)?
+        };
+        let source = format!("the scene {name}, rendered by {:?}", args.method).to_lowercase();
+        fn expect<O>() -> Expect<O> {
+            Expect { output: None, steps: Default::default(), error: None }
+        }
+        let case = match (args.method, shading) {
+            (Method::Zbuffer, None) => Some(Case::ZBuffer(ZBufferCase {
+                source: source.clone(),
+                tolerance: 1e-9,
+                cull_back_faces: options.cull_back_faces,
+                scene: spec,
+                expect: expect(),
+            })),
+            (Method::Painter, None) => Some(Case::Painter(PainterCase {
+                source: source.clone(),
+                tolerance: 1e-9,
+                scene: spec,
+                max_splits: None,
+                expect: expect(),
+            })),
+            (Method::Warnock, None) => Some(Case::Warnock(WarnockCase {
+                source: source.clone(),
+                tolerance: 1e-9,
+                scene: spec,
+                expect: expect(),
+            })),
+            _ => None,
+        };
+        let html = page(&format!("Render: {}", file_stem(&args.scene)), &source, &steps, case.as_ref())?;
+        write_bytes(path, html.as_bytes())?;
+    }
+    Ok(())
+}
+
 /// Escapes text for HTML.
 pub fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
@@ -196,9 +381,8 @@ const STYLE: &str = include_str!("view/page.css");
 const SCRIPT: &str = include_str!("view/page.js");
 
 fn html(title: &str, source: &str, told: &[Sentence], frames: &Frames, no_figure: Option<&str>) -> String {
-    let mut h = String::with_capacity(
-        frames.png.iter().map(|p| p.len() * 4 / 3 + 40).sum::<usize>() + told.len() * 120,
-    );
+    let png: usize = frames.frames.iter().flat_map(|f| &f.parts).map(|(_, _, p)| p.len() * 4 / 3 + 40).sum();
+    let mut h = String::with_capacity(png + told.len() * 120);
     let _ = write!(
         h,
         "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
@@ -216,9 +400,13 @@ fn html(title: &str, source: &str, told: &[Sentence], frames: &Frames, no_figure
                 escape(why)
             );
         }
-        None => h.push_str(
-            "<img id=\"frame\" alt=\"the figure after the current step\" width=\"1600\" height=\"1000\">\n",
-        ),
+        None => {
+            let _ = writeln!(
+                h,
+                "<canvas id=\"frame\" role=\"img\" aria-label=\"the figure after the current step\" width=\"{}\" height=\"{}\"></canvas>",
+                frames.width, frames.height
+            );
+        }
     }
     let last = told.len().saturating_sub(1);
     let _ = write!(
@@ -247,14 +435,20 @@ fn html(title: &str, source: &str, told: &[Sentence], frames: &Frames, no_figure
     for (i, s) in told.iter().enumerate() {
         let _ = writeln!(h, "<li id=\"s{i}\" class=\"d{}\">{}</li>", s.depth.min(6), escape(&s.text));
     }
+    // FRAMES[k] = [key (1 or 0), [x, y, PNG data URI], ...]: a key frame is painted whole, any
+    // other over the frame before it.
     h.push_str("</ol>\n</main>\n<script>\nconst FRAMES = [");
-    for (k, png) in frames.png.iter().enumerate() {
+    for (k, frame) in frames.frames.iter().enumerate() {
         if k > 0 {
             h.push(',');
         }
-        h.push_str("\n\"data:image/png;base64,");
-        base64(png, &mut h);
-        h.push('"');
+        let _ = write!(h, "\n[{}", u8::from(frame.key));
+        for (x, y, png) in &frame.parts {
+            let _ = write!(h, ",[{x},{y},\"data:image/png;base64,");
+            base64(png, &mut h);
+            h.push_str("\"]");
+        }
+        h.push(']');
     }
     let of_step: Vec<String> = frames.of_step.iter().map(usize::to_string).collect();
     let _ = write!(h, "];\nconst FRAME_OF = [{}];\n{SCRIPT}</script>\n</body>\n</html>\n", of_step.join(","));

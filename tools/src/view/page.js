@@ -1,7 +1,23 @@
 (() => {
   const n = FRAME_OF.length;
   const $ = (id) => document.getElementById(id);
-  const img = $("frame"), list = $("steps"), items = list.children;
+  const canvas = $("frame"), list = $("steps"), items = list.children;
+  const g = canvas && canvas.getContext("2d");
+  // Each frame's parts as images, decoded once; a frame is its key frame's picture with the
+  // parts of every frame after it painted over, in order.
+  const parts = FRAMES.map(([, ...ps]) => ps.map(([x, y, src]) => { const im = new Image(); im.src = src; return [x, y, im]; }));
+  const keyOf = (k) => { while (k > 0 && FRAMES[k][0] !== 1) k--; return k; };
+  let painted = -1, wanted = -1, ready = false;
+  function paint(k) {
+    wanted = k;
+    if (!g || !ready || k === painted) return;
+    const key = keyOf(k);
+    const from = painted >= key && painted < k ? painted + 1 : key;
+    for (let j = from; j <= k; j++) for (const [x, y, im] of parts[j]) g.drawImage(im, x, y);
+    painted = k;
+    canvas.dataset.frame = String(k);
+  }
+  Promise.all(parts.flat().map(([, , im]) => im.decode())).then(() => { ready = true; if (wanted >= 0) paint(wanted); });
   const sentence = $("sentence"), counter = $("counter"), scrub = $("scrub");
   const play = $("play"), speed = $("speed");
   let current = -1, timer = null;
@@ -15,11 +31,7 @@
     const li = items[i];
     li.classList.add("current");
     li.setAttribute("aria-current", "step");
-    if (img && n > 0) {
-      const src = FRAMES[FRAME_OF[i]];
-      if (img.getAttribute("src") !== src) img.src = src;
-      img.dataset.frame = FRAME_OF[i];
-    }
+    if (n > 0) paint(FRAME_OF[i]);
     sentence.textContent = "Step " + i + ": " + li.textContent;
     counter.textContent = "step " + i + " of 0–" + (items.length - 1);
     scrub.value = i;

@@ -5,6 +5,19 @@ fn case(path: &str) -> Case {
     load_case(&crate::replay::corpus_root().join(path)).expect("the case loads")
 }
 
+/// Frame `k` as the page paints it: its key frame, then every later frame's parts over it.
+fn picture(f: &Frames, k: usize) -> image::RgbaImage {
+    let key = (0..=k).rev().find(|&j| f.frames[j].key).expect("a key frame first");
+    let mut out = image::RgbaImage::new(f.width, f.height);
+    for frame in &f.frames[key..=k] {
+        for (x, y, png) in &frame.parts {
+            let part = image::load_from_memory(png).unwrap().to_rgba8();
+            image::imageops::replace(&mut out, &part, i64::from(*x), i64::from(*y));
+        }
+    }
+    out
+}
+
 #[test]
 fn each_step_shows_the_frame_of_the_state_after_it_and_equal_pictures_are_stored_once() {
     let case = case("hidden/zbuffer/notes-worked-example.ron");
@@ -12,13 +25,16 @@ fn each_step_shows_the_frame_of_the_state_after_it_and_equal_pictures_are_stored
     let f = frames(&steps, |i| figs::draw_trace(&case, &steps, Some(i), None)).unwrap();
     assert_eq!(f.of_step.len(), steps.len());
     assert!(!f.milestones);
-    assert!(f.png.len() < steps.len(), "{} frames for {} steps", f.png.len(), steps.len());
+    assert!(f.frames.len() < steps.len(), "{} frames for {} steps", f.frames.len(), steps.len());
+    assert!(f.frames.iter().any(|fr| !fr.key), "some frames are stored as their changes");
+    let pictures: Vec<image::RgbaImage> = (0..f.frames.len()).map(|k| picture(&f, k)).collect();
     for (i, &k) in f.of_step.iter().enumerate() {
-        let want = figs::draw_trace(&case, &steps, Some(i), None).unwrap().png().unwrap();
-        assert!(f.png[k] == want, "step {i} shows frame {k}, which is not the figure after step {i}");
+        let want = figs::draw_trace(&case, &steps, Some(i), None).unwrap();
+        let want = image::RgbaImage::from_raw(want.width(), want.height(), want.data().to_vec()).unwrap();
+        assert!(pictures[k] == want, "step {i} shows frame {k}, which is not the figure after step {i}");
     }
-    for (a, pa) in f.png.iter().enumerate() {
-        for pb in &f.png[a + 1..] {
+    for (a, pa) in pictures.iter().enumerate() {
+        for pb in &pictures[a + 1..] {
             assert!(pa != pb, "a picture stored twice");
         }
     }
@@ -100,7 +116,7 @@ fn a_family_without_a_figure_still_plays_its_steps() {
     let steps = case.trace().unwrap();
     let html = page("x", case.source(), &steps, Some(&case)).unwrap();
     assert!(html.contains("id=\"nofigure\""));
-    assert!(!html.contains("<img"));
+    assert!(!html.contains("<canvas"));
     assert_eq!(html.matches("<li id=\"s").count(), steps.len());
 }
 
@@ -114,10 +130,9 @@ fn the_page_loads_nothing_and_escapes_its_text() {
     for external in ["http:", "https:", "src=\"/", "<link", "@import", "url("] {
         assert!(!html.contains(external), "the page refers to {external}");
     }
-    assert_eq!(
-        html.matches("data:image/png;base64,").count(),
-        html.split("const FRAMES").nth(1).unwrap().matches("data:").count()
-    );
+    let script = html.split("const FRAMES").nth(1).unwrap();
+    assert!(script.contains("data:image/png;base64,"));
+    assert_eq!(html.matches("data:").count(), script.matches("data:").count(), "data only in the frames");
 }
 
 #[test]

@@ -1,0 +1,148 @@
+//! The pages in a real browser (headless Chromium): a step-through page written by `chiaro
+//! view` plays by its keys and buttons and shows, at `#step=N`, exactly the picture `chiaro draw
+//! --step N` writes; the lecture deck written by `chiaro figures` loads every image and reads
+//! at projector and phone widths. Screenshots go to the test's scratch folder under the target
+//! directory (`browser/`) for a person to look at.
+
+mod cdp;
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use cdp::{Browser, base64_decode};
+use serde_json::json;
+
+use super::common::*;
+
+/// Where the screenshots go.
+fn shots() -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("browser");
+    std::fs::create_dir_all(&dir).expect("the screenshot folder");
+    dir
+}
+
+fn url(path: &Path) -> String {
+    format!("file://{}", path.canonicalize().expect("the page exists").display())
+}
+
+/// The step shown: the counter's number, the marked list items, the address's `#step=`.
+fn shown(b: &mut Browser) -> (String, Vec<String>, String) {
+    let counter =
+        b.eval("document.getElementById('counter').textContent").as_str().unwrap_or_default().to_string();
+    let marked = b.eval("[...document.querySelectorAll('#steps li.current')].map(li => li.id)");
+    let marked = marked.as_array().unwrap().iter().map(|v| v.as_str().unwrap().to_string()).collect();
+    let hash = b.eval("location.hash").as_str().unwrap_or_default().to_string();
+    (counter, marked, hash)
+}
+
+fn assert_at(b: &mut Browser, step: usize, last: usize) {
+    let (counter, marked, hash) = shown(b);
+    assert_eq!(counter, format!("step {step} of 0–{last}"));
+    assert_eq!(marked, vec![format!("s{step}")], "exactly the current step is highlighted");
+    if step > 0 || !hash.is_empty() {
+        assert_eq!(hash, format!("#step={step}"));
+    }
+}
+
+/// The pixels of the frame the page shows, read back through a canvas.
+fn frame_pixels(b: &mut Browser) -> image::RgbaImage {
+    let data = b.eval(
+        "(() => { const img = document.getElementById('frame'); \
+           if (!img.complete || img.naturalWidth === 0) return null; \
+           const c = document.createElement('canvas'); c.width = img.naturalWidth; c.height = img.naturalHeight; \
+           c.getContext('2d').drawImage(img, 0, 0); return c.toDataURL('image/png'); })()",
+    );
+    let data = data.as_str().expect("the frame has loaded");
+    let png = base64_decode(data.strip_prefix("data:image/png;base64,").expect("a PNG data URL"));
+    image::load_from_memory(&png).expect("the frame decodes").to_rgba8()
+}
+
+#[test]
+fn a_step_through_page_plays_in_a_real_browser_and_shows_what_draw_draws() {
+    let dir = scratch("browser-view");
+    let case = repo_root().join("corpus/hidden/painter/swap.ron");
+    let case = case.to_str().unwrap();
+    let out = chiaro_in(&dir, &["view", case, "-o", "swap.html"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let steps = stdout(&chiaro(&["trace", "--format", "json", case])).lines().count();
+    let last = steps - 1;
+    let page = dir.join("swap.html");
+
+    let mut b = Browser::launch(1280, 900);
+    b.open(&url(&page));
+    assert_at(&mut b, 0, last);
+    assert_eq!(b.eval("performance.getEntriesByType('resource').length"), json!(0), "nothing is loaded");
+    b.screenshot(&shots().join("view-desktop.png"));
+
+    // → k times, ← once.
+    for _ in 0..5 {
+        b.key("ArrowRight");
+    }
+    assert_at(&mut b, 5, last);
+    b.key("ArrowLeft");
+    assert_at(&mut b, 4, last);
+    let sentence = b.eval("document.getElementById('sentence').textContent");
+    let listed = b.eval("document.getElementById('s4').textContent");
+    assert_eq!(sentence, json!(format!("Step 4: {}", listed.as_str().unwrap())));
+
+    // End, Home, and space to play and pause.
+    b.key("End");
+    assert_at(&mut b, last, last);
+    b.key("Home");
+    assert_at(&mut b, 0, last);
+    b.key(" ");
+    let start = Instant::now();
+    while b.eval("document.getElementById('counter').textContent") == json!(format!("step 0 of 0–{last}")) {
+        assert!(start.elapsed() < Duration::from_secs(10), "space did not start playing");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    assert_eq!(b.eval("document.getElementById('play').getAttribute('aria-label')"), json!("pause"));
+    b.key(" ");
+    let (paused, _, _) = shown(&mut b);
+    std::thread::sleep(Duration::from_millis(1500));
+    assert_eq!(shown(&mut b).0, paused, "space paused it");
+
+    // The buttons and a click on a step.
+    b.eval("document.getElementById('last').click()");
+    assert_at(&mut b, last, last);
+    b.eval("document.getElementById('s2').click()");
+    assert_at(&mut b, 2, last);
+
+    // #step=N opens at step N, showing exactly `chiaro draw --step N`'s picture.
+    for n in [9, 3] {
+        b.open("about:blank");
+        b.open(&format!("{}#step={n}", url(&page)));
+        assert_at(&mut b, n, last);
+        let out = chiaro_in(&dir, &["draw", case, "--step", &n.to_string(), "-o", "step.png"]);
+        assert_eq!(code(&out), 0, "{}", stderr(&out));
+        let want = image::open(dir.join("step.png")).unwrap().to_rgba8();
+        let got = frame_pixels(&mut b);
+        assert_eq!(got.dimensions(), want.dimensions());
+        let differ = got.pixels().zip(want.pixels()).filter(|(a, b)| a != b).count();
+        assert_eq!(differ, 0, "step {n}: {differ} pixels differ from chiaro draw --step {n}");
+    }
+
+    // A phone: one column, nothing wider than the screen.
+    b.resize(400, 800, true);
+    b.open("about:blank");
+    b.open(&format!("{}#step=7", url(&page)));
+    assert_at(&mut b, 7, last);
+    assert_eq!(b.eval("document.documentElement.scrollWidth <= window.innerWidth"), json!(true));
+    b.screenshot(&shots().join("view-phone.png"));
+}
+
+#[test]
+fn a_page_without_a_figure_plays_its_steps_in_a_real_browser() {
+    let dir = scratch("browser-nofigure");
+    let case = repo_root().join("corpus/colour/cmy/cyan-ink-subtracts-red.ron");
+    let out = chiaro_in(&dir, &["view", case.to_str().unwrap(), "-o", "cmy.html"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let mut b = Browser::launch(1000, 700);
+    b.open(&url(&dir.join("cmy.html")));
+    let items = b.eval("document.querySelectorAll('#steps li').length").as_u64().unwrap() as usize;
+    assert!(items >= 1);
+    let says = b.eval("document.getElementById('nofigure').textContent");
+    assert!(says.as_str().unwrap().starts_with("No figure"), "{says}");
+    b.key("End");
+    assert_at(&mut b, items - 1, items - 1);
+}
