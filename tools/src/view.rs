@@ -200,20 +200,23 @@ pub fn compact_png(rgba: &[u8], width: u32, (x, y, w, h): (u32, u32, u32, u32)) 
     let mut index: HashMap<[u8; 3], u8> = HashMap::new();
     let mut palette: Vec<u8> = Vec::new();
     let mut indices = Vec::with_capacity((w * h) as usize);
+    let mut run: Option<([u8; 3], u8)> = None; // the colour before: most pixels repeat it
     for c in rows() {
-        let k = match index.get(&c) {
-            Some(&k) => k,
-            None if index.len() < 256 => {
+        let k = match (run, index.get(&c)) {
+            (Some((rc, rk)), _) if rc == c => rk,
+            (_, Some(&k)) => k,
+            (_, None) if index.len() < 256 => {
                 let k = index.len() as u8;
                 index.insert(c, k);
                 palette.extend_from_slice(&c);
                 k
             }
-            None => {
+            (_, None) => {
                 palette.clear();
                 break;
             }
         };
+        run = Some((c, k));
         indices.push(k);
     }
     let mut out = Vec::new();

@@ -143,10 +143,12 @@ impl Browser {
     pub fn open(&mut self, url: &str) {
         self.call("Page.navigate", json!({ "url": url }));
         let start = Instant::now();
+        let there = if url == "about:blank" { "true" } else { "location.href !== 'about:blank'" };
+        let check = format!(
+            "document.readyState === 'complete' && [...document.images].every(i => i.complete) && {there}"
+        );
         loop {
-            let ready = self.eval(
-                "document.readyState === 'complete' && [...document.images].every(i => i.complete) && location.href !== 'about:blank'",
-            );
+            let ready = self.eval(&check);
             if ready == json!(true) {
                 return;
             }

@@ -44,15 +44,17 @@ fn assert_at(b: &mut Browser, step: usize, last: usize) {
     }
 }
 
-/// The pixels of the frame the page shows, read back through a canvas.
-fn frame_pixels(b: &mut Browser) -> image::RgbaImage {
-    let data = b.eval(
-        "(() => { const img = document.getElementById('frame'); \
-           if (!img.complete || img.naturalWidth === 0) return null; \
-           const c = document.createElement('canvas'); c.width = img.naturalWidth; c.height = img.naturalHeight; \
-           c.getContext('2d').drawImage(img, 0, 0); return c.toDataURL('image/png'); })()",
-    );
-    let data = data.as_str().expect("the frame has loaded");
+/// The pixels of the frame the page shows, read back from its canvas.
+fn frame_pixels(b: &mut Browser, step: usize) -> image::RgbaImage {
+    // The canvas says which frame it has painted once its parts are decoded.
+    let painted = format!("document.getElementById('frame').dataset.frame === String(FRAME_OF[{step}])");
+    let start = Instant::now();
+    while b.eval(&painted) != json!(true) {
+        assert!(start.elapsed() < Duration::from_secs(30), "the frame of step {step} was not painted");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let data = b.eval("document.getElementById('frame').toDataURL('image/png')");
+    let data = data.as_str().expect("the canvas as a data URL");
     let png = base64_decode(data.strip_prefix("data:image/png;base64,").expect("a PNG data URL"));
     image::load_from_memory(&png).expect("the frame decodes").to_rgba8()
 }
@@ -116,7 +118,7 @@ fn a_step_through_page_plays_in_a_real_browser_and_shows_what_draw_draws() {
         let out = chiaro_in(&dir, &["draw", case, "--step", &n.to_string(), "-o", "step.png"]);
         assert_eq!(code(&out), 0, "{}", stderr(&out));
         let want = image::open(dir.join("step.png")).unwrap().to_rgba8();
-        let got = frame_pixels(&mut b);
+        let got = frame_pixels(&mut b, n);
         assert_eq!(got.dimensions(), want.dimensions());
         let differ = got.pixels().zip(want.pixels()).filter(|(a, b)| a != b).count();
         assert_eq!(differ, 0, "step {n}: {differ} pixels differ from chiaro draw --step {n}");
