@@ -415,11 +415,11 @@ fn html(title: &str, source: &str, told: &[Sentence], frames: &Frames, no_figure
     let _ = write!(
         h,
         "<p id=\"sentence\" aria-live=\"polite\"></p>\n<div class=\"controls\">\n\
-         <button id=\"first\" title=\"first step (Home)\" aria-label=\"first step\">⏮</button>\
+         <button id=\"first\" title=\"first step (Home)\" aria-label=\"first step\">|◀</button>\
          <button id=\"back\" title=\"back one step (←)\" aria-label=\"back\">◀</button>\
          <button id=\"play\" title=\"play or pause (space)\" aria-label=\"play\">▶ play</button>\
          <button id=\"forward\" title=\"forward one step (→)\" aria-label=\"forward\">▶</button>\
-         <button id=\"last\" title=\"last step (End)\" aria-label=\"last step\">⏭</button>\n\
+         <button id=\"last\" title=\"last step (End)\" aria-label=\"last step\">▶|</button>\n\
          <label>speed <select id=\"speed\"><option value=\"1\">1 step/s</option><option value=\"2\" selected>2 steps/s</option>\
          <option value=\"5\">5 steps/s</option><option value=\"10\">10 steps/s</option><option value=\"30\">30 steps/s</option></select></label>\n\
          <span id=\"counter\"></span>\n</div>\n\

@@ -73,6 +73,7 @@ fn a_step_through_page_plays_in_a_real_browser_and_shows_what_draw_draws() {
     let mut b = Browser::launch(1280, 900);
     b.open(&url(&page));
     assert_at(&mut b, 0, last);
+    frame_pixels(&mut b, 0);
     assert_eq!(b.eval("performance.getEntriesByType('resource').length"), json!(0), "nothing is loaded");
     b.screenshot(&shots().join("view-desktop.png"));
 
@@ -129,6 +130,7 @@ fn a_step_through_page_plays_in_a_real_browser_and_shows_what_draw_draws() {
     b.open("about:blank");
     b.open(&format!("{}#step=7", url(&page)));
     assert_at(&mut b, 7, last);
+    frame_pixels(&mut b, 7);
     assert_eq!(b.eval("document.documentElement.scrollWidth <= window.innerWidth"), json!(true));
     b.screenshot(&shots().join("view-phone.png"));
 }
@@ -147,4 +149,80 @@ fn a_page_without_a_figure_plays_its_steps_in_a_real_browser() {
     assert!(says.as_str().unwrap().starts_with("No figure"), "{says}");
     b.key("End");
     assert_at(&mut b, items - 1, items - 1);
+}
+
+/// The chapters of the notes, in the order the deck must show them.
+const CHAPTERS: &[&str] = &[
+    "Colour models",
+    "Illumination models",
+    "Shading algorithms",
+    "Hidden surfaces",
+    "Motion specification",
+];
+
+#[test]
+fn the_deck_loads_every_figure_in_the_notes_order_at_projector_and_phone_widths() {
+    let dir = scratch("browser-deck");
+    let out = chiaro_in(&dir, &["figures", "-o", "deck"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let index = dir.join("deck/index.html");
+    let mut b = Browser::launch(1920, 1080);
+    for (width, height, mobile, shot) in
+        [(1920, 1080, false, "deck-1920.png"), (400, 800, true, "deck-400.png")]
+    {
+        b.resize(width, height, mobile);
+        b.open("about:blank");
+        b.open(&url(&index));
+        // Every image loaded, each inside a link to its own PNG.
+        let broken =
+            b.eval("[...document.images].filter(i => !i.complete || i.naturalWidth === 0).map(i => i.src)");
+        assert_eq!(broken, json!([]), "{width} px: images that did not load");
+        let images = b.eval("document.images.length").as_u64().unwrap();
+        let linked = b.eval("[...document.images].filter(i => i.closest('a') && i.closest('a').getAttribute('href') === i.getAttribute('src')).length");
+        assert_eq!(linked.as_u64().unwrap(), images, "every image links to its full-size PNG");
+        assert!(images >= 20, "{images} figures");
+        // The chapters in the notes' order, each with its sections, and the contents' links land.
+        let h2: Vec<String> =
+            serde_json::from_value(b.eval("[...document.querySelectorAll('h2')].map(h => h.textContent)"))
+                .unwrap();
+        let chapters: Vec<&String> = h2.iter().filter(|h| CHAPTERS.contains(&h.as_str())).collect();
+        assert_eq!(chapters, CHAPTERS.iter().filter(|c| h2.iter().any(|h| h == *c)).collect::<Vec<_>>());
+        assert!(chapters.len() >= 4, "{h2:?}");
+        assert!(!h2.iter().any(|h| h == "Other figures"), "a figure the deck cannot place: {h2:?}");
+        let dead = b.eval("[...document.querySelectorAll('nav a')].filter(a => !document.getElementById(a.hash.slice(1))).length");
+        assert_eq!(dead, json!(0), "every contents link has its heading");
+        let titles: Vec<String> = serde_json::from_value(
+            b.eval("[...document.querySelectorAll('figcaption strong')].map(s => s.textContent)"),
+        )
+        .unwrap();
+        let mut unique = titles.clone();
+        unique.sort();
+        unique.dedup();
+        assert_eq!(unique.len(), titles.len(), "two figures with one title: {titles:?}");
+        // Laid out at the screen's width: nothing wider, figures as wide as they fit.
+        assert_eq!(
+            b.eval("document.documentElement.scrollWidth <= window.innerWidth"),
+            json!(true),
+            "{width} px"
+        );
+        let shown = b.eval("document.images[0].getBoundingClientRect().width").as_f64().unwrap();
+        assert!(
+            shown >= 0.85 * (f64::from(width) / if width > 1000 { 2.0 } else { 1.0 }) - 40.0,
+            "{width} px: a figure {shown} px wide"
+        );
+        b.screenshot(&shots().join(shot));
+    }
+    // Each step-through link opens its page, which plays.
+    let pages: Vec<String> = serde_json::from_value(
+        b.eval("[...document.querySelectorAll('a.steps')].map(a => a.getAttribute('href'))"),
+    )
+    .unwrap();
+    assert!(pages.len() >= 10, "{pages:?}");
+    for page in &pages {
+        assert!(dir.join("deck").join(page).is_file(), "{page}");
+    }
+    b.resize(1280, 900, false);
+    b.open(&url(&dir.join("deck").join(&pages[0])));
+    b.key("End");
+    assert_eq!(b.eval("document.querySelectorAll('#steps li.current').length"), json!(1));
 }
