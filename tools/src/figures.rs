@@ -10,7 +10,7 @@ use anyhow::{Context, Result};
 use chiaro::corpus::load_case;
 
 use crate::figs::{self, CASES};
-use crate::output::{write_bytes, write_png};
+use crate::output::{Format, Pending, Plan};
 use crate::replay;
 use crate::{deck, view};
 
@@ -46,17 +46,33 @@ pub fn run(args: FiguresArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// Writes every figure and the index into `dir` (created if need be).
+/// Writes every figure and the index into `dir` (created if need be), all or nothing: every
+/// path is checked first, and the files are renamed into place only once all are drawn.
 pub fn write_all(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create the folder {}", dir.display()))?;
     let builtin = figs::builtin();
-    let total = builtin.len() + CASES.len();
-    let mut written = Vec::new();
-    let mut stepped = Vec::new();
+    let mut plan = Plan::new(&[]);
+    plan.folder("-o", dir)?;
+    let files: Vec<&str> = builtin.iter().map(|f| f.file).chain(CASES.iter().map(|c| c.file)).collect();
+    let mut targets = Vec::with_capacity(files.len());
+    for file in &files {
+        targets.push(plan.check("-o", &dir.join(file), Format::PNG)?);
+    }
+    // The step-through page beside each traced figure.
+    let mut pages = Vec::with_capacity(CASES.len());
+    for cf in CASES {
+        pages.push(plan.check("-o", &dir.join(page_of(cf.file)), Format::HTML)?);
+    }
+    let index = dir.join("index.html");
+    let index_target = plan.check("-o", &index, Format::HTML)?;
+    let total = files.len();
+    let mut targets = targets.into_iter();
+    let mut next = || targets.next().context("one target per figure");
+    let mut pages = pages.into_iter();
+    let (mut written, mut files_written, mut stepped) = (Vec::new(), Vec::new(), Vec::new());
     let mut done = 0;
     for f in &builtin {
         progress(done, total, f.file);
-        write_png(&dir.join(f.file), &f.render())?;
+        files_written.push(Pending::create(next()?)?.bytes(&f.render().png()?)?);
         done += 1;
         written.push(Written {
             file: f.file.into(),
@@ -72,14 +88,14 @@ pub fn write_all(dir: &Path) -> Result<()> {
         let steps = case.trace().map_err(|e| anyhow::anyhow!("{}: the run failed: {e}", path.display()))?;
         let canvas =
             figs::draw_trace(&case, &steps, None, None).with_context(|| path.display().to_string())?;
-        write_png(&dir.join(cf.file), &canvas)?;
+        files_written.push(Pending::create(next()?)?.bytes(&canvas.png()?)?);
         let title = format!("{}: corpus/{}", case.algorithm(), cf.case);
-        // The step-through page beside the figure, drawn by the same code.
-        let page = cf.file.replace(".png", ".html");
+        // The step-through page, its frames drawn by the same code.
         let html = view::page(&title, case.source(), &steps, Some(&case))
             .with_context(|| path.display().to_string())?;
-        write_bytes(&dir.join(&page), html.as_bytes())?;
-        stepped.push((cf.file.to_string(), page));
+        let target = pages.next().context("one page per traced figure")?;
+        files_written.push(Pending::create(target)?.bytes(html.as_bytes())?);
+        stepped.push((cf.file.to_string(), page_of(cf.file)));
         done += 1;
         written.push(Written {
             file: cf.file.into(),
@@ -90,16 +106,21 @@ pub fn write_all(dir: &Path) -> Result<()> {
     }
     progress(done, total, "done");
     eprintln!();
+    files_written.push(Pending::create(index_target)?.bytes(index_html(&written, &stepped).as_bytes())?);
+    plan.commit(files_written)?;
     for w in &written {
         println!("wrote {}", dir.join(&w.file).display());
     }
     for (_, page) in &stepped {
         println!("wrote {}", dir.join(page).display());
     }
-    let index = dir.join("index.html");
-    write_bytes(&index, index_with_steps(&written, &stepped).as_bytes())?;
     println!("wrote {}", index.display());
     Ok(())
+}
+
+/// The step-through page of a figure: `hidden-painter-swap.png` → `hidden-painter-swap.html`.
+fn page_of(png: &str) -> String {
+    format!("{}.html", png.trim_end_matches(".png"))
 }
 
 /// A one-line progress bar on standard error.
@@ -112,13 +133,8 @@ fn progress(done: usize, total: usize, what: &str) {
 }
 
 /// The index page: the lecture deck ([`deck`]), every figure with its title, caption and the
-/// notes' section.
-fn index_html(figures: &[Written]) -> String {
-    index_with_steps(figures, &[])
-}
-
-/// The deck, with the step-through page of each traced figure (its PNG, its page).
-fn index_with_steps(figures: &[Written], stepped: &[(String, String)]) -> String {
+/// notes' section, and the step-through page of each traced figure (its PNG, its page).
+fn index_html(figures: &[Written], stepped: &[(String, String)]) -> String {
     let entries: Vec<deck::Entry> = figures
         .iter()
         .map(|f| deck::Entry {
@@ -144,7 +160,7 @@ mod tests {
             section: "Colour Models & CIE".into(),
             caption: "x".into(),
         };
-        let html = index_html(&[w]);
+        let html = index_html(&[w], &[]);
         assert!(html.contains("<img src=\"a.png\""));
         assert!(html.contains("A &lt;b&gt;"));
         assert!(html.contains("(Notes: Colour Models &amp; CIE.)"));

@@ -23,14 +23,14 @@ use std::hash::{Hash, Hasher};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use chiaro::corpus::cases::{painter::PainterCase, warnock::WarnockCase, zbuffer::ZBufferCase};
 use chiaro::corpus::{Case, Expect, load_case};
 use chiaro::trace::Recorder;
 use chiaro::trace::{HalftoneStep, PainterStep, Sentence, ShadeStep, Step, WarnockStep, ZStep, sentences};
 
 use crate::figs;
-use crate::output::{write_atomic, write_bytes};
+use crate::output::{Format, Pending, Plan, Written};
 
 /// Arguments of `chiaro view`.
 #[derive(clap::Args)]
@@ -47,22 +47,15 @@ pub const MOST_DRAWN: usize = 2000;
 
 /// Writes the step-through page of a case.
 pub fn run(args: ViewArgs) -> Result<ExitCode> {
-    check_html(&args.output)?;
+    let mut plan = Plan::new(&[&args.case]);
+    let out = plan.file("-o", &args.output, Format::HTML)?;
     let case = load_case(&args.case)?;
     let steps = case.trace().map_err(|e| anyhow::anyhow!("{}: the run failed: {e}", args.case.display()))?;
     let title = format!("{}: {}", case.algorithm(), file_stem(&args.case));
     let html = page(&title, case.source(), &steps, Some(&case))?;
-    write_bytes(&args.output, html.as_bytes())?;
+    plan.commit(vec![out.bytes(html.as_bytes())?])?;
     println!("wrote {}", args.output.display());
     Ok(ExitCode::SUCCESS)
-}
-
-/// `PAGE.html` must end in .html (or .htm): a page written under another name would not open.
-pub fn check_html(path: &Path) -> Result<()> {
-    match path.extension().and_then(|e| e.to_str()) {
-        Some(e) if e.eq_ignore_ascii_case("html") || e.eq_ignore_ascii_case("htm") => Ok(()),
-        _ => bail!("{}: a step-through page is written as .html", path.display()),
-    }
 }
 
 fn file_stem(path: &Path) -> String {
@@ -299,41 +292,49 @@ pub fn page(title: &str, source: &str, steps: &[Step], case: Option<&Case>) -> R
 /// The most steps a scene's page keeps (`render --view`); then one `Truncated` step.
 pub const PAGE_CAP: usize = 100_000;
 
-/// `render --trace FILE [--format F]` and `--view PAGE.html`, checked before the render: a
-/// page must be `.html`, and each file's folder must exist.
-pub fn check_render_outputs(trace: Option<&Path>, view: Option<&Path>) -> Result<()> {
-    if let Some(page) = view {
-        check_html(page)?;
-    }
-    for path in trace.into_iter().chain(view) {
-        let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-        if !dir.is_dir() {
-            bail!("cannot write {}: the folder {} does not exist", path.display(), dir.display());
-        }
-    }
-    Ok(())
+/// A trace written as RON.
+const RON: Format = Format { name: "RON", extensions: &["ron"] };
+
+/// The files of `render --trace FILE [--format F]` and `--view PAGE.html`, planned (checked,
+/// their temporaries made) before the render like its other outputs.
+pub struct RenderOutputs {
+    trace: Option<Pending>,
+    view: Option<Pending>,
+}
+
+/// Plans `--trace` (its extension must name `--format`'s form: .txt, .ron or .json) and `--view`.
+pub fn plan_render_outputs(plan: &mut Plan, args: &crate::render::RenderArgs) -> Result<RenderOutputs> {
+    let form = match args.format.unwrap_or_default() {
+        crate::trace::Format::Text => Format::TEXT,
+        crate::trace::Format::Ron => RON,
+        crate::trace::Format::Json => Format::JSON,
+    };
+    let trace = args.trace.as_ref().map(|p| plan.file("--trace", p, form)).transpose()?;
+    let view = args.view.as_ref().map(|p| plan.file("--view", p, Format::HTML)).transpose()?;
+    Ok(RenderOutputs { trace, view })
 }
 
 /// Writes a scene's trace (`--trace`, streamed as it is made) and its step-through page
 /// (`--view`) by rendering it again, traced. The page draws the z-buffer's, the painter's or
 /// Warnock's figure of an unshaded render; any other plays the step list alone.
 pub fn render_outputs(
+    outputs: RenderOutputs,
     args: &crate::render::RenderArgs,
     scene: &chiaro::scene::Scene,
     options: &chiaro::hidden::zbuffer::Options,
     shading: Option<&chiaro::shade::Shading>,
     analysis: Option<&chiaro::hidden::auto::Analysis>,
-) -> Result<()> {
+) -> Result<Vec<Written>> {
     use crate::render::{Method, render_frame};
     let name = args.scene.display().to_string();
-    if let Some(path) = &args.trace {
-        write_atomic(path, |w| {
-            let mut writer = crate::trace::Writer::new(args.format.unwrap_or_default(), w, &name)?;
-            render_frame(args.method, scene, options, shading, analysis, &mut writer)?;
-            writer.finish()
-        })?;
+    let mut written = Vec::new();
+    if let Some(mut out) = outputs.trace {
+        let mut writer = crate::trace::Writer::new(args.format.unwrap_or_default(), &mut out, &name)?;
+        render_frame(args.method, scene, options, shading, analysis, &mut writer)?;
+        writer.finish()?;
+        written.push(out.finish()?);
     }
-    if let Some(path) = &args.view {
+    if let Some(out) = outputs.view {
         let mut recorder = Recorder::with_cap(PAGE_CAP);
         render_frame(args.method, scene, options, shading, analysis, &mut recorder)?;
         let steps = recorder.into_steps();
@@ -370,9 +371,9 @@ pub fn render_outputs(
             _ => None,
         };
         let html = page(&format!("Render: {}", file_stem(&args.scene)), &source, &steps, case.as_ref())?;
-        write_bytes(path, html.as_bytes())?;
+        written.push(out.bytes(html.as_bytes())?);
     }
-    Ok(())
+    Ok(written)
 }
 
 /// Escapes text for HTML.

@@ -260,6 +260,7 @@ pub fn num(v: f64, decimals: usize) -> String {
 ///
 /// Errors: the run fails, the trace is empty, `step` is beyond the trace, or the family has
 /// no figure.
+#[allow(dead_code)] // the figure tests' entry, and `figures --cases`'s (issue 19)
 pub fn draw_case(case: &Case, step: Option<usize>) -> Result<Canvas> {
     draw_case_at(case, step, None)
 }
