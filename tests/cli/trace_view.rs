@@ -99,7 +99,7 @@ fn render_writes_the_trace_and_the_page_of_a_scene() {
             json.lines().count(),
             "{method}: the page lists every step"
         );
-        let figure = html.contains("<img id=\"frame\"");
+        let figure = html.contains("<canvas id=\"frame\"");
         assert_eq!(figure, method != "auto", "{method}: a figure for the z-buffer, the painter and Warnock");
     }
     let text =

@@ -2,17 +2,24 @@
 //! PAGE.html`): one self-contained HTML page that plays a trace step by step.
 //!
 //! The page holds the figure of the state after each step (the picture `chiaro draw CASE --step
-//! N` writes, drawn by the same code), the step's sentence, and the whole step list with the
-//! current step marked; first / back / play–pause / forward / last, a speed, a scrubber, the
-//! keys ← → Home End and space, and `#step=N` in the address to open at step N. It loads
-//! nothing: the frames are PNG data URIs, the script and style are inline, the font is the
-//! reader's own.
+//! N` writes, drawn by the same code, painted on a canvas), the step's sentence, and the whole
+//! step list with the current step marked; first / back / play–pause / forward / last, a
+//! speed, a scrubber, the keys ← → Home End and space, and `#step=N` in the address to open at
+//! step N. It loads nothing: the pictures are PNG data URIs, the script and style are inline,
+//! the font is the reader's own.
 //!
-//! Frames are kept small: a frame is stored once however many steps show it (steps that change
-//! nothing in the picture share the frame before them). A trace of more than [`MOST_DRAWN`]
-//! steps is drawn only at its milestones (a polygon finished, a paint, a swap or split, an area
-//! decided, a row of cells, a span), thinned evenly if even those are too many, and the page
-//! says so; every step stays in the list, showing the last frame drawn at or before it.
+//! Frames are kept small: a picture is stored once however many steps show it, and a picture
+//! is stored as the bands of rows where it differs from the one stored before it (a key frame,
+//! whole, every [`KEY_EVERY`] pictures or where most of it changed), each band an indexed PNG
+//! where it has at most 256 colours. The painter's cyclic case, 171 steps of 1600 × 1000
+//! pictures, is 1.2 MB so (19 MB as a whole PNG per distinct picture). A trace of more than
+//! [`MOST_DRAWN`] steps is drawn only at its milestones (a polygon finished, a paint, a swap or
+//! split, an area decided, a row of cells, a span), thinned evenly if even those are too many,
+//! and the page says so; every step stays in the list, showing the last picture drawn at or
+//! before it.
+//!
+//! Rejected: one `<img>` per distinct picture, whole (the simplest page, but 19 MB for the
+//! painter's cycle); a video (lossy, and not the PNG `draw` writes).
 //!
 //! A case whose family has no figure still plays its step list, and the page says there is no
 //! figure.

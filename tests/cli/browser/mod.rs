@@ -219,7 +219,8 @@ fn the_deck_loads_every_figure_in_the_notes_order_at_projector_and_phone_widths(
     .unwrap();
     assert!(pages.len() >= 10, "{pages:?}");
     for page in &pages {
-        assert!(dir.join("deck").join(page).is_file(), "{page}");
+        let size = std::fs::metadata(dir.join("deck").join(page)).map(|m| m.len()).unwrap_or(0);
+        assert!(size > 0 && size < 5_000_000, "{page}: {size} bytes (a page stays under 5 MB)");
     }
     b.resize(1280, 900, false);
     b.open(&url(&dir.join("deck").join(&pages[0])));
