@@ -372,3 +372,31 @@ fn stats_report_the_painters_and_warnocks_counts_by_name() {
     assert!(decisions.contains_key("surrounding_in_front"), "{w}");
     assert_eq!(w["warnock"]["areas_by_level"][0], 1, "the viewport, once");
 }
+
+#[test]
+fn culling_a_solid_with_a_face_wound_inside_out_warns_and_still_renders() {
+    let dir = scratch("render-winding");
+    // A tetrahedron, each face counter-clockwise seen from outside but "d" reversed: it runs
+    // along its three edges the same way as the faces it meets there.
+    let scene = "(viewport: (width: 8, height: 8), polygons: [
+      (id: \"a\", vertices: [(0.0, 0.0, 0.0), (0.0, 4.0, 0.0), (4.0, 0.0, 0.0)]),
+      (id: \"b\", vertices: [(0.0, 0.0, 0.0), (4.0, 0.0, 0.0), (0.0, 0.0, 4.0)]),
+      (id: \"c\", vertices: [(0.0, 0.0, 0.0), (0.0, 0.0, 4.0), (0.0, 4.0, 0.0)]),
+      (id: \"d\", vertices: [(0.0, 0.0, 4.0), (0.0, 4.0, 0.0), (4.0, 0.0, 0.0)]),
+    ])";
+    std::fs::write(dir.join("tetra.ron"), scene).unwrap();
+    let out = chiaro_in(
+        &dir,
+        &["render", "tetra.ron", "--method", "zbuffer", "--cull-back-faces", "-o", "out.png"],
+    );
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let err = stderr(&out);
+    let warnings: Vec<&str> =
+        err.lines().filter(|l| l.starts_with("chiaro: warning: tetra.ron: polygons")).collect();
+    assert_eq!(warnings.len(), 3, "{err}");
+    assert!(warnings.iter().all(|w| w.contains("and \"d\" both run along the edge")), "{err}");
+    assert!(err.contains("(0, 0, 4) → (0, 4, 0)"), "{err}");
+    // Without culling the winding does not matter: no warning.
+    let out = chiaro_in(&dir, &["render", "tetra.ron", "--method", "zbuffer", "-o", "out.png"]);
+    assert_eq!((code(&out), stderr(&out)), (0, String::new()));
+}

@@ -10,7 +10,6 @@
 //! The output is an 8-bit grey PNG, on = 255 and off = 0, written all or nothing
 //! (`crate::output`).
 
-use std::io::Cursor;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -106,7 +105,7 @@ pub fn read_grey(path: &Path) -> Result<GreyImage> {
     let not_an_image = |e: image::ImageError| {
         anyhow::anyhow!("{shown}: not an image chiaro can read (PNG or GIF): {}", image_error(&e))
     };
-    let reader = image::ImageReader::new(Cursor::new(bytes))
+    let reader = image::ImageReader::new(std::io::Cursor::new(bytes))
         .with_guessed_format()
         .with_context(|| format!("{shown}: cannot read"))?;
     let decoder = reader.into_decoder().map_err(not_an_image)?;

@@ -10,7 +10,8 @@
 //! - With `--halftone`, the render's f64 colour goes through a bilevel method by its luminance
 //!   (YIQ's Y), as `chiaro::render::halftone` does it.
 //!
-//! Outputs (each written atomically, and only once every render has succeeded):
+//! Outputs (all or nothing, `crate::output`: checked before the work, renamed into place only
+//! when every one is written):
 //! - IMAGE.png: 8-bit RGB, each channel `round(255·clamp(c, 0, 1))`;
 //! - IDS.json: `{"width": W, "height": H, "ids": [...]}`, row-major from the top row, each
 //!   entry the visible polygon's id string or `null` for the background;
@@ -33,7 +34,7 @@ use chiaro::light::Overflow;
 use chiaro::render::{self, Answer, Colouring, Outputs, Report, Request};
 use chiaro::scene::{DepthConvention, Scene};
 use chiaro::shade::{self, BilevelMethod};
-use chiaro::trace::NoTrace;
+use chiaro::trace::{NoTrace, Tracer};
 use clap::ValueEnum;
 
 use crate::budget;
@@ -130,6 +131,15 @@ pub struct RenderArgs {
     /// picture is the same at every count.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=256))]
     pub threads: Option<u32>,
+    /// Also write the render's trace to this file (as `chiaro trace` prints a case's).
+    #[arg(long)]
+    pub trace: Option<PathBuf>,
+    /// With --trace: text (sentences), ron (steps to paste into a case) or json (JSON Lines).
+    #[arg(long, value_enum, requires = "trace")]
+    pub format: Option<crate::trace::Format>,
+    /// Also write a page that plays the render's trace step by step (HTML).
+    #[arg(long)]
+    pub view: Option<PathBuf>,
 }
 
 /// What the shading stage was given: the preparation and, for `--shading auto`, the choices.
@@ -187,6 +197,16 @@ pub fn prepare_shading(
     Ok(Some(Prepared { seconds: start.elapsed().as_secs_f64(), ..prepared }))
 }
 
+/// The library's method for `method` (auto's analysis made beforehand, with the same culling).
+fn library_method(method: Method, analysis: Option<&auto::Analysis>) -> Result<render::Method<'_>> {
+    Ok(match method {
+        Method::Zbuffer => render::Method::ZBuffer,
+        Method::Painter => render::Method::Painter(PainterOptions::default()),
+        Method::Warnock => render::Method::Warnock,
+        Method::Auto => render::Method::Auto(analysis.context("the analysis of --method auto")?),
+    })
+}
+
 /// The library's request for `method` (auto's analysis made beforehand, with the same culling).
 pub fn request<'a>(
     method: Method,
@@ -196,12 +216,7 @@ pub fn request<'a>(
     outputs: Outputs,
     threads: usize,
 ) -> Result<Request<'a>> {
-    let method = match method {
-        Method::Zbuffer => render::Method::ZBuffer,
-        Method::Painter => render::Method::Painter(PainterOptions::default()),
-        Method::Warnock => render::Method::Warnock,
-        Method::Auto => render::Method::Auto(analysis.context("the analysis of --method auto")?),
-    };
+    let method = library_method(method, analysis)?;
     let colouring = shading.map_or(Colouring::Own, |p| Colouring::Shaded(&p.shading));
     Ok(Request { method, cull_back_faces, colouring, outputs, threads, path: render::Path::Fastest })
 }
@@ -218,6 +233,7 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
     let png = plan.file("-o", &args.output, Format::PNG)?;
     let ids = args.ids.as_ref().map(|p| plan.file("--ids", p, Format::JSON)).transpose()?;
     let depth = args.depth_out.as_ref().map(|p| plan.file("--depth-out", p, Format::JSON)).transpose()?;
+    let traced = crate::view::plan_render_outputs(&mut plan, &args)?;
     let start = Instant::now();
     let scene = Scene::load(&args.scene)?;
     let load_seconds = start.elapsed().as_secs_f64();
@@ -230,6 +246,9 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
     budget::check(scene.viewport.width, scene.viewport.height, asked)
         .with_context(|| args.scene.display().to_string())?;
     let name = || args.scene.display().to_string();
+    if args.cull_back_faces {
+        warn_of_inconsistent_winding(&scene, &name());
+    }
     let shading =
         prepare_shading(&scene, args.shading, args.tolerance, args.cull_back_faces).with_context(name)?;
 
@@ -284,6 +303,8 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
         write_depth_json(&mut w, &answer, scene.depth)?;
         written.push(w.finish()?);
     }
+    let sh = shading.as_ref().map(|p| &p.shading);
+    written.extend(crate::view::render_outputs(traced, &args, &scene, &options, sh, analysis.as_ref())?);
     plan.commit(written)?;
     if args.stats {
         let times = crate::render_stats::Times {
@@ -367,4 +388,38 @@ pub fn write_depth_json(w: &mut dyn Write, answer: &Answer, convention: DepthCon
         serde_json::to_writer(&mut *w, &z.is_finite().then_some(z))?;
     }
     Ok(w.write_all(b"]}\n")?)
+}
+
+/// A warning (not an error) for each edge two faces traverse the same way: one of them is
+/// wound inside out, and culling back faces removes it where it faces the viewer.
+fn warn_of_inconsistent_winding(scene: &Scene, name: &str) {
+    for e in chiaro::scene::same_way_edges(scene) {
+        let p = |v: glam::DVec3| format!("({}, {}, {})", v.x, v.y, v.z);
+        eprintln!(
+            "chiaro: warning: {name}: polygons {:?} and {:?} both run along the edge {} → {} the same way: one is wound inside out, and culling back faces removes it where it faces the viewer",
+            e.faces.0,
+            e.faces.1,
+            p(e.from),
+            p(e.to)
+        );
+    }
+}
+
+/// One render by `method`, traced into `t` (`--trace` and `--view`): through the one
+/// pipeline, by the reference paths when traced; the answer's ids.
+pub fn render_frame<T: Tracer>(
+    method: Method,
+    scene: &Scene,
+    options: &chiaro::hidden::zbuffer::Options,
+    shading: Option<&shade::Shading>,
+    analysis: Option<&auto::Analysis>,
+    t: &mut T,
+) -> Result<Answer> {
+    let method = library_method(method, analysis)?;
+    let request = Request {
+        cull_back_faces: options.cull_back_faces,
+        colouring: shading.map_or(Colouring::Own, Colouring::Shaded),
+        ..Request::new(method).ids_only()
+    };
+    checked(render::render(scene, &request, t))
 }

@@ -1,24 +1,16 @@
-//! `chiaro replay` and `chiaro trace`.
+//! `chiaro replay`.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use chiaro::corpus::{discover_all, load_case};
-use chiaro::trace::write_text;
 
 /// Arguments of `chiaro replay`.
 #[derive(clap::Args, Default)]
 pub struct ReplayArgs {
     /// Case files or folders (default: the corpus).
     pub paths: Vec<PathBuf>,
-}
-
-/// Arguments of `chiaro trace`.
-#[derive(clap::Args)]
-pub struct TraceArgs {
-    /// The case file.
-    pub case: PathBuf,
 }
 
 /// The corpus folder: `./corpus`, or the one in this source tree when run elsewhere.
@@ -31,7 +23,7 @@ pub fn corpus_root() -> PathBuf {
 }
 
 /// Replays cases: a line per case, then `N passed, M failed`. Exit 1 if a case fails, 2 if a
-/// case could not be loaded (the others still run and are reported).
+/// case could not be loaded (the others still run and are reported) or there is no case at all.
 pub fn replay(args: ReplayArgs) -> Result<ExitCode> {
     let roots = if args.paths.is_empty() { vec![corpus_root()] } else { args.paths };
     for root in &roots {
@@ -40,6 +32,10 @@ pub fn replay(args: ReplayArgs) -> Result<ExitCode> {
         }
     }
     let files = discover_all(&roots).context("cannot read a folder of cases")?;
+    if files.is_empty() {
+        let places: Vec<String> = roots.iter().map(|r| r.display().to_string()).collect();
+        anyhow::bail!("no cases (.ron files) in {}: nothing to replay", places.join(", "));
+    }
     let (mut passed, mut failed, mut invalid) = (0, 0, 0);
     for file in &files {
         match load_case(file) {
@@ -49,7 +45,10 @@ pub fn replay(args: ReplayArgs) -> Result<ExitCode> {
             }
             Ok(case) => {
                 let verdict = case.replay();
-                if verdict.passed() {
+                if verdict.refused {
+                    invalid += 1;
+                    println!("error {}: {}", file.display(), verdict.failures.join("; "));
+                } else if verdict.passed() {
                     passed += 1;
                     println!("ok    {}", file.display());
                 } else {
@@ -68,14 +67,4 @@ pub fn replay(args: ReplayArgs) -> Result<ExitCode> {
         (0, _) => ExitCode::from(1),
         _ => ExitCode::from(2),
     })
-}
-
-/// Prints a case's steps, one per line.
-pub fn trace(args: TraceArgs) -> Result<ExitCode> {
-    let case = load_case(&args.case)?;
-    let steps = case.trace().map_err(|e| anyhow::anyhow!("{}: the run failed: {e}", args.case.display()))?;
-    let mut text = String::new();
-    write_text(&steps, &mut text)?;
-    print!("{text}");
-    Ok(ExitCode::SUCCESS)
 }
