@@ -11,12 +11,12 @@ use std::path::{Path, PathBuf};
 use super::common::*;
 
 /// The legend's colours of a kept and a removed face (`tools/src/draw/palette.rs`).
-const FRONT_FACE: [u8; 3] = [120, 180, 222];
+const FRONT_FACE: [u8; 3] = [86, 180, 233];
 const BACK_FACE: [u8; 3] = [178, 178, 178];
 /// The accent: the splitting line, the framed Warnock level.
-const ACCENT: [u8; 3] = [214, 39, 40];
+const ACCENT: [u8; 3] = [213, 94, 0];
 /// The Warnock figure's colour of a pixel decided at its centre.
-const PIXEL_CENTRE: [u8; 3] = [202, 179, 222];
+const PIXEL_CENTRE: [u8; 3] = [222, 168, 198];
 
 fn case(path: &str) -> String {
     repo_root().join("corpus").join(path).to_str().expect("a UTF-8 path").to_string()

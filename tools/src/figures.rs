@@ -73,7 +73,7 @@ pub fn write_all(dir: &Path) -> Result<()> {
         done += 1;
         written.push(Written {
             file: cf.file.into(),
-            title: format!("{}: corpus/{}", case.algorithm(), cf.case),
+            title: cf.title.into(),
             section: case.source().into(),
             caption: cf.caption.into(),
         });

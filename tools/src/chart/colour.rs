@@ -9,6 +9,7 @@ use crate::draw::Canvas;
 use crate::draw::frame::SMALL;
 use crate::draw::legend::{Entry, Swatch};
 use crate::draw::palette::series;
+use crate::draw::place::{self, Bounds};
 use crate::draw::text::{self, Align, Style};
 
 /// The CSV header.
@@ -125,7 +126,8 @@ pub fn chart(repeat: usize) -> (Canvas, String) {
     let chart = area(x, y);
     chart.axes(&mut c);
     let mut entries = Vec::new();
-    let mut placed = Vec::new();
+    let mut placed: Vec<Bounds> = Vec::new();
+    let dots: Vec<(f32, f32)> = points.iter().filter_map(|p| chart.map(p.mcolours, shown(p))).collect();
     for (k, (_, name)) in PATHS.iter().enumerate() {
         let mine: Vec<&Point> = points.iter().filter(|p| p.path == k).collect();
         let pts: Vec<(f64, f64)> = mine.iter().map(|p| (p.mcolours, shown(p))).collect();
@@ -148,26 +150,34 @@ pub fn chart(repeat: usize) -> (Canvas, String) {
             } else {
                 format!("{} (on the {})", MODELS[p.model].label(), under.join(", "))
             };
-            // Neighbours apart: HSV above left, HLS below right, YIQ above right, CMY below right,
-            // or the first other corner where the label meets none placed before.
+            // Beside its own dot, clear of every dot and of the labels placed before; of the
+            // free places, the one nearest its dot (so it is read as that dot's).
             let Some((px, py)) = chart.map(p.mcolours, shown(p)) else { continue };
             let style = Style::new(SMALL * 0.8, series(k));
-            let (w, h) = (text::width(&label, style), SMALL * 0.8);
-            let below = p.model % 2 == 1;
-            let left = p.model == 0;
-            let corners = [(left, below), (left, !below), (!left, below), (!left, !below)];
-            let rect = |(left, below): (bool, bool)| {
-                let x0 = if left { px - 14.0 - w } else { px + 14.0 };
-                let base = if below { py + 34.0 } else { py - 14.0 };
-                (x0, base - h, x0 + w, base + 0.25 * h)
-            };
-            let free = |r: (f32, f32, f32, f32)| {
-                placed.iter().all(|q: &(f32, f32, f32, f32)| r.2 < q.0 || q.2 < r.0 || r.3 < q.1 || q.3 < r.1)
-            };
-            let corner = corners.into_iter().find(|&k| free(rect(k))).unwrap_or(corners[0]);
-            let r = rect(corner);
+            let (w, h) = (text::width(&label, style), text::cap_height(style));
+            let mut candidates = Vec::new();
+            for r in [16.0f32, 30.0, 48.0] {
+                for (dx, dy) in [
+                    (1.0, 0.0),
+                    (-1.0, 0.0),
+                    (0.0, -1.0),
+                    (0.0, 1.0),
+                    (1.0, -1.0),
+                    (-1.0, -1.0),
+                    (1.0, 1.0),
+                    (-1.0, 1.0),
+                ] {
+                    let (cx, cy) = (px + dx * (r + w / 2.0), py + dy * (r + h / 2.0));
+                    candidates.push(Bounds::new(cx - w / 2.0, cy - h / 2.0, cx + w / 2.0, cy + h / 2.0));
+                }
+            }
+            let mut taken: Vec<Bounds> = dots.iter().map(|d| Bounds::around(*d, 7.0)).collect();
+            taken.extend(placed.iter().copied());
+            let area = Bounds::new(chart.left, chart.top, chart.left + chart.width, chart.top + chart.height);
+            let i = place::best(&candidates, &taken, &area, |_| 0).unwrap_or(0);
+            let r = candidates[i];
             placed.push(r);
-            c.text(&label, r.0, r.3 - 0.25 * h, Align::Left, style);
+            c.text_mid(&label, r.x0, (r.y0 + r.y1) / 2.0, Align::Left, style);
         }
         let label = match k {
             0 => "f64 throughout (against the input)".to_string(),

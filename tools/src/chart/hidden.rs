@@ -12,8 +12,10 @@ use chiaro::trace::NoTrace;
 
 use super::{area, canvas, decades, legend_at, median_secs_within, point_label};
 use crate::draw::Canvas;
+use crate::draw::frame::SMALL;
 use crate::draw::legend::{Entry, Swatch};
-use crate::draw::palette::series;
+use crate::draw::palette::{INK, series};
+use crate::draw::text::{Align, Style};
 
 /// The CSV header of both hidden-surface charts.
 pub const HEADER: &str =
@@ -171,5 +173,20 @@ pub fn accuracy_chart(points: &[Point], repeat: usize) -> Canvas {
         ));
     }
     legend_at(&mut c, &chart, &entries, 1.0, 1.0);
+    // What the lines show, measured: whether the exact methods (every one but back faces
+    // alone) agree with the z-buffer at every pixel of every scene.
+    let exact: Vec<&Point> = points.iter().filter(|p| (1..=4).contains(&p.method)).collect();
+    let note = if !exact.is_empty() && exact.iter().all(|p| p.with_zbuffer == 1.0) {
+        "The z-buffer, the painter's and Warnock's give the same polygon at every pixel of every scene: \
+         they differ from the 4×4 reference only by aliasing, at pixels that edges cross."
+            .to_string()
+    } else {
+        let worst = exact.iter().map(|p| 1.0 - p.with_zbuffer).fold(0.0, f64::max);
+        format!(
+            "The exact methods disagree with the z-buffer on up to {:.2}% of the pixels of a scene.",
+            worst * 100.0
+        )
+    };
+    c.text(&note, 800.0, 952.0, Align::Centre, Style::new(SMALL * 0.8, INK));
     c
 }

@@ -15,6 +15,17 @@ use super::text::{self, Align, Style};
 /// A figure being drawn.
 pub struct Canvas {
     pixmap: Pixmap,
+    /// Every piece of text drawn, with its box: what the label test reads back.
+    labels: Vec<Label>,
+}
+
+/// A piece of text drawn on the canvas and the box it takes (a boxed label's white box).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Label {
+    /// The text.
+    pub text: String,
+    /// Its box.
+    pub bounds: Bounds,
 }
 
 fn paint(colour: Rgb, anti_alias: bool) -> Paint<'static> {
@@ -37,7 +48,7 @@ impl Canvas {
     pub fn new(width: u32, height: u32) -> Canvas {
         let mut pixmap = Pixmap::new(width.max(1), height.max(1)).expect("a non-empty pixmap");
         pixmap.fill(WHITE.skia());
-        Canvas { pixmap }
+        Canvas { pixmap, labels: Vec::new() }
     }
 
     /// The width in pixels.
@@ -194,11 +205,13 @@ impl Canvas {
 
     /// Text with its baseline at `y`.
     pub fn text(&mut self, s: &str, x: f32, y: f32, align: Align, style: Style) {
-        text::draw(&mut self.pixmap, s, x, y, align, style);
+        let cap = text::cap_height(style);
+        self.text_mid(s, x, y - cap / 2.0, align, style);
     }
 
     /// Text centred vertically on `y` (the middle of a capital letter at `y`).
     pub fn text_mid(&mut self, s: &str, x: f32, y: f32, align: Align, style: Style) {
+        self.record(s, text_mid_bounds(s, x, y, align, style));
         let baseline = y + text::cap_height(style) / 2.0;
         text::draw(&mut self.pixmap, s, x, baseline, align, style);
     }
@@ -208,8 +221,41 @@ impl Canvas {
     pub fn label_boxed(&mut self, s: &str, x: f32, y: f32, align: Align, style: Style) -> Bounds {
         let (x0, y0, w, h) = label_rect(s, x, y, align, style);
         self.fill_rect(x0, y0, w, h, WHITE);
-        self.text_mid(s, x, y, align, style);
-        Bounds::new(x0, y0, x0 + w, y0 + h)
+        let baseline = y + text::cap_height(style) / 2.0;
+        text::draw(&mut self.pixmap, s, x, baseline, align, style);
+        let b = Bounds::new(x0, y0, x0 + w, y0 + h);
+        self.record(s, b);
+        b
+    }
+
+    fn record(&mut self, s: &str, bounds: Bounds) {
+        if !s.trim().is_empty() {
+            self.labels.push(Label { text: s.to_string(), bounds });
+        }
+    }
+
+    /// Every piece of text drawn so far, in order.
+    pub fn labels(&self) -> &[Label] {
+        &self.labels
+    }
+
+    /// What is wrong with the text of the figure, one line each: a label that leaves the
+    /// canvas, or two labels whose boxes overlap (by more than a pixel each way, so text set
+    /// line under line does not count). Empty for a good figure.
+    pub fn label_problems(&self) -> Vec<String> {
+        let canvas = Bounds::new(0.0, 0.0, self.width() as f32, self.height() as f32);
+        let mut out = Vec::new();
+        for (i, a) in self.labels.iter().enumerate() {
+            if !a.bounds.within(&canvas.grow(0.5)) {
+                out.push(format!("{:?} leaves the canvas: {:?}", a.text, a.bounds));
+            }
+            for b in &self.labels[i + 1..] {
+                if a.bounds.grow(-1.0).overlaps(&b.bounds.grow(-1.0)) {
+                    out.push(format!("{:?} {:?} overlaps {:?} {:?}", a.text, a.bounds, b.text, b.bounds));
+                }
+            }
+        }
+        out
     }
 
     /// The figure as PNG bytes.

@@ -17,13 +17,11 @@ pub const SMALL: f32 = 24.0;
 /// Draws the title and, under it, "Notes: <section>".
 pub fn title(canvas: &mut Canvas, title: &str, section: &str) {
     let cx = canvas.width() as f32 / 2.0;
-    canvas.text(title, cx, 62.0, Align::Centre, Style::new(TITLE, INK).bold());
-    // A long section line is set smaller rather than cut off at the edges.
-    let line = format!("Notes: {section}");
+    // A long title or section line is set smaller rather than cut off at the edges.
     let room = canvas.width() as f32 - 40.0;
-    let wide = text::width(&line, Style::new(SMALL + 2.0, MUTED));
-    let size = if wide > room { ((SMALL + 2.0) * room / wide).max(14.0) } else { SMALL + 2.0 };
-    canvas.text(&line, cx, 106.0, Align::Centre, Style::new(size, MUTED));
+    canvas.text(title, cx, 62.0, Align::Centre, text::fitted(title, Style::new(TITLE, INK).bold(), room));
+    let line = format!("Notes: {section}");
+    canvas.text(&line, cx, 106.0, Align::Centre, text::fitted(&line, Style::new(SMALL + 2.0, MUTED), room));
 }
 
 /// A case's `source` as a section of the notes: without a leading "notes, " (the frame says

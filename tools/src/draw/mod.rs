@@ -33,6 +33,8 @@ pub mod palette;
 pub mod place;
 pub mod text;
 pub mod view;
+#[cfg(test)]
+mod vision;
 
 pub use canvas::Canvas;
 

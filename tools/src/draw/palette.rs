@@ -1,4 +1,9 @@
 //! The colours the figures share, so that one thing has one colour across the whole set.
+//!
+//! Every hue is one of Okabe and Ito's eight ("Color Universal Design", 2002), chosen to stay
+//! apart for readers with any of the three dichromacies; `vision.rs`'s test simulates
+//! protanopia, deuteranopia and tritanopia on every group of colours a figure tells apart and
+//! asserts a minimum CIEDE2000 difference between each pair.
 
 /// An opaque colour, 8 bits a channel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -42,39 +47,79 @@ pub const INK: Rgb = Rgb(25, 25, 25);
 pub const MUTED: Rgb = Rgb(95, 95, 95);
 /// Grid lines and cell borders.
 pub const RULE: Rgb = Rgb(200, 200, 200);
-/// A highlight: replaced cells, the current step, a construction line.
-pub const ACCENT: Rgb = Rgb(214, 39, 40);
 
-/// The series colours, in order (Tableau 10: distinct on slides and for most colour-blind readers).
-pub const SERIES: [Rgb; 8] = [
-    Rgb(31, 119, 180),
-    Rgb(255, 127, 14),
-    Rgb(44, 160, 44),
-    Rgb(214, 39, 40),
-    Rgb(148, 103, 189),
-    Rgb(140, 86, 75),
-    Rgb(227, 119, 194),
-    Rgb(127, 127, 127),
-];
+/// Okabe–Ito's blue.
+pub const BLUE: Rgb = Rgb(0, 114, 178);
+/// Okabe–Ito's vermillion.
+pub const VERMILLION: Rgb = Rgb(213, 94, 0);
+/// Okabe–Ito's bluish green.
+pub const GREEN: Rgb = Rgb(0, 158, 115);
+/// Okabe–Ito's orange.
+pub const ORANGE: Rgb = Rgb(230, 159, 0);
+/// Okabe–Ito's reddish purple.
+pub const PURPLE: Rgb = Rgb(204, 121, 167);
+/// Okabe–Ito's sky blue.
+pub const SKY: Rgb = Rgb(86, 180, 233);
+/// Okabe–Ito's yellow.
+pub const YELLOW: Rgb = Rgb(240, 228, 66);
+/// A mid grey, the eighth series colour.
+pub const GREY: Rgb = Rgb(127, 127, 127);
+
+/// A highlight: replaced cells, the current step, a construction line.
+pub const ACCENT: Rgb = VERMILLION;
+
+/// The series colours, in order: Okabe–Ito's seven hues, then grey.
+pub const SERIES: [Rgb; 8] = [BLUE, VERMILLION, GREEN, ORANGE, PURPLE, SKY, YELLOW, GREY];
 
 /// The `i`-th series colour (cycling).
 pub fn series(i: usize) -> Rgb {
     SERIES[i % SERIES.len()]
 }
 
+/// How much white a fill mixes into its series colour: light enough for black text on it,
+/// and (the palette test) still apart from every other fill under each dichromacy.
+pub const FILL_TINT: f64 = 0.35;
+
+/// The `i`-th fill: an area or a cell of the `i`-th thing (a polygon, a decision), the series
+/// colour lightened so that black text reads on it.
+pub fn fill(i: usize) -> Rgb {
+    series(i).tint(FILL_TINT)
+}
+
+/// The dash of the `i`-th series line (`None`: solid), so that lines told apart by colour are
+/// told apart by their stroke too.
+pub fn dash(i: usize) -> Option<f32> {
+    [None, Some(16.0), Some(6.0), Some(26.0)][i % 4]
+}
+
 /// The vectors of the illumination figures: normal, light, reflection, viewer.
-pub const NORMAL: Rgb = Rgb(44, 160, 44);
+pub const NORMAL: Rgb = GREEN;
 /// The vector L towards the light.
-pub const LIGHT: Rgb = Rgb(255, 127, 14);
+pub const LIGHT: Rgb = ORANGE;
 /// The reflection R.
-pub const REFLECT: Rgb = Rgb(148, 103, 189);
+pub const REFLECT: Rgb = PURPLE;
 /// The vector V towards the viewer.
-pub const VIEW: Rgb = Rgb(31, 119, 180);
+pub const VIEW: Rgb = BLUE;
 
 /// A face removed by the back-face test (greyed out).
 pub const BACK_FACE: Rgb = Rgb(178, 178, 178);
 /// A face kept by the back-face test.
-pub const FRONT_FACE: Rgb = Rgb(120, 180, 222);
+pub const FRONT_FACE: Rgb = SKY;
+
+/// The groups of colours that a figure tells apart, each by name (for the palette test: every
+/// pair in a group must stay apart under each simulated dichromacy).
+pub fn distinguished() -> Vec<(&'static str, Vec<Rgb>)> {
+    vec![
+        ("the series", SERIES.to_vec()),
+        ("the fills with the background and the ink", {
+            let mut v: Vec<Rgb> = (0..7).map(fill).collect();
+            v.extend([WHITE, INK]);
+            v
+        }),
+        ("the vectors and the accent", vec![NORMAL, LIGHT, REFLECT, VIEW, ACCENT, INK]),
+        ("front and back faces", vec![FRONT_FACE, BACK_FACE, WHITE]),
+    ]
+}
 
 #[cfg(test)]
 mod tests {
@@ -87,5 +132,12 @@ mod tests {
         assert_eq!(Rgb(0, 0, 0).tint(1.0), WHITE);
         assert_eq!(WHITE.ink_on(), INK);
         assert_eq!(Rgb(0, 0, 0).ink_on(), WHITE);
+    }
+
+    #[test]
+    fn black_text_reads_on_every_fill() {
+        for i in 0..SERIES.len() {
+            assert_eq!(fill(i).ink_on(), INK, "fill {i}");
+        }
     }
 }

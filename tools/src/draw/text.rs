@@ -95,6 +95,16 @@ pub fn width(s: &str, style: Style) -> f32 {
     w
 }
 
+/// `style`, made smaller if need be (down to 12 px) so that `s` is at most `room` pixels wide:
+/// a long line is set smaller rather than cut off at the canvas's edge.
+pub fn fitted(s: &str, style: Style, room: f32) -> Style {
+    let wide = width(s, style);
+    if wide <= room || wide <= 0.0 {
+        return style;
+    }
+    Style { size: (style.size * room / wide).max(12.0), ..style }
+}
+
 /// The height of a capital letter above the baseline, in pixels (to centre text vertically).
 pub fn cap_height(style: Style) -> f32 {
     let m = font(style.weight).metrics('H', style.size);

@@ -108,7 +108,8 @@ pub fn layout(n: usize) -> Vec<Panel> {
         _ => 4,
     };
     let rows = n.div_ceil(cols);
-    let (left, right, top, bottom) = (20.0, 1230.0, TOP + 40.0, 985.0);
+    // Below the form's line and the viewer's.
+    let (left, right, top, bottom) = (20.0, 1230.0, TOP + 64.0, 985.0);
     let pw = (right - left) / cols as f32;
     let ph = (bottom - top) / rows as f32;
     // A panel: a caption (40), the squares, four lines of numbers and a gap.
@@ -144,7 +145,9 @@ fn draw_screen(c: &mut Canvas, scene: &Scene, i: usize, tested: Option<&Tested>,
     let view = View::fit(lo, hi, rect);
     c.stroke_rect(rect.0, rect.1, rect.2, rect.3, RULE, 1.0);
     for (k, p) in scene.polygons.iter().enumerate() {
-        if k != i {
+        // The others as faint outlines; one seen edge-on has no area on the screen, and its
+        // outline would be a stray stub in this panel.
+        if k != i && projected_area(&p.vertices) > 1e-9 {
             let pts: Vec<(f32, f32)> = p.vertices.iter().map(|v| view.at(v.x, v.y)).collect();
             c.stroke_polygon(&pts, RULE, 1.5, None);
         }
@@ -175,6 +178,18 @@ fn draw_screen(c: &mut Canvas, scene: &Scene, i: usize, tested: Option<&Tested>,
         let off = 13.0 + 4.0 * (label.len() as f32 - 1.0);
         c.text_mid(&label.join(","), q.0 + dx / len * off, q.1 + dy / len * off, Align::Centre, style);
     }
+}
+
+/// The area of a polygon's projection on the screen (the shoelace formula).
+fn projected_area(vertices: &[glam::DVec3]) -> f64 {
+    let n = vertices.len();
+    let twice: f64 = (0..n)
+        .map(|k| {
+            let (a, b) = (vertices[k], vertices[(k + 1) % n]);
+            a.x * b.y - b.x * a.y
+        })
+        .sum();
+    twice.abs() / 2.0
 }
 
 /// The polygon edge-on in the plane of N and V: N straight up, V at the angle θ = acos(N·V).
@@ -247,6 +262,20 @@ fn form_line(form: BackFaceForm, scene: &Scene) -> String {
     }
 }
 
+/// In the projected form, where the viewer is and what sign of C it makes a front face: the
+/// notes put the viewer on +z (a positive C faces it); a scene whose viewer is at −z (chiaro's
+/// default, depth growing away from it) keeps the faces with C < 0.
+fn viewer_line(t: &Tested) -> Option<String> {
+    if t.form != BackFaceForm::Projected || t.view[2] == 0.0 {
+        return None;
+    }
+    Some(if t.view[2] < 0.0 {
+        "Here the viewer is at −z (V = (0, 0, −1)), so a front face has C < 0: the notes' viewer at +z sees the opposite sign.".into()
+    } else {
+        "Here the viewer is at +z (V = (0, 0, 1)), as in the notes: a front face has C > 0.".into()
+    })
+}
+
 /// Draws the panels of `case`'s trace `steps`.
 pub fn draw(c: &mut Canvas, case: &BackFaceCase, steps: &[Step], step: Option<usize>) -> Result<()> {
     let scene = Scene::from_spec(&case.scene).map_err(|e| anyhow::anyhow!("scene: {e}"))?;
@@ -258,6 +287,9 @@ pub fn draw(c: &mut Canvas, case: &BackFaceCase, steps: &[Step], step: Option<us
     };
     frame::title(c, &title, frame::section(&case.source));
     c.text(&form_line(first.form, &scene), 625.0, TOP + 22.0, Align::Centre, Style::new(SMALL - 2.0, MUTED));
+    if let Some(line) = viewer_line(first) {
+        c.text(&line, 625.0, TOP + 52.0, Align::Centre, Style::new(SMALL - 4.0, INK));
+    }
     let panels = layout(scene.polygons.len());
     for (i, panel) in panels.iter().enumerate() {
         let t = all[i].as_ref();

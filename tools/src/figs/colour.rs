@@ -334,8 +334,9 @@ pub fn hls_double(c: &mut Canvas) {
     c.label_boxed("greys (S = 0)", cx + 14.0, mid - 150.0, Align::Left, Style::new(SMALL, INK));
 
     // Top view at L = 0.5, Tektronix angles: blue at 0°, then magenta, red, yellow, green, cyan.
-    let centre = (1200.0f32, mid);
-    let r = 270.0f32;
+    // Far enough from the right edge for the label beyond the 0° vertex.
+    let centre = (1160.0f32, mid);
+    let r = 260.0f32;
     // Tektronix H = standard H − 240° (blue, standard 240°, at 0°).
     hexagon(c, centre, r, -240.0, |h, sat| hls(h, 0.5, sat));
     for (name, h) in HUES {

@@ -94,6 +94,28 @@ fn plot(title_x: &str, title_y: &str) -> Chart {
     }
 }
 
+/// The legend's sample of the `k`-th curve: its colour and its dash.
+fn swatch(k: usize) -> Swatch {
+    if palette::dash(k).is_some() { Swatch::Dashed } else { Swatch::Line }
+}
+
+/// The curve's name written on it, where it falls through `level` (the curves fall from 1 at
+/// φ = 0), boxed to the right of that point; each curve at its own level, so the names stay
+/// apart and no reader needs the hue to tell which curve is which.
+fn direct_label(
+    c: &mut Canvas,
+    chart: &Chart,
+    pts: &[(f64, f64)],
+    text: &str,
+    colour: palette::Rgb,
+    level: f64,
+) {
+    let Some(&(x, y)) = pts.iter().find(|p| p.1 <= level) else { return };
+    if let Some((px, py)) = chart.map(x, y) {
+        c.label_boxed(text, px + 12.0, py, Align::Left, Style::new(SMALL - 2.0, colour).bold());
+    }
+}
+
 /// The exponents drawn: rough to shiny.
 pub const COS_N_EXPONENTS: [f64; 5] = [1.0, 2.0, 5.0, 20.0, 100.0];
 
@@ -113,13 +135,14 @@ pub fn cos_n(c: &mut Canvas) {
                 (phi, spec)
             })
             .collect();
-        chart.line(c, &pts, series(k), 5.0, None);
+        chart.line(c, &pts, series(k), 5.0, palette::dash(k));
+        direct_label(c, &chart, &pts, &format!("n = {e}"), series(k), 0.85 - 0.15 * k as f64);
         let name = match k {
             0 => format!("n = {e}  (rough)"),
             k if k == COS_N_EXPONENTS.len() - 1 => format!("n = {e}  (shiny)"),
             _ => format!("n = {e}"),
         };
-        entries.push(Entry::new(series(k), Swatch::Line, name));
+        entries.push(Entry::new(series(k), swatch(k), name));
     }
     chart.legend(c, &entries);
 }
@@ -147,8 +170,10 @@ pub fn warn_falloff(c: &mut Canvas) {
     let mut entries = Vec::new();
     for (k, &e) in WARN_EXPONENTS.iter().enumerate() {
         let spot = Spot::new(DVec3::ZERO, DVec3::Z, e, None, None);
-        chart.line(c, &curve(&spot), series(k), 5.0, None);
-        entries.push(Entry::new(series(k), Swatch::Line, format!("n = {e}")));
+        let pts = curve(&spot);
+        chart.line(c, &pts, series(k), 5.0, palette::dash(k));
+        direct_label(c, &chart, &pts, &format!("n = {e}"), series(k), 0.85 - 0.17 * k as f64);
+        entries.push(Entry::new(series(k), swatch(k), format!("n = {e}")));
     }
     let coned = Spot::new(DVec3::ZERO, DVec3::Z, 1.0, Some(WARN_CONE), None);
     chart.line(c, &curve(&coned), series(7), 4.0, Some(14.0));
@@ -186,10 +211,14 @@ mod tests {
         let chart = plot("", "");
         for (k, &n) in COS_N_EXPONENTS.iter().enumerate() {
             for phi in [10.0f64, 30.0] {
-                let y = phi.to_radians().cos().powf(n);
-                let p = chart.map(phi, y).unwrap();
-                assert!(near(&c, p, 1, series(k)), "n = {n} at φ = {phi}°");
+                // Within 1.5° of φ (the curves are dashed: a dash and a gap are under 2°).
+                let on = (-6..=6).any(|d| {
+                    let phi = phi + 0.25 * d as f64;
+                    near(&c, chart.map(phi, phi.to_radians().cos().powf(n)).unwrap(), 1, series(k))
+                });
+                assert!(on, "n = {n} at φ = {phi}°");
             }
+            assert!(c.labels().iter().any(|l| l.text == format!("n = {n}")), "n = {n} written on its curve");
         }
         // cos 60° = 1/2 lies on the n = 1 curve and on no other.
         let half = chart.map(60.0, 0.5).unwrap();

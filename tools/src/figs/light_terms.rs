@@ -168,7 +168,8 @@ pub fn draw(c: &mut Canvas, case: &IlluminateCase, steps: &[Step], step: Option<
             c.fill_rect(mid - 50.0, base + SMALL * 3.3, 100.0, 34.0, swatch);
             c.stroke_rect(mid - 50.0, base + SMALL * 3.3, 100.0, 34.0, INK, 1.5);
             let text = format!("I = ({:.3}, {:.3}, {:.3})", i[0], i[1], i[2]);
-            c.text(&text, mid, base + SMALL * 3.3 + 64.0, Align::Centre, Style::new(SMALL, INK));
+            let style = crate::draw::text::fitted(&text, Style::new(SMALL, INK), slot - 16.0);
+            c.text(&text, mid, base + SMALL * 3.3 + 64.0, Align::Centre, style);
         }
         for n in &p.notes {
             notes.push(if points.len() > 1 { format!("point {k}: {n}") } else { n.clone() });
@@ -179,7 +180,8 @@ pub fn draw(c: &mut Canvas, case: &IlluminateCase, steps: &[Step], step: Option<
     let (_, h) = crate::draw::legend::draw(c, &entries, 1030.0, chart.top, SMALL - 2.0);
     let mut y = chart.top + h + 50.0;
     for n in notes.iter().take(12) {
-        c.text(n, 1030.0, y, Align::Left, Style::new(SMALL - 4.0, MUTED));
+        let style = crate::draw::text::fitted(n, Style::new(SMALL - 4.0, MUTED), 1600.0 - 1030.0 - 20.0);
+        c.text(n, 1030.0, y, Align::Left, style);
         y += SMALL * 1.2;
     }
     Ok(())

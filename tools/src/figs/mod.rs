@@ -14,7 +14,11 @@ pub mod light_terms;
 pub mod painter;
 pub mod shade;
 pub mod warnock;
+pub mod warnock_relations;
 pub mod zbuffer;
+
+#[cfg(test)]
+mod label_test;
 
 use anyhow::{Result, bail};
 use chiaro::corpus::Case;
@@ -122,7 +126,7 @@ pub fn builtin() -> Vec<Figure> {
             file: "halftone-ramp-every-method.png",
             title: "A grey ramp halftoned by every method",
             section: "Halftone Shading (2×2 and 3×3 pixel patterns; compared with ordered dither and error diffusion)",
-            caption: "The same 96×6 grey ramp through the notes' 2×2 and 3×3 pixel patterns (the image grows 2× and 3×), Bayer's ordered dither of 2×2, 4×4 and 8×8, and Floyd–Steinberg error diffusion, drawn at the same width as a screen shows them (on = white); the eye's average, modelled by a Gaussian blur, is compared with the input's at the right.",
+            caption: "The same 96×6 grey ramp through the notes' 2×2 and 3×3 pixel patterns (the image grows 2× and 3×), Bayer's ordered dither of 2×2, 4×4 and 8×8, and Floyd–Steinberg error diffusion, drawn at the same width (a pixel on is white, off a black printed dot); the eye's average, modelled by a Gaussian blur, is compared with the input's at the right.",
             draw: halftone::ramp,
         },
         Figure {
@@ -131,6 +135,13 @@ pub fn builtin() -> Vec<Figure> {
             section: "Area Subdivision (Warnock): the four relations, the cases, subdivision into four",
             caption: "Warnock's algorithm on a built-in scene of three polygons (B far, T nearer, R nearest) on 16 × 16 pixels: each area is classified against every polygon still in play (surrounding, intersecting, contained, disjoint); an area that one of the notes' cases settles is a leaf, coloured by that case; any other is split into four, down to single pixels, which take the nearest polygon at their centre. The framed level lists each polygon's relation.",
             draw: warnock::builtin,
+        },
+        Figure {
+            file: "hidden-warnock-four-relations.png",
+            title: "Warnock's four relations of a polygon to an area",
+            section: "Area Subdivision (Warnock): the four relationships",
+            caption: "One polygon against one area of interest in each panel, classified by the same test Warnock's subdivision applies: (a) surrounding, it encloses the area; (b) overlapping or intersecting, partly inside and partly outside; (c) inside or contained; (d) outside or disjoint.",
+            draw: warnock_relations::draw,
         },
         Figure {
             file: "shade-gouraud-triangle.png",
@@ -143,7 +154,7 @@ pub fn builtin() -> Vec<Figure> {
             file: "shade-phong-triangle.png",
             title: "Phong shading: normals interpolated",
             section: "Phong Shading (the normals interpolated, renormalised at each pixel, then the model)",
-            caption: "The same triangle shaded by Phong's method: the vertex normals (arrows: their x and y on the screen) are interpolated down the edges and along each span, renormalised at each pixel, and the model is evaluated there, so the highlight inside the triangle appears. The plot shows the interpolated normal's x along the framed span, linear from A to B, and its length |N| at each pixel, below 1 between the ends.",
+            caption: "The same triangle shaded by Phong's method: the vertex normals (arrows: their x and y on the screen) are interpolated down the edges and along each span, renormalised at each pixel, and the model is evaluated there, so the highlight inside the triangle appears. The plot shows the interpolated normal's x along the framed span, linear from A to B, and its length |N| at each pixel: below 1 all along the span, A and B included, since they are themselves interpolated down the edges; only at a vertex is |N| = 1.",
             draw: shade::builtin_phong,
         },
     ]
@@ -155,6 +166,8 @@ pub struct CaseFigure {
     pub case: &'static str,
     /// The file name in the output folder.
     pub file: &'static str,
+    /// The figure's title on the index page (no two alike).
+    pub title: &'static str,
     /// The caption on the index page.
     pub caption: &'static str,
 }
@@ -164,77 +177,86 @@ pub const CASES: &[CaseFigure] = &[
     CaseFigure {
         case: "light/model/two-lights-one-behind.ron",
         file: "light-terms-two-lights.png",
+        title: "The illumination model term by term: two lights, one behind the surface",
         caption: "The terms of the illumination model at each point of the case: ambient, and the diffuse and specular term of each light; a light behind the surface (N·L ≤ 0) gives neither.",
     },
     CaseFigure {
         case: "hidden/zbuffer/notes-worked-example.ron",
         file: "hidden-zbuffer-notes-example.png",
+        title: "The z-buffer: the notes' worked example",
         caption: "The notes' example grids: the depth buffer set to ∞, then after polygon A (3 everywhere), then after B (3 2 1 0 by rows); each cell is coloured by the polygon stored there and framed where the pass replaced it. On row 0 B ties with A and the strict test keeps A.",
     },
     CaseFigure {
         case: "hidden/zbuffer/penetrating-polygons.ron",
         file: "hidden-zbuffer-penetrating.png",
+        title: "The z-buffer: two polygons passing through each other",
         caption: "Two polygons that pass through each other: the depth test decides pixel by pixel, so each wins where it is nearer.",
     },
     CaseFigure {
         case: "halftone/patterns/two-by-two-table.ron",
         file: "halftone-patterns-2x2.png",
-        caption: "The notes' 2×2 pixel patterns for five intensity levels, each under the notes' interval of I, with the flat area it tiles; pixel k of Hearn & Baker's D₂ + 1 turns on at level k, so the patterns are nested. The case's five cells choose every level.",
+        title: "2×2 pixel patterns for five intensity levels",
+        caption: "The notes' 2×2 pixel patterns for five intensity levels, each under the notes' interval of I, with the flat area it tiles; pixel k of Hearn & Baker's D₂ + 1 turns on at level k, so the patterns are nested. A pixel on is white, off a black printed dot; level 2 tiles as a checkerboard.",
     },
     CaseFigure {
         case: "halftone/patterns/three-by-three-table.ron",
         file: "halftone-patterns-3x3.png",
+        title: "3×3 pixel patterns for ten intensity levels",
         caption: "The notes' 3×3 pixel patterns for ten intensity levels (Hearn & Baker's D₃ + 1: the cluster grows from the centre), each under the notes' interval of I, with the flat area it tiles. Level 4 (0.4 ≤ I < 0.5) tiles with a faint 45° stripe, a whole diagonal on beside an empty one, which other four-pixel patterns avoid.",
     },
     CaseFigure {
         case: "hidden/backface/cube-from-outside-shows-three-faces.ron",
         file: "hidden-backface-cube.png",
+        title: "Back-face removal on a cube seen from outside",
         caption: "A cube seen from the eye (5, 5, 5): each face with its outward normal N (by the counter-clockwise rule) and the unit vector V from the face towards the eye. N·V = cos θ > 0 for the three faces turned to the viewer, which are kept; the other three have θ > 90° and are greyed out as back faces.",
     },
     CaseFigure {
         case: "hidden/backface/projected-sign-of-c.ron",
         file: "hidden-backface-sign-of-c.png",
+        title: "Back faces in projection coordinates: the sign of C",
         caption: "In projection coordinates V = (0, 0, Vz) and N·V = Vz·C: only the sign of C counts. With the viewer at −z, the triangle drawn counter-clockwise on the screen is a front face, the same triangle clockwise a back face, and a polygon seen edge-on (N·V = 0) is removed.",
     },
     CaseFigure {
         case: "hidden/painter/swap.ron",
         file: "hidden-painter-swap.png",
+        title: "The painter's algorithm: a swap",
         caption: "Every test (a)–(f) fails for P = B, Q = A, but the reversed test (d) passes: A can go before B, so A moves ahead (a swap, ringed) and is painted first; B, nearer in the middle rows, is painted over it.",
     },
     CaseFigure {
         case: "hidden/painter/interpenetrating-split.ron",
         file: "hidden-painter-interpenetrating.png",
+        title: "The painter's algorithm: interpenetrating polygons split",
         caption: "Two polygons that pass through each other have no order: A is split by B's plane into A.1 and A.2 (the splitting line), and the pieces are painted in the order the tests then allow.",
     },
     CaseFigure {
         case: "hidden/painter/cyclic-overlap-needs-a-split.ron",
         file: "hidden-painter-cycle.png",
+        title: "The painter's algorithm: a cycle broken by splitting",
         caption: "Four bars overlapping in a cycle (each covers the next): no order of whole polygons is right, so the sort splits them along the planes of others until one exists; the numbers give the final paint order of the pieces.",
     },
     CaseFigure {
         case: "shade/vertex-normal/three-polygons.ron",
         file: "shade-vertex-normal.png",
+        title: "The vertex normal as the average of the polygons' normals",
         caption: "The notes' figure of three polygons sharing a vertex: their normals, each made unit (N₁ = (0, 0, −2) becomes (0, 0, −1)), are summed and the sum divided by its length, N_V = ΣNᵢ / |ΣNᵢ|; the notes' first form, dividing by the square root of that length, would not give a unit vector.",
     },
     CaseFigure {
         case: "shade/gouraud/notes-integer-span-fractional-start.ron",
         file: "shade-gouraud-span-notes.png",
+        title: "A Gouraud span sampled at integer x, as in the notes",
         caption: "The notes' span: A = (2.3, 0.2), B = (8.3, 0.8), gradient (B_s − A_s)/(B_x − A_x) = 0.1; the notes start at C_x = floor(A_x) + 1 = 3 with C_s = A_s + (1 − frac(A_x))·gradient = 0.27 and add the gradient at each integer x.",
     },
     CaseFigure {
         case: "shade/gouraud/centres-span-fractional-start.ron",
         file: "shade-gouraud-span-centres.png",
+        title: "A Gouraud span sampled at pixel centres",
         caption: "The same span sampled as chiaro samples, at pixel centres x + 0.5 with A_x ≤ x + 0.5 < B_x: the first pixel is x = 2 (centre 2.5), C_s = 0.2 + (2.5 − 2.3)·0.1 = 0.22. Both samplings lie on the same line; they differ in where a pixel is.",
     },
     CaseFigure {
         case: "shade/phong/edge-normal-interpolation.ron",
         file: "shade-phong-edge.png",
+        title: "Phong shading: a normal interpolated down an edge",
         caption: "Phong's step 2 down one edge: N₁ = (0.6, 0, −0.8) at y = 2 and N₂ = (−0.6, 0, −0.8) at y = 10 are interpolated at the rows' centre lines; the interpolated normal is shorter than 1 between the ends (0.80 at row 5), so it is renormalised before the model is evaluated.",
-    },
-    CaseFigure {
-        case: "hidden/warnock/four-relations-surrounding-in-front.ron",
-        file: "hidden-warnock-four-relations.png",
-        caption: "The four relations of a polygon to an area: S surrounds it, I intersects it, C is contained in it and D is disjoint from it; S is in front of all the others over the whole area, so the area takes S's colour without subdividing.",
     },
 ];
 

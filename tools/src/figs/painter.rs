@@ -289,8 +289,11 @@ fn layout(
     painted: usize,
     drawn: &[(Segment, Vec<&str>)],
 ) -> Layout {
-    let numbers: Vec<(f32, f32)> =
-        order.iter().enumerate().take(painted).map(|(k, piece)| number_at(g, owner, k, piece)).collect();
+    let mut numbers: Vec<(f32, f32)> = Vec::new();
+    for (k, piece) in order.iter().enumerate().take(painted) {
+        let want = number_at(g, owner, k, piece);
+        numbers.push(clear_of(g, want, &marks(&numbers, order), &piece.name));
+    }
     // The outlines drawn, as points a label should rather not hide.
     let outlines: Vec<(f32, f32)> = order
         .iter()
@@ -312,6 +315,32 @@ fn layout(
         labels.push((text, x, y, align));
     }
     Layout { numbers, labels }
+}
+
+/// Where a number whose place is `want` goes: there, or (a piece that kept no pixel of its
+/// own, e.g. one seen edge-on, lands on another's number) the nearest of a ring of places
+/// round it that overlaps none of the `taken` marks and stays in the grid.
+fn clear_of(g: &Grid, want: (f32, f32), taken: &[Bounds], name: &str) -> (f32, f32) {
+    let area = g.bounds().grow(RADIUS);
+    let boxes = |p: (f32, f32)| {
+        let (nx, ny) = name_at(p);
+        [Bounds::around(p, RADIUS + 3.0), text_mid_bounds(name, nx, ny, Align::Centre, NAME).grow(2.0)]
+    };
+    let free =
+        |p: (f32, f32)| boxes(p).iter().all(|b| b.within(&area) && !taken.iter().any(|t| t.overlaps(b)));
+    if free(want) {
+        return want;
+    }
+    for r in [60.0f32, 90.0, 120.0, 160.0, 200.0] {
+        for k in 0..12 {
+            let a = (k as f32 * 30.0).to_radians();
+            let p = (want.0 + r * a.cos(), want.1 + r * a.sin());
+            if free(p) {
+                return p;
+            }
+        }
+    }
+    want
 }
 
 /// The boxes of the numbers' discs and of the names under them.

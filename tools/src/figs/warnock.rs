@@ -17,7 +17,7 @@ use crate::draw::canvas::{label_bounds, text_mid_bounds};
 use crate::draw::cells::{Cell, Grid};
 use crate::draw::frame::{SMALL, TOP};
 use crate::draw::legend::{self, Entry, Swatch};
-use crate::draw::palette::{ACCENT, INK, MUTED, Rgb, WHITE, series};
+use crate::draw::palette::{ACCENT, BLUE, GREEN, GREY, INK, MUTED, PURPLE, Rgb, WHITE, fill};
 use crate::draw::place::Bounds;
 use crate::draw::text::{self, Style};
 use crate::draw::view::clip_segment;
@@ -91,18 +91,18 @@ pub fn areas(steps: &[Step]) -> Vec<Area> {
 pub fn decision_colour(d: Decision) -> Rgb {
     match d {
         Decision::AllDisjoint => Rgb(228, 228, 228),
-        Decision::OneInside => series(1).tint(0.5),
-        Decision::OneSurrounding => series(2).tint(0.5),
-        Decision::SurroundingInFront => series(0).tint(0.5),
-        Decision::PixelCentre => series(4).tint(0.5),
+        Decision::OneInside => fill(3),
+        Decision::OneSurrounding => fill(2),
+        Decision::SurroundingInFront => fill(0),
+        Decision::PixelCentre => fill(4),
         Decision::Subdivide => WHITE,
     }
 }
 
-/// A polygon's outline colour: dark, and none of the decisions' or the accent's hues.
+/// A polygon's outline colour: the ink, then the darker series hues (each outline is also
+/// dashed differently, so hue alone never tells two apart).
 fn outline_colour(i: usize) -> Rgb {
-    const DARK: [Rgb; 5] =
-        [Rgb(140, 86, 75), Rgb(227, 119, 194), Rgb(110, 110, 110), Rgb(188, 189, 34), Rgb(23, 190, 207)];
+    const DARK: [Rgb; 5] = [INK, BLUE, GREY, GREEN, PURPLE];
     DARK[i % DARK.len()]
 }
 
@@ -216,7 +216,7 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>) -
             .collect();
         for k in 0..pts.len() {
             if let Some((a, b)) = clip_segment(pts[k], pts[(k + 1) % pts.len()], bounds) {
-                c.dashed(a, b, outline_colour(i), 3.0, 10.0);
+                c.dashed(a, b, outline_colour(i), 3.0, 6.0 + 4.0 * (i % 4) as f32);
             }
         }
     }
@@ -267,11 +267,8 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>) -
             stacked
         } else if boundaries.len() == lines.len() && clear(&boundaries) {
             boundaries
-        } else if tall + 8.0 <= ah {
-            // Over the letters of the first rows: the relations matter more here, and the
-            // story lists them too.
-            stacked
         } else {
+            // No room clear of the pixels' letters: the list on the right gives them.
             continue;
         };
         for (l, ly) in lines.iter().zip(ys) {

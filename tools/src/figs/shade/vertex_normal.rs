@@ -1,0 +1,151 @@
+//! A `VertexNormal` case: the polygons' unit normals and their average N_V.
+
+use anyhow::Result;
+use chiaro::corpus::cases::shade::VertexNormalCase;
+use chiaro::trace::{ShadeStep, Step};
+
+use super::{sub, vec3};
+use crate::draw::canvas::{label_bounds, text_mid_bounds};
+use crate::draw::frame::{self, LABEL, SMALL, TOP};
+use crate::draw::legend::{self, Entry, Swatch};
+use crate::draw::palette::{INK, MUTED, RULE, series};
+use crate::draw::place::{self, Bounds};
+use crate::draw::text::Style;
+use crate::draw::{Align, Canvas};
+use crate::figs::num;
+
+/// Where the label of the arrow from `o` to `tip` goes: beyond the tip along the arrow, or
+/// turned round the tip, near then farther; the first place inside `area` clear of `taken`
+/// that covers the fewest of the arrows' `marks`. When none is clear, beyond the tip all the
+/// same, kept inside the area.
+fn label_near(
+    text: &str,
+    tip: (f32, f32),
+    o: (f32, f32),
+    style: Style,
+    taken: &[Bounds],
+    area: &Bounds,
+    marks: &[(f32, f32)],
+) -> (f32, f32, Align) {
+    let (dx, dy) = (tip.0 - o.0, tip.1 - o.1);
+    let l = (dx * dx + dy * dy).sqrt();
+    let u = if l > 1e-3 { (dx / l, dy / l) } else { (1.0, 0.0) };
+    let mut places = Vec::new();
+    for r in [30.0f32, 55.0, 85.0] {
+        for angle in [0.0f32, 35.0, -35.0, 70.0, -70.0, 110.0, -110.0, 150.0, -150.0, 180.0] {
+            let (sin, cos) = angle.to_radians().sin_cos();
+            let d = (u.0 * cos - u.1 * sin, u.0 * sin + u.1 * cos);
+            let align = if d.0 < -0.35 {
+                Align::Right
+            } else if d.0 > 0.35 {
+                Align::Left
+            } else {
+                Align::Centre
+            };
+            places.push((tip.0 + d.0 * r, tip.1 + d.1 * r, align));
+        }
+    }
+    let boxes: Vec<Bounds> = places.iter().map(|p| label_bounds(text, p.0, p.1, p.2, style)).collect();
+    let cost = |b: &Bounds| marks.iter().filter(|m| b.contains(**m)).count();
+    if let Some(i) = place::best(&boxes, taken, area, cost) {
+        return places[i];
+    }
+    let w = crate::draw::text::width(text, style);
+    let x = (tip.0 + u.0 * 30.0 - w / 2.0).clamp(area.x0 + 4.0, (area.x1 - w - 4.0).max(area.x0 + 4.0));
+    let y = (tip.1 + u.1 * 30.0).clamp(area.y0 + 20.0, area.y1 - 20.0);
+    (x, y, Align::Left)
+}
+
+/// Draws a `VertexNormal` case: each polygon's unit normal Nᵢ and their average N_V, in an
+/// oblique view of the x, y, z axes.
+pub fn draw_vertex_normal(
+    c: &mut Canvas,
+    case: &VertexNormalCase,
+    steps: &[Step],
+    step: Option<usize>,
+) -> Result<()> {
+    let mut result = None;
+    for s in steps {
+        if let Step::Shade(ShadeStep::VertexNormal { sum, normal, polygons, .. }) = s {
+            result = Some((*sum, *normal, polygons.clone()));
+        }
+    }
+    let title = match step {
+        Some(n) => format!("The vertex normal N_V, up to step {n}"),
+        None => "The vertex normal N_V = ΣNᵢ / |ΣNᵢ|".into(),
+    };
+    frame::title(c, &title, frame::section(&case.source));
+    // An oblique projection: x right, y down the screen (the screen frame), z back at 30°.
+    let o = (560.0f32, 560.0f32);
+    let s = 300.0f32;
+    let proj = |v: [f64; 3]| {
+        let (x, y, z) = (v[0] as f32, v[1] as f32, v[2] as f32);
+        (o.0 + s * (x + 0.5 * z * 0.866), o.1 + s * (y - 0.5 * z * 0.5))
+    };
+    // The axes and their names; then every arrow; then the arrows' labels, each placed clear
+    // of the names and labels before it, on the canvas left of the notes, hiding as little
+    // of the arrows as it can.
+    let mut taken = Vec::new();
+    let axis_style = Style::new(SMALL - 6.0, MUTED);
+    for (axis, name) in [([1.0, 0.0, 0.0], "x"), ([0.0, 1.0, 0.0], "y"), ([0.0, 0.0, 1.0], "z")] {
+        let neg = proj([-axis[0], -axis[1], -axis[2]]);
+        let pos = proj(axis);
+        c.dashed(neg, pos, RULE, 1.5, 6.0);
+        let name = format!("+{name}");
+        c.text_mid(&name, pos.0 + 8.0, pos.1 + 22.0, Align::Left, axis_style);
+        taken.push(text_mid_bounds(&name, pos.0 + 8.0, pos.1 + 22.0, Align::Left, axis_style));
+    }
+    let mut arrows: Vec<((f32, f32), String, Style)> = Vec::new();
+    for (i, n) in case.normals.iter().enumerate() {
+        let u = n.normalize_or_zero().to_array();
+        let tip = proj(u);
+        c.arrow(o, tip, series(i), 4.0, 16.0);
+        let style = Style::new(SMALL - 6.0, series(i)).bold();
+        arrows.push((tip, format!("N{} = {}", sub(i + 1), vec3(&u, 3)), style));
+    }
+    if let Some((_, normal, _)) = &result {
+        let tip = proj(*normal);
+        c.arrow(o, tip, INK, 6.0, 20.0);
+        arrows.push((tip, format!("N_V = {}", vec3(normal, 4)), Style::new(SMALL - 4.0, INK).bold()));
+    }
+    let marks: Vec<(f32, f32)> = arrows.iter().flat_map(|(tip, ..)| place::along(o, *tip, 8.0)).collect();
+    let area = Bounds::new(8.0, TOP, 1040.0, 992.0);
+    for (tip, text, style) in &arrows {
+        let at = label_near(text, *tip, o, *style, &taken, &area, &marks);
+        taken.push(c.label_boxed(text, at.0, at.1, at.2, *style));
+    }
+    let Some((sum, normal, polygons)) = result else {
+        c.text(
+            "N_V is not computed yet at this step",
+            1060.0,
+            TOP + 80.0,
+            Align::Left,
+            Style::new(LABEL, MUTED),
+        );
+        return Ok(());
+    };
+    let (tx, ty) = (1060.0, TOP + 80.0);
+    let style = Style::new(SMALL - 4.0, INK);
+    c.text(&format!("the polygons sharing the vertex: {}", polygons.len()), tx, ty, Align::Left, style);
+    c.text("each normal divided by its length first", tx, ty + 34.0, Align::Left, style.coloured(MUTED));
+    c.text(&format!("ΣNᵢ = {}", vec3(&sum, 4)), tx, ty + 80.0, Align::Left, style);
+    let l = (sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]).sqrt();
+    c.text(&format!("|ΣNᵢ| = {}", num(l, 4)), tx, ty + 114.0, Align::Left, style);
+    c.text(&format!("N_V = ΣNᵢ / |ΣNᵢ| = {}", vec3(&normal, 4)), tx, ty + 148.0, Align::Left, style.bold());
+    c.text("the notes' first form, ΣNᵢ / √|ΣNᵢ|,", tx, ty + 190.0, Align::Left, style.coloured(MUTED));
+    c.text(
+        &format!("has length {}: not a unit vector", num(l.sqrt(), 4)),
+        tx,
+        ty + 222.0,
+        Align::Left,
+        style.coloured(MUTED),
+    );
+    let mut entries: Vec<Entry> = (0..case.normals.len())
+        .map(|i| Entry::new(series(i), Swatch::Line, format!("N{}: polygon {i}'s unit normal", sub(i + 1))))
+        .collect();
+    entries.push(Entry::new(INK, Swatch::Line, "N_V, their average, made unit"));
+    let size = SMALL - 6.0;
+    let (lw, lh) = legend::measure(&entries, size);
+    legend::draw(c, &entries, 1580.0 - lw, 985.0 - lh, size);
+    Ok(())
+}
