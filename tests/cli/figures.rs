@@ -128,8 +128,78 @@ fn figures_into_an_unwritable_folder_is_exit_2_with_a_clear_error() {
 #[test]
 fn draw_of_a_case_whose_family_has_no_figure_is_exit_2_and_writes_nothing() {
     let dir = scratch("draw-family");
-    let case = repo_root().join("corpus/colour/hsv/blue-rgb-has-hue-240.ron");
+    let case = repo_root().join("corpus/motion/period/spring-rk4.ron");
     let out = chiaro_in(&dir, &["draw", case.to_str().unwrap(), "-o", "x.png"]);
     assert_clean_failure(&out, "has no figure", &dir, &[]);
-    assert!(stderr(&out).contains("blue-rgb-has-hue-240.ron"), "{}", stderr(&out));
+    assert!(stderr(&out).contains("spring-rk4.ron"), "{}", stderr(&out));
+}
+
+#[test]
+fn draw_shows_a_colour_case_in_its_solid_and_a_cie_case_on_the_diagram() {
+    let dir = scratch("draw-colour");
+    for (case, name) in [
+        ("corpus/colour/hsv/blue-rgb-has-hue-240.ron", "hsv.png"),
+        ("corpus/colour/hls/complement-is-180-degrees-away.ron", "hls.png"),
+        ("corpus/colour/cmy/cyan-ink-subtracts-red.ron", "cmy.png"),
+        ("corpus/cie/dominant/between-c-and-the-purple-line-is-complementary.ron", "cie.png"),
+    ] {
+        let path = repo_root().join(case);
+        let png = dir.join(name);
+        let out = chiaro(&["draw", path.to_str().unwrap(), "-o", png.to_str().unwrap()]);
+        assert_eq!(code(&out), 0, "{case}: {}", stderr(&out));
+        assert!(!stderr(&out).contains("warning"), "{case} passes: {}", stderr(&out));
+        let img = decode(&png);
+        assert_eq!(img.dimensions(), (1600, 1000), "{case}");
+        // The solid or the diagram is in colour: many pixels far from grey.
+        let coloured =
+            img.pixels().filter(|p| p.0[0].abs_diff(p.0[1]) > 60 || p.0[1].abs_diff(p.0[2]) > 60).count();
+        assert!(coloured > 20_000, "{case}: {coloured} coloured pixels");
+    }
+    // A colour figure has no steps.
+    let path = repo_root().join("corpus/colour/hsv/blue-rgb-has-hue-240.ron");
+    let out = chiaro_in(&dir, &["draw", path.to_str().unwrap(), "-o", "step.png", "--step", "0"]);
+    assert_eq!(code(&out), 2, "{}", stderr(&out));
+    assert!(stderr(&out).contains("--step"), "{}", stderr(&out));
+    assert!(!dir.join("step.png").exists());
+}
+
+/// A ColourConvert case whose expected output is wrong by hand: blue is H = 240, not 200.
+const WRONG: &str = "ColourConvert(source: \"my own calculation\", from: Rgb, to: Hsv, values: (0.0, 0.0, 1.0), expect: (output: (200.0, 1.0, 1.0)))\n";
+
+#[test]
+fn draw_of_a_case_that_does_not_pass_warns_and_still_draws_it() {
+    let dir = scratch("draw-failing");
+    std::fs::write(dir.join("wrong.ron"), WRONG).unwrap();
+    let out = chiaro_in(&dir, &["draw", "wrong.ron", "-o", "wrong.png"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let err = stderr(&out);
+    assert!(err.contains("warning: wrong.ron") && err.contains("does not pass"), "{err}");
+    assert_eq!(decode(&dir.join("wrong.png")).dimensions(), (1600, 1000));
+}
+
+#[test]
+fn figures_of_ones_own_cases_draw_each_with_its_source_and_an_index() {
+    let dir = scratch("figures-cases");
+    let mine = dir.join("mine");
+    std::fs::create_dir_all(&mine).unwrap();
+    std::fs::copy(repo_root().join("corpus/hidden/painter/swap.ron"), mine.join("swap.ron")).unwrap();
+    std::fs::write(mine.join("wrong.ron"), WRONG).unwrap();
+    std::fs::copy(repo_root().join("corpus/motion/procedural/cycle-of-rules.ron"), mine.join("motion.ron"))
+        .unwrap();
+    let out = chiaro_in(&dir, &["figures", "--cases", "mine", "-o", "out"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let err = stderr(&out);
+    assert!(err.contains("wrong.ron") && err.contains("does not pass"), "{err}");
+    assert!(err.contains("motion.ron") && err.contains("no figure"), "{err}");
+    assert_eq!(files_in(&dir.join("out")), vec!["index.html", "swap.png", "wrong.png"]);
+    let index = std::fs::read_to_string(dir.join("out/index.html")).unwrap();
+    assert!(index.contains("my own calculation"), "the case's own source as its caption");
+    assert!(index.contains("step 3b (swap P and Q)"), "{index}");
+    // A folder with nothing to draw is an error, and writes nothing.
+    let empty = dir.join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let out = chiaro_in(&dir, &["figures", "--cases", "empty", "-o", "none"]);
+    assert_eq!(code(&out), 2, "{}", stderr(&out));
+    assert!(stderr(&out).contains("no case there has a figure"), "{}", stderr(&out));
+    assert!(!dir.join("none").exists());
 }

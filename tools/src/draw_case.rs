@@ -31,8 +31,11 @@ pub struct DrawArgs {
 /// Draws the case into the PNG; nothing is written when the figure cannot be drawn.
 pub fn run(args: DrawArgs) -> Result<ExitCode> {
     let case = load_case(&args.case)?;
-    let canvas =
+    let mut canvas =
         figs::draw_case_at(&case, args.step, args.level).with_context(|| args.case.display().to_string())?;
+    if let Some(warning) = figs::warn_if_failing(&mut canvas, &case) {
+        eprintln!("warning: {}: {warning}", args.case.display());
+    }
     write_png(&args.output, &canvas)?;
     println!("wrote {}", args.output.display());
     Ok(ExitCode::SUCCESS)

@@ -20,11 +20,15 @@ pub struct FiguresArgs {
     /// The folder to write the figures into.
     #[arg(short, long, default_value = "figures")]
     pub output: PathBuf,
+    /// Draw the cases of this folder (one's own worked examples) instead of the lecture set:
+    /// a figure per case whose family has one, each captioned with the case's source.
+    #[arg(long)]
+    pub cases: Option<PathBuf>,
 }
 
 impl Default for FiguresArgs {
     fn default() -> Self {
-        FiguresArgs { output: PathBuf::from("figures") }
+        FiguresArgs { output: PathBuf::from("figures"), cases: None }
     }
 }
 
@@ -38,6 +42,10 @@ struct Written {
 
 /// Replays the corpus (a failure stops here with its exit code), then writes the figures.
 pub fn run(args: FiguresArgs) -> Result<ExitCode> {
+    if let Some(cases) = &args.cases {
+        write_cases(cases, &args.output)?;
+        return Ok(ExitCode::SUCCESS);
+    }
     let code = replay::replay(replay::ReplayArgs::default())?;
     if code != ExitCode::SUCCESS {
         return Ok(code);
@@ -82,6 +90,50 @@ pub fn write_all(dir: &Path) -> Result<()> {
     eprintln!();
     for w in &written {
         println!("wrote {}", dir.join(&w.file).display());
+    }
+    let index = dir.join("index.html");
+    write_bytes(&index, index_html(&written).as_bytes())?;
+    println!("wrote {}", index.display());
+    Ok(())
+}
+
+/// Draws every case under `cases` whose family has a figure into `dir`, with an index; a
+/// case that does not pass is drawn with a warning on it and on standard error, a case whose
+/// family has no figure is named and skipped. A folder with no case to draw is an error.
+pub fn write_cases(cases: &Path, dir: &Path) -> Result<()> {
+    let paths = chiaro::corpus::discover(cases)
+        .with_context(|| format!("cannot read the folder of cases {}", cases.display()))?;
+    let mut drawn = Vec::new();
+    for path in &paths {
+        let case = load_case(path)?;
+        match figs::draw_case(&case, None) {
+            Ok(mut canvas) => {
+                if let Some(w) = figs::warn_if_failing(&mut canvas, &case) {
+                    eprintln!("warning: {}: {w}", path.display());
+                }
+                let rel = path.strip_prefix(cases).unwrap_or(path);
+                let stem = rel.with_extension("").display().to_string().replace(['/', '\\'], "-");
+                drawn.push((
+                    format!("{stem}.png"),
+                    stem.replace('-', " "),
+                    case.source().to_string(),
+                    canvas,
+                ));
+            }
+            Err(e) => eprintln!("{}: no figure: {e:#}", path.display()),
+        }
+    }
+    if drawn.is_empty() {
+        anyhow::bail!("{}: no case there has a figure ({} cases read)", cases.display(), paths.len());
+    }
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create the folder {}", dir.display()))?;
+    let mut written = Vec::new();
+    for (file, title, source, canvas) in drawn {
+        write_png(&dir.join(&file), &canvas)?;
+        println!("wrote {}", dir.join(&file).display());
+        let section = crate::draw::frame::section(&source);
+        let section = section.strip_prefix("Source: ").unwrap_or(&section).to_string();
+        written.push(Written { file, title, section, caption: source });
     }
     let index = dir.join("index.html");
     write_bytes(&index, index_html(&written).as_bytes())?;

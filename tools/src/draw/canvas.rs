@@ -109,6 +109,20 @@ impl Canvas {
         self.fill_path(path(points, true), colour);
     }
 
+    /// A filled polygon without anti-aliasing: tiles of a surface laid edge to edge (the colour
+    /// solids' faces), which anti-aliasing would leave with faint seams between them.
+    pub fn fill_tile(&mut self, points: &[(f32, f32)], colour: Rgb) {
+        if let Some(path) = path(points, true) {
+            self.pixmap.fill_path(
+                &path,
+                &paint(colour, false),
+                FillRule::Winding,
+                Transform::identity(),
+                None,
+            );
+        }
+    }
+
     /// A polygon's outline.
     pub fn stroke_polygon(&mut self, points: &[(f32, f32)], colour: Rgb, width: f32, dash: Option<f32>) {
         self.stroke_path(path(points, true), colour, width, dash);
@@ -226,6 +240,35 @@ impl Canvas {
         let b = Bounds::new(x0, y0, x0 + w, y0 + h);
         self.record(s, b);
         b
+    }
+
+    /// A boxed label beside the point `at`: the first of a ring of places round it (right,
+    /// above, left, below and between, near then farther) whose box stays inside `area` and
+    /// overlaps no text drawn so far; the nearest place when none is free. Returns its box.
+    pub fn label_near(&mut self, s: &str, at: (f32, f32), style: Style, area: &Bounds) -> Bounds {
+        let mut places = Vec::new();
+        for r in [22.0f32, 36.0, 54.0, 76.0] {
+            for k in 0..8 {
+                let a = (k as f32 * 45.0 - 45.0).to_radians();
+                let (dx, dy) = (a.cos(), -a.sin());
+                let align = if dx > 0.3 {
+                    Align::Left
+                } else if dx < -0.3 {
+                    Align::Right
+                } else {
+                    Align::Centre
+                };
+                places.push((at.0 + r * dx, at.1 + r * dy * 0.9, align));
+            }
+        }
+        let taken: Vec<Bounds> = self.labels.iter().map(|l| l.bounds).collect();
+        let mark = Bounds::around(at, 8.0);
+        let free = |p: &(f32, f32, Align)| {
+            let b = label_bounds(s, p.0, p.1, p.2, style);
+            b.within(area) && !b.overlaps(&mark) && !taken.iter().any(|t| t.overlaps(&b))
+        };
+        let p = places.iter().copied().find(free).unwrap_or(places[0]);
+        self.label_boxed(s, p.0, p.1, p.2, style)
     }
 
     fn record(&mut self, s: &str, bounds: Bounds) {

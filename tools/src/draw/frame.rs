@@ -20,16 +20,20 @@ pub fn title(canvas: &mut Canvas, title: &str, section: &str) {
     // A long title or section line is set smaller rather than cut off at the edges.
     let room = canvas.width() as f32 - 40.0;
     canvas.text(title, cx, 62.0, Align::Centre, text::fitted(title, Style::new(TITLE, INK).bold(), room));
-    let line = format!("Notes: {section}");
+    // A case's source that is not the notes says so ("Source: …", from [`section`]).
+    let line =
+        if section.starts_with("Source: ") { section.to_string() } else { format!("Notes: {section}") };
     canvas.text(&line, cx, 106.0, Align::Centre, text::fitted(&line, Style::new(SMALL + 2.0, MUTED), room));
 }
 
-/// A case's `source` as a section of the notes: without a leading "notes, " (the frame says
-/// "Notes:") nor a trailing "; hand calculation ..." (the arithmetic is the case file's).
-pub fn section(source: &str) -> &str {
-    let s = source.strip_prefix("notes, ").unwrap_or(source);
+/// A case's `source` as the line under its figure's title: a section of the notes without
+/// the leading "notes, " (the frame says "Notes:") nor a trailing "; hand calculation ..."
+/// (the arithmetic is the case file's); any other source (a book, one's own calculation)
+/// as it is, after "Source: ".
+pub fn section(source: &str) -> String {
+    let Some(s) = source.strip_prefix("notes, ") else { return format!("Source: {source}") };
     match s.find("; hand calculation") {
-        Some(i) if i > 0 => &s[..i],
-        _ => s,
+        Some(i) if i > 0 => s[..i].to_string(),
+        _ => s.to_string(),
     }
 }

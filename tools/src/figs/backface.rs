@@ -285,7 +285,7 @@ pub fn draw(c: &mut Canvas, case: &BackFaceCase, steps: &[Step], step: Option<us
         Some(n) => format!("Back-face detection: N·V > 0 keeps a face (up to step {n})"),
         None => "Back-face detection: N·V > 0 keeps a face".to_string(),
     };
-    frame::title(c, &title, frame::section(&case.source));
+    frame::title(c, &title, &frame::section(&case.source));
     c.text(&form_line(first.form, &scene), 625.0, TOP + 22.0, Align::Centre, Style::new(SMALL - 2.0, MUTED));
     if let Some(line) = viewer_line(first) {
         c.text(&line, 625.0, TOP + 52.0, Align::Centre, Style::new(SMALL - 4.0, INK));

@@ -14,14 +14,14 @@ use crate::draw::text::{Style, Weight};
 use crate::draw::{Align, Canvas};
 
 /// The hexcone's colour at (H, S, V), hue in degrees, by the library's conversion.
-fn hsv(h: f64, s: f64, v: f64) -> Rgb {
+pub(crate) fn hsv(h: f64, s: f64, v: f64) -> Rgb {
     let c = chiaro::colour::Hsv::new(h.rem_euclid(360.0), s, v).to_rgb(&mut NoTrace);
     Rgb::from_unit(c.r, c.g, c.b)
 }
 
 /// The double hexcone's colour at (H, L, S), the standard hue origin (red at 0°), by the
 /// library's conversion.
-fn hls(h: f64, l: f64, s: f64) -> Rgb {
+pub(crate) fn hls(h: f64, l: f64, s: f64) -> Rgb {
     let c = chiaro::colour::Hls::new(h.rem_euclid(360.0), l, s).to_rgb(HueOrigin::Standard, &mut NoTrace);
     Rgb::from_unit(c.r, c.g, c.b)
 }
@@ -179,7 +179,7 @@ pub fn cube(c: &mut Canvas, which: Cube) {
 
 /// The distance from the centre of a hexagon with vertices at 0°, 60°, ... and circumradius
 /// `r` to its edge, in the direction `deg`.
-fn hex_radius(r: f64, deg: f64) -> f64 {
+pub(crate) fn hex_radius(r: f64, deg: f64) -> f64 {
     let t = deg.rem_euclid(60.0) - 30.0;
     r * 30f64.to_radians().cos() / t.to_radians().cos()
 }

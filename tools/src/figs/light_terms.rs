@@ -99,7 +99,7 @@ pub fn draw(c: &mut Canvas, case: &IlluminateCase, steps: &[Step], step: Option<
         Some(n) => format!("The illumination model's terms, after step {n}"),
         None => "The illumination model's terms".to_string(),
     };
-    frame::title(c, &title, frame::section(&case.source));
+    frame::title(c, &title, &frame::section(&case.source));
     let top_sum = points
         .iter()
         .flat_map(|p| (0..3).map(move |ch| p.terms.iter().map(|t| t.1[ch]).sum::<f64>()))

@@ -7,14 +7,21 @@
 
 pub mod backface;
 pub mod cie;
+pub mod cie_case;
 pub mod colour;
+pub mod colour_case;
 pub mod halftone;
 pub mod illumination;
 pub mod light_terms;
+pub mod lit_sphere;
+pub mod motion_case;
 pub mod painter;
 pub mod shade;
+pub mod solids;
+pub mod warn_geometry;
 pub mod warnock;
 pub mod warnock_relations;
+pub mod yiq;
 pub mod zbuffer;
 
 #[cfg(test)]
@@ -60,6 +67,27 @@ pub fn builtin() -> Vec<Figure> {
     use colour::Cube;
     vec![
         Figure {
+            file: "cie-colour-matching-functions.png",
+            title: "The CIE colour-matching functions",
+            section: "CIE Chromaticity Diagram (the standard primaries X, Y, Z, defined with positive colour-matching functions)",
+            caption: "x̄(λ), ȳ(λ) and z̄(λ) of the CIE 1931 2° observer, 360 to 830 nm: the amounts of the three imaginary primaries that match unit power of each wavelength. None is negative, which is why the CIE chose these primaries; ȳ is the eye's luminous efficiency, so Y is the luminance.",
+            draw: cie::matching,
+        },
+        Figure {
+            file: "cie-chromaticity-diagram.png",
+            title: "The CIE chromaticity diagram",
+            section: "CIE Chromaticity Diagram; RGB Colour Model (the table of primaries)",
+            caption: "The spectral locus of the CIE 1931 2° observer labelled in nanometres, closed by the purple line; Illuminant C; the gamuts of the CIE RGB (vertices R, G, B; its edges lie along the locus and close to the purple line) and NTSC primaries from the notes' table; the dominant wavelength of O, found by drawing from C through O to the locus; and a complementary pair D, E on a line through C.",
+            draw: cie::diagram,
+        },
+        Figure {
+            file: "cie-dominant-purity.png",
+            title: "Dominant wavelength, purity and the purple line",
+            section: "CIE Chromaticity Diagram (dominant wavelength and purity; the purple line is not part of the spectrum)",
+            caption: "The ray from the white C through a colour O meets the spectral locus at P: the dominant wavelength of O, and its purity is the ratio of the distances CO / CP. The ray through Q meets the purple line instead, which is not spectral, so Q has no dominant wavelength: it is named by its complementary wavelength, where the ray backwards through C meets the locus.",
+            draw: cie::dominance,
+        },
+        Figure {
             file: "colour-rgb-cube.png",
             title: "The RGB colour cube",
             section: "Colour Models, RGB Colour Model",
@@ -72,6 +100,20 @@ pub fn builtin() -> Vec<Figure> {
             section: "Colour Models, CMY colour Model",
             caption: "The same cube with white at the origin and black at (1, 1, 1): colours are what is subtracted from white, (C, M, Y) = (1, 1, 1) − (R, G, B).",
             draw: |c| colour::cube(c, Cube::Cmy),
+        },
+        Figure {
+            file: "colour-yiq-luminance.png",
+            title: "YIQ: the luminance of the hues",
+            section: "Colour Models (YIQ, used for broadcast TV colour systems)",
+            caption: "The full hues in a strip, and under it each hue's luminance Y as the grey a black-and-white television shows: yellow is light, blue dark. The chart gives Y and the two chrominance signals I and Q against the hue, all from the NTSC RGB-to-YIQ matrix.",
+            draw: yiq::luminance,
+        },
+        Figure {
+            file: "colour-hsv-hexcone-3d.png",
+            title: "The HSV hexcone in three dimensions",
+            section: "Colour Models, HSV Colour Model (the hexcone)",
+            caption: "The hexcone seen from above and in front, each face in the colours its points stand for: V runs up the axis from the black apex (V = 0) to the top hexagon (V = 1), where white sits on the axis; S runs from 0 on the axis to 1 on the sides; H is the angle about the axis, red at 0°.",
+            draw: solids::hsv_figure,
         },
         Figure {
             file: "colour-hsv-hexcone-top.png",
@@ -88,6 +130,13 @@ pub fn builtin() -> Vec<Figure> {
             draw: colour::hsv_section,
         },
         Figure {
+            file: "colour-hls-double-hexcone-3d.png",
+            title: "The HLS double hexcone in three dimensions",
+            section: "Colour Models, HLS Colour Model (the double hexcone)",
+            caption: "Two hexcones base to base: lightness L runs up the axis from black (L = 0) to white (L = 1), the full hues lie on the shared rim at L = 0.5 and S = 1; hue angles as Tektronix defines them, blue at 0°, magenta 60°, red 120°.",
+            draw: solids::hls_figure,
+        },
+        Figure {
             file: "colour-hls-double-hexcone.png",
             title: "The HLS double hexcone (Tektronix)",
             section: "Colour Models, HLS Colour Model",
@@ -95,11 +144,11 @@ pub fn builtin() -> Vec<Figure> {
             draw: colour::hls_double,
         },
         Figure {
-            file: "cie-chromaticity-diagram.png",
-            title: "The CIE chromaticity diagram",
-            section: "CIE Chromaticity Diagram; RGB Colour Model (the table of primaries)",
-            caption: "The spectral locus of the CIE 1931 2° observer labelled in nanometres, closed by the purple line; Illuminant C; the gamuts of the CIE RGB and NTSC primaries from the notes' table; the dominant wavelength of O, found by drawing from C through O to the locus; and a complementary pair D, E on a line through C.",
-            draw: cie::diagram,
+            file: "light-lambert-diffuse.png",
+            title: "Diffuse reflection: Lambert's cos θ",
+            section: "Illumination Models, Diffuse illumination (Reflection); point and distributed light sources",
+            caption: "The diffuse term kd·Ip·cos θ against the angle θ between the normal and the light, computed by the illumination model at one point; and a white sphere lit by a point source beside the same sphere lit by a distributed source of the same intensity, whose samples soften the edge where the surface turns away from the light.",
+            draw: lit_sphere::lambert,
         },
         Figure {
             file: "light-phong-geometry.png",
@@ -116,6 +165,13 @@ pub fn builtin() -> Vec<Figure> {
             draw: illumination::cos_n,
         },
         Figure {
+            file: "light-sphere-term-by-term.png",
+            title: "A lit sphere built up term by term",
+            section: "Illumination Models (ambient, diffuse and specular reflection; several light sources; the Phong exponent n)",
+            caption: "A white sphere evaluated by the illumination model at every pixel: ambient light alone is flat; adding the diffuse term of one light shows the shape; the specular term adds the highlight; a second light adds its own diffuse and specular terms. Below, the same light on a rough surface (small n: a wide, dim highlight) and on a shiny one (large n: a small, sharp one).",
+            draw: lit_sphere::terms,
+        },
+        Figure {
             file: "light-warn-falloff.png",
             title: "The Warn spotlight's fall-off",
             section: "Illumination Models, Warn Model",
@@ -123,25 +179,11 @@ pub fn builtin() -> Vec<Figure> {
             draw: illumination::warn_falloff,
         },
         Figure {
-            file: "halftone-ramp-every-method.png",
-            title: "A grey ramp halftoned by every method",
-            section: "Halftone Shading (2×2 and 3×3 pixel patterns; compared with ordered dither and error diffusion)",
-            caption: "The same 96×6 grey ramp through the notes' 2×2 and 3×3 pixel patterns (the image grows 2× and 3×), Bayer's ordered dither of 2×2, 4×4 and 8×8, and Floyd–Steinberg error diffusion, drawn at the same width (a pixel on is white, off a black printed dot); the eye's average, modelled by a Gaussian blur, is compared with the input's at the right.",
-            draw: halftone::ramp,
-        },
-        Figure {
-            file: "hidden-warnock-subdivision.png",
-            title: warnock::TITLE,
-            section: "Area Subdivision (Warnock): the four relations, the cases, subdivision into four",
-            caption: "Warnock's algorithm on a built-in scene of three polygons (B far, T nearer, R nearest) on 16 × 16 pixels: each area is classified against every polygon still in play (surrounding, intersecting, contained, disjoint); an area that one of the notes' cases settles is a leaf, coloured by that case; any other is split into four, down to single pixels, which take the nearest polygon at their centre. The framed level lists each polygon's relation.",
-            draw: warnock::builtin,
-        },
-        Figure {
-            file: "hidden-warnock-four-relations.png",
-            title: "Warnock's four relations of a polygon to an area",
-            section: "Area Subdivision (Warnock): the four relationships",
-            caption: "One polygon against one area of interest in each panel, classified by the same test Warnock's subdivision applies: (a) surrounding, it encloses the area; (b) overlapping or intersecting, partly inside and partly outside; (c) inside or contained; (d) outside or disjoint.",
-            draw: warnock_relations::draw,
+            file: "light-warn-geometry.png",
+            title: "The Warn spotlight's geometry",
+            section: "Illumination Models, Warn Model (the central direction, cosⁿ φ, the flaps)",
+            caption: "A side view of the plane through a Warn spotlight: its central direction L, the cone beyond which it sends no light, the two flaps that bound the lit region, and at every point the factor cosⁿ φ it sends there, φ the angle from L, as the model computes it.",
+            draw: warn_geometry::draw,
         },
         Figure {
             file: "shade-gouraud-triangle.png",
@@ -156,6 +198,27 @@ pub fn builtin() -> Vec<Figure> {
             section: "Phong Shading (the normals interpolated, renormalised at each pixel, then the model)",
             caption: "The same triangle shaded by Phong's method: the vertex normals (arrows: their x and y on the screen) are interpolated down the edges and along each span, renormalised at each pixel, and the model is evaluated there, so the highlight inside the triangle appears. The plot shows the interpolated normal's x along the framed span, linear from A to B, and its length |N| at each pixel: below 1 all along the span, A and B included, since they are themselves interpolated down the edges; only at a vertex is |N| = 1.",
             draw: shade::builtin_phong,
+        },
+        Figure {
+            file: "halftone-ramp-every-method.png",
+            title: "A grey ramp halftoned by every method",
+            section: "Halftone Shading (2×2 and 3×3 pixel patterns; compared with ordered dither and error diffusion)",
+            caption: "The same 96×6 grey ramp through the notes' 2×2 and 3×3 pixel patterns (the image grows 2× and 3×), Bayer's ordered dither of 2×2, 4×4 and 8×8, and Floyd–Steinberg error diffusion, drawn at the same width (a pixel on is white, off a black printed dot); the eye's average, modelled by a Gaussian blur, is compared with the input's at the right.",
+            draw: halftone::ramp,
+        },
+        Figure {
+            file: "hidden-warnock-four-relations.png",
+            title: "Warnock's four relations of a polygon to an area",
+            section: "Area Subdivision (Warnock): the four relationships",
+            caption: "One polygon against one area of interest in each panel, classified by the same test Warnock's subdivision applies: (a) surrounding, it encloses the area; (b) overlapping or intersecting, partly inside and partly outside; (c) inside or contained; (d) outside or disjoint.",
+            draw: warnock_relations::draw,
+        },
+        Figure {
+            file: "hidden-warnock-subdivision.png",
+            title: warnock::TITLE,
+            section: "Area Subdivision (Warnock): the four relations, the cases, subdivision into four",
+            caption: "Warnock's algorithm on a built-in scene of three polygons (B far, T nearer, R nearest) on 16 × 16 pixels: each area is classified against every polygon still in play (surrounding, intersecting, contained, disjoint); an area that one of the notes' cases settles is a leaf, coloured by that case; any other is split into four, down to single pixels, which take the nearest polygon at their centre. The framed level lists each polygon's relation.",
+            draw: warnock::builtin,
         },
     ]
 }
@@ -258,11 +321,55 @@ pub const CASES: &[CaseFigure] = &[
         title: "Phong shading: a normal interpolated down an edge",
         caption: "Phong's step 2 down one edge: N₁ = (0.6, 0, −0.8) at y = 2 and N₂ = (−0.6, 0, −0.8) at y = 10 are interpolated at the rows' centre lines; the interpolated normal is shorter than 1 between the ends (0.80 at row 5), so it is renormalised before the model is evaluated.",
     },
+    CaseFigure {
+        case: "motion/geometric/ease-in-out.ron",
+        file: "motion-geometric-keyframes.png",
+        title: "Geometric motion: keyframes interpolated",
+        caption: "An object given by its positions at key times: between the keys the motion interpolates, here easing in and out, so the object starts and stops gently; the dots are its positions at the case's times.",
+    },
+    CaseFigure {
+        case: "motion/kinematic/constant-acceleration.ron",
+        file: "motion-kinematic.png",
+        title: "Kinematic motion: position, velocity and acceleration",
+        caption: "Objects given in closed form by position, velocity and acceleration: the ball's constant acceleration bends its path into a parabola, x = x₀ + v₀t + ½at²; the cart moves at a constant velocity. The dots are their positions at the case's times.",
+    },
+    CaseFigure {
+        case: "motion/physical/projectile-rk4.ron",
+        file: "motion-physical-projectile.png",
+        title: "Physical motion: a projectile under gravity",
+        caption: "An object given by its mass and the forces on it, integrated step by step (the fourth-order Runge–Kutta method): a projectile's path; the dots are its positions at the case's times.",
+    },
+    CaseFigure {
+        case: "motion/procedural/orbit-follow-keep-distance.ron",
+        file: "motion-procedural-rules.png",
+        title: "Procedural motion: rules relating objects",
+        caption: "Objects moved by rules relating each to another: one orbits, one follows, one keeps its distance; each path is what the rule makes of its target's path.",
+    },
 ];
 
 /// The families `draw` can show, for the error message.
-pub const DRAWN: &str =
-    "Illuminate, ZBuffer, Halftone, BackFace, Painter, Warnock, VertexNormal, GouraudSpan, PhongEdge";
+pub const DRAWN: &str = "Illuminate, ZBuffer, Halftone, BackFace, Painter, Warnock, VertexNormal, GouraudSpan, \
+     PhongEdge, ColourConvert, ColourComplement, ColourMix, ColourName, Motion and the Cie cases";
+
+/// When `case` does not pass its replay: a warning across the top of the figure (so a slide
+/// never shows a failing case as if it were right) and the same as text for the terminal.
+pub fn warn_if_failing(c: &mut Canvas, case: &Case) -> Option<String> {
+    let verdict = case.replay();
+    let first = verdict.failures.first()?;
+    let more = verdict.failures.len() - 1;
+    let text = if more > 0 {
+        format!("this case does not pass: {first} (and {more} more)")
+    } else {
+        format!("this case does not pass: {first}")
+    };
+    let style = crate::draw::text::fitted(
+        &text,
+        crate::draw::text::Style::new(18.0, crate::draw::palette::ACCENT).bold(),
+        1560.0,
+    );
+    c.text(&text, 20.0, 22.0, crate::draw::Align::Left, style);
+    Some(text)
+}
 
 /// A number for a figure: `decimals` places at most, no trailing zeros, a true minus sign.
 pub fn num(v: f64, decimals: usize) -> String {
@@ -291,6 +398,22 @@ pub fn draw_case_at(case: &Case, step: Option<usize>, level: Option<u32>) -> Res
     if level.is_some() && !matches!(case, Case::Warnock(_)) {
         bail!("--level: only a Warnock figure has levels (this is a {} case)", case.algorithm());
     }
+    // A colour or CIE case: its answer in its model's solid or on the diagram.
+    let mut c = Canvas::new(WIDTH, HEIGHT);
+    if let Some(drawn) = colour_case::draw(&mut c, case).or_else(|| cie_case::draw(&mut c, case)) {
+        if step.is_some() {
+            bail!("--step: the figure of a {} case shows its answer, not its steps", case.algorithm());
+        }
+        drawn?;
+        return Ok(c);
+    }
+    if let Case::Motion(m) = case {
+        if step.is_some() {
+            bail!("--step: the figure of a Motion case shows its paths, not its steps");
+        }
+        motion_case::draw(&mut c, m)?;
+        return Ok(c);
+    }
     let steps = case.trace().map_err(|e| anyhow::anyhow!("the run failed: {e}"))?;
     if steps.is_empty() {
         bail!("the {} case's trace is empty: there is nothing to draw", case.algorithm());
@@ -302,7 +425,6 @@ pub fn draw_case_at(case: &Case, step: Option<usize>, level: Option<u32>) -> Res
         Some(n) => &steps[..=n],
         None => &steps[..],
     };
-    let mut c = Canvas::new(WIDTH, HEIGHT);
     match case {
         Case::Illuminate(ill) => light_terms::draw(&mut c, ill, shown, step)?,
         Case::ZBuffer(z) => zbuffer::draw(&mut c, z, shown, step)?,
@@ -312,7 +434,7 @@ pub fn draw_case_at(case: &Case, step: Option<usize>, level: Option<u32>) -> Res
         Case::Warnock(w) => {
             let scene =
                 chiaro::scene::Scene::from_spec(&w.scene).map_err(|e| anyhow::anyhow!("scene: {e}"))?;
-            frame::title(&mut c, &warnock::title(step), frame::section(&w.source));
+            frame::title(&mut c, &warnock::title(step), &frame::section(&w.source));
             warnock::draw(&mut c, &scene, shown, level)?
         }
         Case::GouraudSpan(g) => shade::draw_gouraud_span(&mut c, g, shown, step)?,

@@ -322,6 +322,12 @@ fn layout(
 /// round it that overlaps none of the `taken` marks and stays in the grid.
 fn clear_of(g: &Grid, want: (f32, f32), taken: &[Bounds], name: &str) -> (f32, f32) {
     let area = g.bounds().grow(RADIUS);
+    // A piece that lies off the viewport still gets its number on the picture, at the edge
+    // nearest to it.
+    let want = (
+        want.0.clamp(area.x0 + RADIUS + 3.0, (area.x1 - RADIUS - 3.0).max(area.x0 + RADIUS + 3.0)),
+        want.1.clamp(area.y0 + RADIUS + 3.0, (area.y1 - RADIUS - 40.0).max(area.y0 + RADIUS + 3.0)),
+    );
     let boxes = |p: (f32, f32)| {
         let (nx, ny) = name_at(p);
         [Bounds::around(p, RADIUS + 3.0), text_mid_bounds(name, nx, ny, Align::Centre, NAME).grow(2.0)]
@@ -411,7 +417,7 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
         Some(n) => format!("The painter's algorithm, up to step {n}"),
         None => "The painter's algorithm: the depth sort".to_string(),
     };
-    frame::title(c, &title, frame::section(&case.source));
+    frame::title(c, &title, &frame::section(&case.source));
     let g = grid(w, h);
     g.draw(c, Some(RULE), |i, j| {
         let k = owner[j * w as usize + i];

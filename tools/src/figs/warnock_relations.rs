@@ -54,7 +54,7 @@ pub fn classified() -> Vec<(&'static str, Vec<DVec3>, Relation)> {
 
 /// The figure: four panels side by side.
 pub fn draw(c: &mut Canvas) {
-    let (left, top, w, h) = (30.0f32, TOP + 60.0, 385.0f32, 560.0f32);
+    let (left, top, w, h) = (30.0f32, TOP + 60.0, 385.0f32, 470.0f32);
     // One scale for all four panels: the box of every polygon and the area.
     let (lo, hi) = ((-1.5, -1.5), (12.5, 9.5));
     for (k, (id, v, rel)) in classified().into_iter().enumerate() {

@@ -137,7 +137,7 @@ pub fn draw(c: &mut Canvas, case: &ZBufferCase, steps: &[Step], step: Option<usi
         Some(n) => format!("The z-buffer after each polygon, up to step {n}"),
         None => "The z-buffer after each polygon".to_string(),
     };
-    frame::title(c, &title, frame::section(&case.source));
+    frame::title(c, &title, &frame::section(&case.source));
     let grids = layout(w, h, shown.len());
     let labels = grids[0].cell >= 30;
     for (grid, stage) in grids.iter().zip(&shown) {
@@ -167,14 +167,20 @@ pub fn draw(c: &mut Canvas, case: &ZBufferCase, steps: &[Step], step: Option<usi
         chiaro::scene::DepthConvention::NearIsSmall => "z < stored",
     };
     entries.push(Entry::new(ACCENT, Swatch::Square, format!("replaced in this pass ({test})")));
-    let (lw, _) = legend::measure(&entries, SMALL);
     let below = grids[0].y as f32 + grids[0].height() as f32 + LABEL * 2.6;
-    legend::draw(c, &entries, (1600.0 - lw) / 2.0, below, SMALL);
+    // Smaller type when the grids leave little room above the last line.
+    let mut size = SMALL;
+    while size > 14.0 && below + legend::measure(&entries, size).1 > 955.0 {
+        size -= 2.0;
+    }
+    let (lw, _) = legend::measure(&entries, size);
+    legend::draw(c, &entries, (1600.0 - lw) / 2.0, below, size);
+    let convention = match case.scene.depth {
+        chiaro::scene::DepthConvention::NearIsLarge => "a nearer point has a larger z",
+        chiaro::scene::DepthConvention::NearIsSmall => "a nearer point has a smaller z",
+    };
     c.text(
-        &format!(
-            "depth convention {:?}; each cell shows the stored depth at the pixel's centre",
-            case.scene.depth
-        ),
+        &format!("{convention}; each cell shows the stored depth at the pixel's centre"),
         800.0,
         985.0,
         Align::Centre,

@@ -43,7 +43,7 @@ pub fn draw_phong_edge(
         Some(n) => format!("Phong: a normal down an edge, up to step {n}"),
         None => "Phong: the normal interpolated down an edge".into(),
     };
-    frame::title(c, &title, frame::section(&case.source));
+    frame::title(c, &title, &frame::section(&case.source));
     let (y1, y2) = (case.y1, case.y2);
     let ylo = y1.min(y2).min(rows.iter().map(|r| r.0 as f64).fold(f64::INFINITY, f64::min)) - 0.5;
     let yhi = y1.max(y2).max(rows.iter().map(|r| r.0 as f64 + 1.0).fold(f64::NEG_INFINITY, f64::max)) + 0.5;
@@ -61,18 +61,29 @@ pub fn draw_phong_edge(
         items.push((format!("row {row}, y = {row}.5"), *row as f64 + 0.5, *interp, *length, *unit));
     }
     items.push((format!("N₂ at y₂ = {}", num(y2, 2)), y2, n2, 1.0, n2));
-    for (k, (name, y, ..)) in items.iter().enumerate() {
+    // The samples' names in their order down the edge, each at least a line below the one
+    // before (a row's centre line can lie next to an end), joined to its dot when moved.
+    let mut order: Vec<usize> = (0..items.len()).collect();
+    order.sort_by(|a, b| items[*a].1.total_cmp(&items[*b].1));
+    let mut last = f32::NEG_INFINITY;
+    for k in order {
+        let (name, y, ..) = &items[k];
         let p = ypx(*y);
         let end = k == 0 || k == items.len() - 1;
         c.disc((ex, p), if end { 8.0 } else { 6.0 }, if end { NORMAL } else { ACCENT });
         let letter = char::from(b'a' + k as u8).to_string();
+        let ly = p.max(last + 30.0);
+        if ly > p + 1.0 {
+            c.line((ex - 8.0, p), (ex - 18.0, ly), MUTED, 1.5);
+        }
         c.label_boxed(
             &format!("({letter}) {name}"),
             ex - 18.0,
-            p,
+            ly,
             Align::Right,
             Style::new(SMALL - 6.0, INK).bold(),
         );
+        last = ly;
     }
     // One diagram per sample: the unit circle, N (x right, −z up) and N / |N|.
     let cols = items.len().min(4);
@@ -123,17 +134,12 @@ pub fn draw_phong_edge(
     let style = Style::new(SMALL - 4.0, INK);
     c.text("N = (y − y₂)/(y₁ − y₂)·N₁ + (y₁ − y)/(y₁ − y₂)·N₂", tx, ty, Align::Left, style.bold());
     if let Some((row, start, stepv)) = edge {
-        c.text(
-            &format!(
-                "incrementally from row {row}: N = {}, then {} per scan line",
-                vec3(&start, 4),
-                vec3(&stepv, 4)
-            ),
-            tx,
-            ty + 32.0,
-            Align::Left,
-            style,
+        let line = format!(
+            "incrementally from row {row}: N = {}, then {} per scan line",
+            vec3(&start, 4),
+            vec3(&stepv, 4)
         );
+        c.text(&line, tx, ty + 32.0, Align::Left, crate::draw::text::fitted(&line, style, 1580.0 - tx));
     }
     c.text(
         "between the ends |N| < 1: renormalise before the model",

@@ -13,7 +13,7 @@ use crate::draw::canvas::label_bounds;
 use crate::draw::cells::{Cell, Grid};
 use crate::draw::frame::{SMALL, TOP};
 use crate::draw::legend::{self, Entry, Swatch};
-use crate::draw::palette::{ACCENT, INK, MUTED, NORMAL, RULE, Rgb, WHITE};
+use crate::draw::palette::{ACCENT, INK, MUTED, NORMAL, RULE, Rgb};
 use crate::draw::place::{self, Bounds};
 use crate::draw::text::Style;
 use crate::draw::{Align, Canvas};
@@ -414,13 +414,15 @@ pub fn draw_polygon(c: &mut Canvas, scene: &Scene, steps: &[Step], method: Metho
         }
         let size = SMALL - 8.0;
         let (lw, lh) = legend::measure(&entries, size);
-        legend::draw(c, &entries, 1580.0 - lw, TOP + 570.0 - lh - 10.0, size);
+        // Its foot just above the span's chart, clear of the steps written above it.
+        legend::draw(c, &entries, 1580.0 - lw, TOP + 586.0 - lh, size);
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::draw::palette::WHITE;
 
     /// The built-in triangle shaded by `method`: its trace, its figure and its grid.
     fn builtin_drawn(method: Method) -> (Vec<Step>, Canvas, Grid) {

@@ -155,7 +155,7 @@ pub fn draw_gouraud_span(
         Some(n) => format!("A Gouraud span, up to step {n}"),
         None => "A Gouraud span: from A to B by the gradient".into(),
     };
-    frame::title(c, &title, frame::section(&case.source));
+    frame::title(c, &title, &frame::section(&case.source));
     let ((a_x, a_s), (b_x, b_s)) = (case.a, case.b);
     let points: Vec<Sample> = samples
         .iter()

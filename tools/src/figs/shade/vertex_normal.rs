@@ -74,7 +74,7 @@ pub fn draw_vertex_normal(
         Some(n) => format!("The vertex normal N_V, up to step {n}"),
         None => "The vertex normal N_V = ΣNᵢ / |ΣNᵢ|".into(),
     };
-    frame::title(c, &title, frame::section(&case.source));
+    frame::title(c, &title, &frame::section(&case.source));
     // An oblique projection: x right, y down the screen (the screen frame), z back at 30°.
     let o = (560.0f32, 560.0f32);
     let s = 300.0f32;

@@ -1,0 +1,110 @@
+//! The figure of a `Motion` case (notes, Motion: geometric, kinematic, physical and procedural
+//! specification): each object's path over the case's time span, sampled from the library's
+//! own rig (keyframes interpolated, kinematics in closed form, physics integrated, rules
+//! applied), its position at each of the case's times marked and labelled with the time.
+
+use anyhow::{Result, anyhow};
+use chiaro::corpus::cases::motion::MotionCase;
+use chiaro::motion::Motion;
+use chiaro::motion::rig::Rig;
+use chiaro::trace::NoTrace;
+
+use crate::draw::frame::{self, SMALL, TOP};
+use crate::draw::legend::{self, Entry, Swatch};
+use crate::draw::palette::{INK, MUTED, RULE, dash, series};
+use crate::draw::place::Bounds;
+use crate::draw::text::Style;
+use crate::draw::view::{View, bounds};
+use crate::draw::{Align, Canvas};
+use crate::figs::num;
+
+/// The method of a motion, in the notes' words.
+fn method(m: Option<&Motion>) -> &'static str {
+    match m {
+        None => "at rest",
+        Some(Motion::Geometric(_)) => "geometric: keyframes interpolated",
+        Some(Motion::Kinematic(_)) => "kinematic: position, velocity, acceleration",
+        Some(Motion::Physical(_)) => "physical: mass and forces, integrated",
+        Some(Motion::Procedural(_)) => "procedural: a rule relating it to another",
+    }
+}
+
+/// How many samples of each path.
+const SAMPLES: usize = 240;
+
+/// Draws the case: the paths in the x–y plane (y down, as on the screen), the case's times
+/// marked on them.
+pub fn draw(c: &mut Canvas, case: &MotionCase) -> Result<()> {
+    let until = case.times.iter().copied().fold(0.0f64, f64::max);
+    if !until.is_finite() || case.objects.is_empty() {
+        anyhow::bail!("the case has no objects or no finite times to draw");
+    }
+    let mut rig = Rig::new(case.objects.clone(), until, "objects").map_err(|e| anyhow!("{e}"))?;
+    let n = case.objects.len();
+    let mut paths = vec![Vec::new(); n];
+    for k in 0..=SAMPLES {
+        let t = until * k as f64 / SAMPLES as f64;
+        for (i, p) in rig.frame(t, &mut NoTrace).poses.iter().enumerate() {
+            paths[i].push((p.position.x, p.position.y));
+        }
+    }
+    let mut marks = vec![Vec::new(); n];
+    let mut rig = Rig::new(case.objects.clone(), until, "objects").map_err(|e| anyhow!("{e}"))?;
+    let mut times = case.times.clone();
+    times.sort_by(f64::total_cmp);
+    for &t in &times {
+        for (i, p) in rig.frame(t, &mut NoTrace).poses.iter().enumerate() {
+            marks[i].push((t, p.position.x, p.position.y));
+        }
+    }
+    frame::title(c, "Motion: each object's path", &frame::section(&case.source));
+    let (lo, hi) = bounds(paths.iter().flatten().copied()).unwrap_or(((0.0, 0.0), (1.0, 1.0)));
+    let pad = 0.08 * (hi.0 - lo.0).max(hi.1 - lo.1).max(1e-6);
+    let rect = (90.0, TOP + 40.0, 900.0, 800.0);
+    let view = View::fit((lo.0 - pad, lo.1 - pad), (hi.0 + pad, hi.1 + pad), rect);
+    c.stroke_rect(rect.0, rect.1, rect.2, rect.3, RULE, 1.0);
+    let area = Bounds::new(rect.0, rect.1, rect.0 + rect.2, rect.1 + rect.3);
+    let mut entries = Vec::new();
+    for (i, path) in paths.iter().enumerate() {
+        let pts: Vec<(f32, f32)> = path.iter().map(|p| view.at(p.0, p.1)).collect();
+        c.polyline(&pts, series(i), 4.0, dash(i));
+        let o = &case.objects[i];
+        entries.push(Entry::new(
+            series(i),
+            if dash(i).is_some() { Swatch::Dashed } else { Swatch::Line },
+            format!("{}: {}", o.name, method(o.motion.as_ref())),
+        ));
+    }
+    for (i, ms) in marks.iter().enumerate() {
+        for (t, x, y) in ms {
+            let at = view.at(*x, *y);
+            c.disc(at, 7.0, series(i));
+            c.circle(at, 7.0, INK, 1.5);
+            c.label_near(&format!("t = {}", num(*t, 3)), at, Style::new(SMALL - 8.0, INK), &area);
+        }
+    }
+    let size = SMALL - 6.0;
+    let (_, lh) = legend::measure(&entries, size);
+    legend::draw(c, &entries, 1020.0, TOP + 40.0, size);
+    let mut y = TOP + 40.0 + lh + 40.0;
+    let style = Style::new(SMALL - 6.0, INK);
+    for (i, ms) in marks.iter().enumerate() {
+        for (t, x, yy) in ms.iter().take(6) {
+            let line =
+                format!("{} at t = {}: ({}, {})", case.objects[i].name, num(*t, 3), num(*x, 3), num(*yy, 3));
+            c.text(&line, 1020.0, y, Align::Left, crate::draw::text::fitted(&line, style, 560.0));
+            y += 26.0;
+            if y > 960.0 {
+                break;
+            }
+        }
+    }
+    c.text(
+        "x across, y down (as on the screen)",
+        rect.0,
+        rect.1 + rect.3 + 30.0,
+        Align::Left,
+        Style::new(SMALL - 6.0, MUTED),
+    );
+    Ok(())
+}
