@@ -295,12 +295,13 @@ fn layout(
         numbers.push(clear_of(g, want, &marks(&numbers, order), &piece.name));
     }
     // The outlines drawn, as points a label should rather not hide.
+    let area = g.bounds();
     let outlines: Vec<(f32, f32)> = order
         .iter()
         .flat_map(|piece| {
             let pts: Vec<(f32, f32)> = piece.vertices.iter().map(|v| at(g, v.x, v.y)).collect();
             (0..pts.len())
-                .flat_map(move |i| place::along(pts[i], pts[(i + 1) % pts.len()], 6.0))
+                .flat_map(move |i| place::along(pts[i], pts[(i + 1) % pts.len()], 6.0, &area))
                 .collect::<Vec<_>>()
         })
         .collect();

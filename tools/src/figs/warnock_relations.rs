@@ -1,9 +1,11 @@
 //! The notes' four relations of Warnock's algorithm, one panel each: one polygon against one
-//! area of interest, the relation the library's classifier (`geom::classify_rect`, the one
-//! Warnock's subdivision uses) finds, named in the notes' words. The polygons are those of the
+//! area of interest, the relation the library's classifier (`geom::AreaPolygon::classify` on
+//! the rasteriser's snapped outline, the one Warnock's subdivision uses) finds, named in the
+//! notes' words. The polygons are those of the
 //! corpus case `hidden/warnock/four-relations-surrounding-in-front.ron`, taken one at a time.
 
-use chiaro::geom::{Rect, Relation, classify_rect, is_convex_xy};
+use chiaro::geom::{AreaPolygon, PixelArea, Relation};
+use chiaro::raster::Outline;
 use glam::DVec3;
 
 use crate::draw::frame::{LABEL, SMALL, TOP};
@@ -13,7 +15,7 @@ use crate::draw::view::View;
 use crate::draw::{Align, Canvas};
 
 /// The area of interest: 8 × 8 pixels, as in the corpus case.
-const AREA: Rect = Rect { x0: 0.0, y0: 0.0, x1: 8.0, y1: 8.0 };
+const AREA: PixelArea = PixelArea { x0: 0, y0: 0, x1: 8, y1: 8 };
 
 /// Each panel's polygon (x, y corners of a rectangle) and the relation it is meant to show.
 const PANELS: [(&str, [f64; 4], Relation); 4] = [
@@ -46,7 +48,8 @@ pub fn classified() -> Vec<(&'static str, Vec<DVec3>, Relation)> {
         .iter()
         .map(|(id, r, _)| {
             let v = rectangle(*r);
-            let rel = classify_rect(&v, is_convex_xy(&v), &AREA);
+            let area = AreaPolygon::new(Outline::new(&v).fixed());
+            let rel = area.classify(&area.all_edges(), &AREA, &mut Vec::new());
             (*id, v, rel)
         })
         .collect()
@@ -71,7 +74,7 @@ pub fn draw(c: &mut Canvas) {
         let view = View::fit(lo, hi, (x + 10.0, top + 30.0, w - 20.0, h - 80.0));
         // The area of interest, shaded as in the notes, then the polygon over it, outlined so
         // that the area's edge shows through where they overlap.
-        let area = rectangle([AREA.x0, AREA.y0, AREA.x1, AREA.y1]);
+        let area = rectangle([AREA.x0, AREA.y0, AREA.x1, AREA.y1].map(f64::from));
         let a: Vec<(f32, f32)> = area.iter().map(|p| view.at(p.x, p.y)).collect();
         c.fill_polygon(&a, RULE);
         let p: Vec<(f32, f32)> = v.iter().map(|q| view.at(q.x, q.y)).collect();

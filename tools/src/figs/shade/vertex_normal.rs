@@ -108,8 +108,9 @@ pub fn draw_vertex_normal(
         c.arrow(o, tip, INK, 6.0, 20.0);
         arrows.push((tip, format!("N_V = {}", vec3(normal, 4)), Style::new(SMALL - 4.0, INK).bold()));
     }
-    let marks: Vec<(f32, f32)> = arrows.iter().flat_map(|(tip, ..)| place::along(o, *tip, 8.0)).collect();
     let area = Bounds::new(8.0, TOP, 1040.0, 992.0);
+    let marks: Vec<(f32, f32)> =
+        arrows.iter().flat_map(|(tip, ..)| place::along(o, *tip, 8.0, &area)).collect();
     for (tip, text, style) in &arrows {
         let at = label_near(text, *tip, o, *style, &taken, &area, &marks);
         taken.push(c.label_boxed(text, at.0, at.1, at.2, *style));
