@@ -76,7 +76,13 @@ impl Grid {
                 }
                 if let Some(label) = &c.label {
                     let (cx, cy) = self.centre(col, row);
-                    canvas.text_mid(label, cx, cy, Align::Centre, Style::new(label_size, c.fill.ink_on()));
+                    // Smaller where a long value would spill into the next cell.
+                    let style = super::text::fitted(
+                        label,
+                        Style::new(label_size, c.fill.ink_on()),
+                        self.cell as f32 - 4.0,
+                    );
+                    canvas.text_mid(label, cx, cy, Align::Centre, style);
                 }
             }
         }

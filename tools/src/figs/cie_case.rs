@@ -14,6 +14,7 @@ use glam::{DVec2, DVec3};
 use crate::draw::chart::Chart;
 use crate::draw::frame::{self, LABEL, SMALL, TOP};
 use crate::draw::palette::{INK, series};
+use crate::draw::place::Bounds;
 use crate::draw::text::{self, Style};
 use crate::draw::{Align, Canvas};
 use crate::figs::cie::{locus, pt};
@@ -43,12 +44,17 @@ fn gamut(p: Primaries) -> Result<Gamut> {
     }
 }
 
+/// The diagram's plotting area, where its labels go.
+fn area_of(chart: &Chart) -> Bounds {
+    Bounds::new(chart.left, chart.top, chart.left + chart.width, chart.top + chart.height)
+}
+
 /// A point of the case, named, ringed, in a series colour.
 fn point(c: &mut Canvas, chart: &Chart, p: DVec2, name: &str, k: usize) {
     let at = pt(chart, p);
     c.disc(at, 9.0, series(k));
     c.circle(at, 9.0, INK, 2.0);
-    c.label_boxed(name, at.0 + 16.0, at.1 - 20.0, Align::Left, Style::new(LABEL - 4.0, series(k)).bold());
+    c.label_near(name, at, Style::new(LABEL - 4.0, series(k)).bold(), &area_of(chart));
 }
 
 /// The dominant (or complementary) wavelength construction of `colour` from `white`; the
@@ -153,14 +159,7 @@ pub fn draw(c: &mut Canvas, case: &Case) -> Option<Result<()>> {
                 let tri: Vec<(f32, f32)> = g.primaries().iter().map(|&p| pt(&chart, p)).collect();
                 c.stroke_polygon(&tri, series(0), 4.0, None);
                 for (p, n) in g.primaries().iter().zip(["R", "G", "B"]) {
-                    let at = pt(&chart, *p);
-                    c.label_boxed(
-                        n,
-                        at.0 - 18.0,
-                        at.1 + 22.0,
-                        Align::Right,
-                        Style::new(LABEL, series(0)).bold(),
-                    );
+                    c.label_near(n, pt(&chart, *p), Style::new(LABEL, series(0)).bold(), &area_of(&chart));
                 }
                 for (i, p) in k.points.iter().enumerate() {
                     let name = format!("P{}", i + 1);
@@ -192,7 +191,7 @@ pub fn draw(c: &mut Canvas, case: &Case) -> Option<Result<()>> {
     let w = white.unwrap_or(WhitePoint::C);
     let at = pt(&chart, w.xy());
     c.disc(at, 8.0, INK);
-    c.label_boxed("white", at.0 - 12.0, at.1 + 26.0, Align::Right, Style::new(SMALL, INK).bold());
+    c.label_near("white", at, Style::new(SMALL, INK).bold(), &area_of(&chart));
     let (x, mut y) = (940.0, TOP + 70.0);
     let style = Style::new(SMALL - 2.0, INK);
     let wl = format!("white: x = {}, y = {}", num(w.xy().x, 4), num(w.xy().y, 4));

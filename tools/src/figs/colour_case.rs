@@ -10,6 +10,7 @@ use chiaro::trace::NoTrace;
 
 use crate::draw::frame::{self, LABEL, SMALL, TOP};
 use crate::draw::palette::{INK, MUTED, Rgb};
+use crate::draw::place::Bounds;
 use crate::draw::text::{self, Style};
 use crate::draw::{Align, Canvas};
 use crate::figs::num;
@@ -166,7 +167,7 @@ pub fn draw(c: &mut Canvas, case: &Case) -> Option<Result<()>> {
     let names = ["P", "Q"];
     for (k, (p, q)) in points.iter().zip(&at).enumerate() {
         solids::mark(c, *q, shown(model, *p).unwrap_or(INK));
-        c.label_boxed(names[k % 2], q.0 + 22.0, q.1 - 20.0, Align::Left, Style::new(LABEL, INK).bold());
+        c.label_near(names[k % 2], *q, Style::new(LABEL, INK).bold(), &Bounds::new(20.0, TOP, 860.0, 990.0));
     }
     if let [a, b] = at.as_slice() {
         c.dashed(*a, *b, INK, 2.5, 10.0);

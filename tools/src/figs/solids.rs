@@ -265,7 +265,7 @@ pub fn hsv_figure(c: &mut Canvas) {
     let apex = f.at(0.0, 0.0, 0.0);
     c.label_boxed("Black (V = 0)", apex.0 + 26.0, apex.1 + 24.0, Align::Left, style);
     let top = f.at(0.0, 0.0, 1.0);
-    c.label_boxed("White (V = 1, S = 0)", top.0 + 20.0, top.1 + 30.0, Align::Left, Style::new(20.0, INK));
+    c.label_boxed("White (V = 1, S = 0)", top.0 - 20.0, top.1 + 30.0, Align::Right, Style::new(20.0, INK));
     c.text(
         "H: the angle about the V axis; S: from 0 on the axis to 1 on the sides; V: from the black apex up to the top",
         800.0,

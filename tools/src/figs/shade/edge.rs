@@ -111,23 +111,15 @@ pub fn draw_phong_edge(
             Align::Left,
             Style::new(SMALL - 4.0, INK).bold(),
         );
-        let st = Style::new(SMALL - 9.0, INK);
-        c.text(
-            &format!("N = {}", vec3(interp, 3)),
-            o.0,
-            o.1 + r + 34.0,
-            Align::Centre,
-            st.coloured(if end { NORMAL } else { ACCENT }),
-        );
+        // Each line within its diagram's column (three negative components are wide).
+        let mut write = |text: String, dy: f32, colour| {
+            let st = crate::draw::text::fitted(&text, Style::new(SMALL - 9.0, colour), bw - 12.0);
+            c.text(&text, o.0, o.1 + r + dy, Align::Centre, st);
+        };
+        write(format!("N = {}", vec3(interp, 3)), 34.0, if end { NORMAL } else { ACCENT });
         if !end {
-            c.text(&format!("|N| = {}", num(*length, 4)), o.0, o.1 + r + 58.0, Align::Centre, st);
-            c.text(
-                &format!("N/|N| = {}", vec3(unit, 3)),
-                o.0,
-                o.1 + r + 82.0,
-                Align::Centre,
-                st.coloured(series(4)),
-            );
+            write(format!("|N| = {}", num(*length, 4)), 58.0, INK);
+            write(format!("N/|N| = {}", vec3(unit, 3)), 82.0, series(4));
         }
     }
     let (tx, ty) = (560.0, TOP + 30.0);

@@ -146,12 +146,12 @@ pub fn builtin_phong(c: &mut Canvas) {
     draw_polygon(c, &scene, &steps, Method::Phong);
 }
 
-/// Where the label of the vertex at `q` goes: beside it, away from the polygon's `centre`
-/// first and then turned further round the vertex, near then farther, inside `area` (the
-/// grid: off the axis numbers) and clear of the `taken` boxes; of those the one of least
-/// `cost`. When none is clear, beside the vertex straight away from the centre, kept on the
-/// canvas left of the notes (where it always went).
-fn vertex_label_at(
+/// Where the label of the vertex (or arrow tip) at `q` goes: beside it, away from the
+/// polygon's `centre` (the arrow's foot) first and then turned further round it, near then
+/// farther, inside `area` (the grid: off the axis numbers) and clear of the `taken` boxes; of
+/// those the one of least `cost`. When none is clear, beside it straight away from the
+/// centre, kept inside the area.
+pub(crate) fn vertex_label_at(
     q: (f32, f32),
     centre: (f32, f32),
     text: &str,
@@ -194,7 +194,11 @@ fn vertex_label_at(
     } else {
         at.0 - tw / 2.0
     };
-    (left.clamp(8.0, 880.0 - tw), at.1, Align::Left)
+    (
+        left.clamp(area.x0.max(8.0), (area.x1 - tw).max(area.x0.max(8.0))),
+        at.1.clamp(area.y0 + 12.0, area.y1 - 12.0),
+        Align::Left,
+    )
 }
 
 /// Draws a shaded polygon's trace: its pixels, its vertices' values, one span taken apart.

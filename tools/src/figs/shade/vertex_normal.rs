@@ -4,8 +4,9 @@ use anyhow::Result;
 use chiaro::corpus::cases::shade::VertexNormalCase;
 use chiaro::trace::{ShadeStep, Step};
 
+use super::polygon::vertex_label_at;
 use super::{sub, vec3};
-use crate::draw::canvas::{label_bounds, text_mid_bounds};
+use crate::draw::canvas::text_mid_bounds;
 use crate::draw::frame::{self, LABEL, SMALL, TOP};
 use crate::draw::legend::{self, Entry, Swatch};
 use crate::draw::palette::{INK, MUTED, RULE, series};
@@ -13,48 +14,6 @@ use crate::draw::place::{self, Bounds};
 use crate::draw::text::Style;
 use crate::draw::{Align, Canvas};
 use crate::figs::num;
-
-/// Where the label of the arrow from `o` to `tip` goes: beyond the tip along the arrow, or
-/// turned round the tip, near then farther; the first place inside `area` clear of `taken`
-/// that covers the fewest of the arrows' `marks`. When none is clear, beyond the tip all the
-/// same, kept inside the area.
-fn label_near(
-    text: &str,
-    tip: (f32, f32),
-    o: (f32, f32),
-    style: Style,
-    taken: &[Bounds],
-    area: &Bounds,
-    marks: &[(f32, f32)],
-) -> (f32, f32, Align) {
-    let (dx, dy) = (tip.0 - o.0, tip.1 - o.1);
-    let l = (dx * dx + dy * dy).sqrt();
-    let u = if l > 1e-3 { (dx / l, dy / l) } else { (1.0, 0.0) };
-    let mut places = Vec::new();
-    for r in [30.0f32, 55.0, 85.0] {
-        for angle in [0.0f32, 35.0, -35.0, 70.0, -70.0, 110.0, -110.0, 150.0, -150.0, 180.0] {
-            let (sin, cos) = angle.to_radians().sin_cos();
-            let d = (u.0 * cos - u.1 * sin, u.0 * sin + u.1 * cos);
-            let align = if d.0 < -0.35 {
-                Align::Right
-            } else if d.0 > 0.35 {
-                Align::Left
-            } else {
-                Align::Centre
-            };
-            places.push((tip.0 + d.0 * r, tip.1 + d.1 * r, align));
-        }
-    }
-    let boxes: Vec<Bounds> = places.iter().map(|p| label_bounds(text, p.0, p.1, p.2, style)).collect();
-    let cost = |b: &Bounds| marks.iter().filter(|m| b.contains(**m)).count();
-    if let Some(i) = place::best(&boxes, taken, area, cost) {
-        return places[i];
-    }
-    let w = crate::draw::text::width(text, style);
-    let x = (tip.0 + u.0 * 30.0 - w / 2.0).clamp(area.x0 + 4.0, (area.x1 - w - 4.0).max(area.x0 + 4.0));
-    let y = (tip.1 + u.1 * 30.0).clamp(area.y0 + 20.0, area.y1 - 20.0);
-    (x, y, Align::Left)
-}
 
 /// Draws a `VertexNormal` case: each polygon's unit normal Nᵢ and their average N_V, in an
 /// oblique view of the x, y, z axes.
@@ -112,7 +71,8 @@ pub fn draw_vertex_normal(
     let marks: Vec<(f32, f32)> =
         arrows.iter().flat_map(|(tip, ..)| place::along(o, *tip, 8.0, &area)).collect();
     for (tip, text, style) in &arrows {
-        let at = label_near(text, *tip, o, *style, &taken, &area, &marks);
+        let cost = |b: &Bounds| marks.iter().filter(|m| b.contains(**m)).count();
+        let at = vertex_label_at(*tip, o, text, *style, &taken, &area, cost);
         taken.push(c.label_boxed(text, at.0, at.1, at.2, *style));
     }
     let Some((sum, normal, polygons)) = result else {
