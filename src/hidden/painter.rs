@@ -31,17 +31,20 @@
 //! "moving this again means a cycle", and the split may have broken that cycle (kept, a stale
 //! mark on a three-polygon cycle cut through one member forbade the order the other two then
 //! needed, and one was painted over a nearer one). Splits are bounded by [`split_bound`]
-//! (n²/2 + 8 n + 16 for n polygons, at most [`MAX_SPLITS`], or [`PainterOptions::max_splits`]):
+//! (n²/2 + 8 n + 16 for n polygons, at most [`MAX_SPLITS`] = 10 000, or
+//! [`PainterOptions::max_splits`]):
 //! at the bound the trace says `SplitBoundReached`, `PainterStats::split_bound_reached` is set,
 //! and from then on P is painted wherever a split would be needed: a wrong picture, which the
 //! command line refuses to hand back (exit 2; corpus `split-bound-reached.ron` shows what the
 //! bound does). So the loop ends on every input: cycles, interpenetration, coplanar and
-//! degenerate polygons. A piece whose area is below [`SLIVER_AREA`] is dropped (`SliverDropped`).
+//! degenerate polygons. A piece whose area is below [`SLIVER_AREA`] and that paints no pixel
+//! is dropped (`SliverDropped`); one that paints a pixel (a piece of a sliver polygon) is kept.
 //!
-//! **How many splits.** Interpenetrating polygons need about quadratically many: n random
-//! triangles that all pierce each other in 64 × 64 pixels need about 0.1 n² splits (measured in
-//! BENCHMARKS.md, "The algorithms' limits"), so the bound grows as n²/2; each split keeps two
-//! pieces of about 0.5 kB, so [`MAX_SPLITS`] holds the sort under about 100 MB.
+//! **How many splits.** n random triangles that pierce each other in 64 × 64 pixels need 34,
+//! 101 and 447 splits for n = 10, 20, 40 (about 0.3 n²) and more than n²/2 + 8 n + 16 for
+//! n = 80 (BENCHMARKS.md, "The algorithms' limits"): a polygon cut by k planes falls into up
+//! to k² pieces, so the growth tends to n³. The bound keeps the common scenes (every corpus and
+//! stability scene is far below it) and refuses the rest in seconds: [`MAX_SPLITS`].
 //!
 //! **Ties.** Coplanar polygons (every vertex of each within the side tolerance of the other's
 //! plane) are ordered by the scene's one tie rule: at equal depth the polygon listed first
@@ -88,12 +91,15 @@ pub fn pair_tolerance(a: f64, b: f64) -> f64 {
     side_tolerance(a.max(b))
 }
 
-/// The most splits of any scene: each keeps two pieces (their vertices, cuts and names, about
-/// 0.5 kB), so the sort stays under about 100 MB.
-pub const MAX_SPLITS: usize = 200_000;
+/// The most splits of any scene. Memory is not what binds (two pieces of about 0.5 kB a
+/// split: 10 MB), time is: each split adds pieces that every later P's sweep may meet, so
+/// reaching 14 000 splits took 25 s (release build, BENCHMARKS.md).
+pub const MAX_SPLITS: usize = 10_000;
 
-/// The most splits for `n` polygons: n²/2 + 8 n + 16, at most [`MAX_SPLITS`]. Interpenetration
-/// needs about 0.1 n² (BENCHMARKS.md); the rest is room for cycles and degenerate cuts.
+/// The most splits for `n` polygons: n²/2 + 8 n + 16, at most [`MAX_SPLITS`]. Triangles that
+/// pierce each other need about 0.3 n² up to n = 40, and more than n²/2 + 8n + 16 from n = 80
+/// (BENCHMARKS.md): the growth is steeper than quadratic, so the bound refuses such scenes
+/// rather than let the sort run for minutes.
 pub fn split_bound(n: usize) -> usize {
     n.saturating_mul(n).saturating_div(2).saturating_add(8 * n + 16).min(MAX_SPLITS)
 }
@@ -522,6 +528,19 @@ impl<T: Tracer> Sorter<'_, T> {
         }
     }
 
+    /// Whether a piece of `source` within `cuts` would paint a pixel: a sliver that would (a
+    /// needle across a pixel centre, or a piece of a sliver polygon) is kept, or its pixels
+    /// would be lost.
+    fn owns_a_pixel(&self, source: usize, cuts: &[Cut]) -> bool {
+        let (w, h) = (self.scene.viewport.width, self.scene.viewport.height);
+        let mut owns = false;
+        for_each_span(&Outline::new(&self.scene.polygons[source].vertices), w, h, &mut NoTrace, |span| {
+            let yc = f64::from(span.y) + 0.5;
+            owns = owns || span.xs().any(|x| cuts.iter().all(|c| c.keeps(f64::from(x) + 0.5, yc)));
+        });
+        owns
+    }
+
     /// Splits entry `x` by the plane of entry `by` if that plane cuts it; the pieces replace it.
     fn try_split(&mut self, x: usize, by: usize) -> bool {
         let plane = self.entries[by].plane;
@@ -560,7 +579,9 @@ impl<T: Tracer> Sorter<'_, T> {
         for (k, (verts, negative)) in pieces.into_iter().enumerate() {
             let name = format!("{base}.{}", k + 1);
             let area = newell_normal(&verts).length() / 2.0;
-            if area < SLIVER_AREA {
+            let mut c = cuts.clone();
+            c.push(Cut { negative, ..cut });
+            if area < SLIVER_AREA && !self.owns_a_pixel(source, &c) {
                 self.stats.slivers_dropped += 1;
                 self.t.emit(|| Step::Painter(PainterStep::SliverDropped { polygon: name.clone(), area }));
                 continue;
@@ -569,8 +590,6 @@ impl<T: Tracer> Sorter<'_, T> {
                 let vertices = verts.iter().map(|v| (v.x, v.y, v.z)).collect();
                 traced.push(PieceStep { polygon: name.clone(), vertices });
             }
-            let mut c = cuts.clone();
-            c.push(Cut { negative, ..cut });
             let e = self.entry(source, name, verts, c);
             self.insert(e);
         }

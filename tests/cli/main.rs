@@ -1,12 +1,14 @@
 //! The command line, end to end: exit codes, error lines, files written or not.
 
 mod auto;
+mod cases_guide;
 mod chart;
 mod cie;
 mod colour;
 mod common;
 mod figures;
 mod halftone;
+mod inputs;
 mod motion;
 mod outputs;
 mod painter;

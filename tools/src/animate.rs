@@ -41,8 +41,8 @@ pub struct AnimateArgs {
     /// The number of frames (default: duration × fps, at least 1).
     #[arg(long)]
     pub frames: Option<u32>,
-    /// Frames per second; frame i shows t = i / fps.
-    #[arg(long, default_value_t = 24.0)]
+    /// Frames per second, 0.001 to 1000; frame i shows t = i / fps.
+    #[arg(long, default_value_t = 24.0, allow_negative_numbers = true)]
     pub fps: f64,
     /// Where to write: ANIM.gif, or a folder that receives frame-0000.png, frame-0001.png, ...
     #[arg(short, long)]
@@ -115,7 +115,8 @@ pub fn run(args: AnimateArgs) -> Result<ExitCode> {
             let n = (spec.duration * args.fps).round().max(1.0);
             if n > f64::from(MAX_FRAMES) {
                 bail!(
-                    "--frames: duration × fps gives {n} frames, at most {MAX_FRAMES}; give --frames or a lower --fps"
+                    "--frames: duration × fps gives {} frames, at most {MAX_FRAMES}; give --frames or a lower --fps",
+                    chiaro::number::Short(n)
                 );
             }
             n as u32
@@ -123,8 +124,7 @@ pub fn run(args: AnimateArgs) -> Result<ExitCode> {
         None => 1, // the animation's own check names the duration
     };
     let until = f64::from(frames - 1) / args.fps;
-    let mut animation =
-        Animation::from_spec(spec, until).map_err(|e| e.located(&text, &args.animation))?;
+    let mut animation = Animation::from_spec(spec, until).map_err(|e| e.located(&text, &args.animation))?;
     let viewport = animation.rest().viewport;
     let asked = budget::Asked {
         method: args.method,

@@ -14,7 +14,8 @@
 //!   clamped to [0, 1]. With `--halftone`, the image's luma goes through a bilevel method
 //!   (`chiaro::shade::BilevelMethod`).
 //!
-//! Outputs (each written atomically, and only once every render has succeeded):
+//! Outputs (all or nothing, `crate::output`: checked before the work, renamed into place only
+//! when every one is written):
 //! - IMAGE.png: 8-bit RGB, each channel `round(255·clamp(c, 0, 1))`;
 //! - IDS.json: `{"width": W, "height": H, "ids": [...]}`, row-major from the top row, each
 //!   entry the visible polygon's id string or `null` for the background;
@@ -187,6 +188,9 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
         .with_context(|| args.scene.display().to_string())?;
     let options = Options { cull_back_faces: args.cull_back_faces };
     let name = || args.scene.display().to_string();
+    if options.cull_back_faces {
+        warn_of_inconsistent_winding(&scene, &name());
+    }
 
     // Shading: the lights and normals prepared once (errors name the field); for auto, the
     // method of each polygon chosen (timed apart from the render).
@@ -492,4 +496,19 @@ fn write_png(mut png: Pending, frame: &Frame, halftone: Option<(BilevelMethod, L
         None => encode_png(&mut png, &frame_image(frame)?)?,
     }
     png.finish()
+}
+
+/// A warning (not an error) for each edge two faces traverse the same way: one of them is
+/// wound inside out, and culling back faces removes it where it faces the viewer.
+fn warn_of_inconsistent_winding(scene: &Scene, name: &str) {
+    for e in chiaro::scene::same_way_edges(scene) {
+        let p = |v: glam::DVec3| format!("({}, {}, {})", v.x, v.y, v.z);
+        eprintln!(
+            "chiaro: warning: {name}: polygons {:?} and {:?} both run along the edge {} → {} the same way: one is wound inside out, and culling back faces removes it where it faces the viewer",
+            e.faces.0,
+            e.faces.1,
+            p(e.from),
+            p(e.to)
+        );
+    }
 }
