@@ -70,7 +70,7 @@ pub fn terms(c: &mut Canvas) {
     let shiny = |n: f64| Material { ka: Some(1.0), kd: 0.75, ks: 0.5, n };
     let one = lights(&[ambient.clone(), key.clone()]);
     let panels: [(&str, &str, Lights, Material); 6] = [
-        ("ambient", "I = ka·Ia: the same at every point", lights(&[ambient.clone()]), dull),
+        ("ambient", "I = ka·Ia: the same at every point", lights(std::slice::from_ref(&ambient)), dull),
         ("+ diffuse", "+ kd·Ip·(N·L): brightest facing the light", one.clone(), dull),
         ("+ specular", "+ ks·Ip·(V·R)ⁿ, n = 10: the highlight", one.clone(), shiny(10.0)),
         (

@@ -56,7 +56,10 @@ pub fn draw(c: &mut Canvas) {
     for sign in [-1.0, 1.0] {
         let a = (sign * CONE).to_radians();
         let e = DVec3::new(d.x * a.cos() - d.z * a.sin(), 0.0, d.x * a.sin() + d.z * a.cos());
-        c.dashed(light, at(POSITION.x + 12.0 * e.x, POSITION.z + 12.0 * e.z), INK, 2.5, 12.0);
+        let far = at(POSITION.x + 12.0 * e.x, POSITION.z + 12.0 * e.z);
+        if let Some((a, b)) = crate::draw::view::clip_segment(light, far, (x0, y0, x1, y1)) {
+            c.dashed(a, b, INK, 2.5, 12.0);
+        }
     }
     // The flaps, where they bound the lit region.
     let flap = ACCENT;
@@ -68,7 +71,7 @@ pub fn draw(c: &mut Canvas) {
     c.disc(light, 12.0, LIGHT);
     c.circle(light, 12.0, INK, 2.0);
     // φ at one point P inside the cone, off the axis.
-    let p = (4.0, 5.6);
+    let p = (2.6, 6.2);
     let pp = at(p.0, p.1);
     c.line(light, pp, MUTED, 2.0);
     c.disc(pp, 7.0, INK);
