@@ -23,7 +23,9 @@ pub fn title(canvas: &mut Canvas, title: &str, section: &str) {
     // A case's source that is not the notes says so ("Source: …", from [`section`]).
     let line =
         if section.starts_with("Source: ") { section.to_string() } else { format!("Notes: {section}") };
-    canvas.text(&line, cx, 106.0, Align::Centre, text::fitted(&line, Style::new(SMALL + 2.0, MUTED), room));
+    // A source too long even so (one's own case) is cut, with an ellipsis.
+    let style = text::fitted(&line, Style::new(SMALL + 2.0, MUTED), room);
+    canvas.text(&text::cut(&line, style, room), cx, 106.0, Align::Centre, style);
 }
 
 /// A case's `source` as the line under its figure's title: a section of the notes without

@@ -105,6 +105,21 @@ pub fn fitted(s: &str, style: Style, room: f32) -> Style {
     Style { size: (style.size * room / wide).max(12.0), ..style }
 }
 
+/// `s` cut to at most `room` pixels in `style`, with an ellipsis if it had to be cut.
+pub fn cut(s: &str, style: Style, room: f32) -> String {
+    if width(s, style) <= room {
+        return s.to_string();
+    }
+    let mut out = String::new();
+    for ch in s.chars() {
+        if width(&format!("{out}{ch}…"), style) > room {
+            break;
+        }
+        out.push(ch);
+    }
+    out + "…"
+}
+
 /// The height of a capital letter above the baseline, in pixels (to centre text vertically).
 pub fn cap_height(style: Style) -> f32 {
     let m = font(style.weight).metrics('H', style.size);

@@ -261,14 +261,20 @@ fn line_label_at(
 
 /// The radius of a paint-order number's disc.
 const RADIUS: f32 = 22.0;
+
+/// The radius of the numbers' discs on grid `g`: [`RADIUS`], smaller on small cells, so that a
+/// disc never hides most of the one pixel a piece may keep.
+fn radius(g: &Grid) -> f32 {
+    (g.cell as f32 * 0.3).clamp(11.0, RADIUS)
+}
 /// The style of a piece's name under its number.
 const NAME: Style = Style::new(SMALL - 8.0, INK);
 /// The style of a splitting line's label.
 const LINE_LABEL: Style = Style::new(SMALL - 6.0, ACCENT);
 
 /// Where a piece's name goes: under its number's disc.
-fn name_at(centre: (f32, f32)) -> (f32, f32) {
-    (centre.0, centre.1 + RADIUS + 14.0)
+fn name_at(centre: (f32, f32), r: f32) -> (f32, f32) {
+    (centre.0, centre.1 + r + 14.0)
 }
 
 /// Where the picture's text goes.
@@ -292,7 +298,7 @@ fn layout(
     let mut numbers: Vec<(f32, f32)> = Vec::new();
     for (k, piece) in order.iter().enumerate().take(painted) {
         let want = number_at(g, owner, k, piece);
-        numbers.push(clear_of(g, want, &marks(&numbers, order), &piece.name));
+        numbers.push(clear_of(g, want, &marks(&numbers, order, radius(g)), &piece.name));
     }
     // The outlines drawn, as points a label should rather not hide.
     let area = g.bounds();
@@ -305,7 +311,7 @@ fn layout(
                 .collect::<Vec<_>>()
         })
         .collect();
-    let mut taken = marks(&numbers, order);
+    let mut taken = marks(&numbers, order, radius(g));
     let mut labels = Vec::new();
     for ((a, b), by) in drawn {
         let names: Vec<String> = by.iter().map(|b| format!("{b}'s plane")).collect();
@@ -322,16 +328,17 @@ fn layout(
 /// own, e.g. one seen edge-on, lands on another's number) the nearest of a ring of places
 /// round it that overlaps none of the `taken` marks and stays in the grid.
 fn clear_of(g: &Grid, want: (f32, f32), taken: &[Bounds], name: &str) -> (f32, f32) {
-    let area = g.bounds().grow(RADIUS);
+    let r = radius(g);
+    let area = g.bounds().grow(r);
     // A piece that lies off the viewport still gets its number on the picture, at the edge
     // nearest to it.
     let want = (
-        want.0.clamp(area.x0 + RADIUS + 3.0, (area.x1 - RADIUS - 3.0).max(area.x0 + RADIUS + 3.0)),
-        want.1.clamp(area.y0 + RADIUS + 3.0, (area.y1 - RADIUS - 40.0).max(area.y0 + RADIUS + 3.0)),
+        want.0.clamp(area.x0 + r + 3.0, (area.x1 - r - 3.0).max(area.x0 + r + 3.0)),
+        want.1.clamp(area.y0 + r + 3.0, (area.y1 - r - 40.0).max(area.y0 + r + 3.0)),
     );
     let boxes = |p: (f32, f32)| {
-        let (nx, ny) = name_at(p);
-        [Bounds::around(p, RADIUS + 3.0), text_mid_bounds(name, nx, ny, Align::Centre, NAME).grow(2.0)]
+        let (nx, ny) = name_at(p, r);
+        [Bounds::around(p, r + 3.0), text_mid_bounds(name, nx, ny, Align::Centre, NAME).grow(2.0)]
     };
     let free =
         |p: (f32, f32)| boxes(p).iter().all(|b| b.within(&area) && !taken.iter().any(|t| t.overlaps(b)));
@@ -351,11 +358,11 @@ fn clear_of(g: &Grid, want: (f32, f32), taken: &[Bounds], name: &str) -> (f32, f
 }
 
 /// The boxes of the numbers' discs and of the names under them.
-fn marks(numbers: &[(f32, f32)], order: &[PaintedPiece]) -> Vec<Bounds> {
+fn marks(numbers: &[(f32, f32)], order: &[PaintedPiece], r: f32) -> Vec<Bounds> {
     let mut marks = Vec::new();
     for (centre, piece) in numbers.iter().zip(order) {
-        marks.push(Bounds::around(*centre, RADIUS + 3.0));
-        let (nx, ny) = name_at(*centre);
+        marks.push(Bounds::around(*centre, r + 3.0));
+        let (nx, ny) = name_at(*centre, r);
         marks.push(text_mid_bounds(&piece.name, nx, ny, Align::Centre, NAME).grow(2.0));
     }
     marks
@@ -444,16 +451,17 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
     }
     for ((k, piece), centre) in order.iter().enumerate().zip(lay.numbers) {
         let swapped = s.swapped.contains(&piece.name);
-        c.disc(centre, RADIUS, WHITE);
-        c.circle(centre, RADIUS, if swapped { ACCENT } else { INK }, if swapped { 4.0 } else { 2.0 });
+        let r = radius(&g);
+        c.disc(centre, r, WHITE);
+        c.circle(centre, r, if swapped { ACCENT } else { INK }, if swapped { 4.0 } else { 2.0 });
         c.text_mid(
             &(k + 1).to_string(),
             centre.0,
             centre.1 - 3.0,
             Align::Centre,
-            Style::new(SMALL - 2.0, INK).bold(),
+            Style::new((SMALL - 2.0).min(r * 1.1), INK).bold(),
         );
-        let (nx, ny) = name_at(centre);
+        let (nx, ny) = name_at(centre, r);
         c.text_mid(&piece.name, nx, ny, Align::Centre, NAME);
     }
 
@@ -610,7 +618,7 @@ mod tests {
             for (k, b) in boxes.iter().enumerate() {
                 assert!(b.within(&area), "{name}: label {k} leaves the picture");
                 assert!(
-                    !marks(&lay.numbers, &sorted.order).iter().any(|m| m.overlaps(b)),
+                    !marks(&lay.numbers, &sorted.order, radius(&g)).iter().any(|m| m.overlaps(b)),
                     "{name}: label {k} covers a number or a name"
                 );
                 assert!(!boxes[..k].iter().any(|o| o.overlaps(b)), "{name}: label {k} covers another label");

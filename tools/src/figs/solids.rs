@@ -236,21 +236,12 @@ pub fn mark(c: &mut Canvas, at: (f32, f32), colour: Rgb) {
     c.disc(at, 9.0, colour);
 }
 
-/// The HSV hexcone in 3-D, with the hue angles named.
-pub fn hsv_figure(c: &mut Canvas) {
-    let f = Frame3 { foot: (800.0, 880.0), scale: 330.0, height: 560.0 };
-    hexcone(c, &f);
-    let style = Style::new(24.0, INK);
-    for (name, h) in [
-        ("Red 0°", 0.0),
-        ("Yellow 60°", 60.0),
-        ("Green 120°", 120.0),
-        ("Cyan 180°", 180.0),
-        ("Blue 240°", 240.0),
-        ("Magenta 300°", 300.0),
-    ] {
-        let p = f.at(1.0, h, 1.0);
-        let (dx, dy) = (p.0 - f.foot.0, p.1 - f.at(0.0, 0.0, 1.0).1);
+/// Names the rim's six vertices at height `h` with their hue and angle, beside each vertex
+/// away from the axis: above it at the back, below it at the front.
+fn name_rim(c: &mut Canvas, f: &Frame3, h: f64, hues: [(&str, f64); 6], style: Style) {
+    for (name, deg) in hues {
+        let p = f.at(1.0, deg, h);
+        let dx = p.0 - f.foot.0;
         let align = if dx > 40.0 {
             Align::Left
         } else if dx < -40.0 {
@@ -258,9 +249,30 @@ pub fn hsv_figure(c: &mut Canvas) {
         } else {
             Align::Centre
         };
-        let off = if dy < 0.0 { -26.0 } else { 26.0 };
-        c.label_boxed(name, p.0 + dx.signum() * 14.0, p.1 + off, align, style);
+        let off = if Frame3::depth(deg) > 0.01 { -25.0 } else { 26.0 };
+        c.label_boxed(&format!("{name} {deg}°"), p.0 + dx.signum() * 14.0, p.1 + off, align, style);
     }
+}
+
+/// The HSV hexcone in 3-D, with the hue angles named.
+pub fn hsv_figure(c: &mut Canvas) {
+    let f = Frame3 { foot: (800.0, 880.0), scale: 330.0, height: 560.0 };
+    hexcone(c, &f);
+    let style = Style::new(24.0, INK);
+    name_rim(
+        c,
+        &f,
+        1.0,
+        [
+            ("Red", 0.0),
+            ("Yellow", 60.0),
+            ("Green", 120.0),
+            ("Cyan", 180.0),
+            ("Blue", 240.0),
+            ("Magenta", 300.0),
+        ],
+        style,
+    );
     hue_arc(c, &f, 1.0, "H");
     let apex = f.at(0.0, 0.0, 0.0);
     c.label_boxed("Black (V = 0)", apex.0 + 26.0, apex.1 + 24.0, Align::Left, style);
@@ -281,26 +293,20 @@ pub fn hls_figure(c: &mut Canvas) {
     // Tektronix H = standard H − 240°: the screen angle is the Tektronix hue.
     double_hexcone(c, &f, |tek| tek + 240.0);
     let style = Style::new(24.0, INK);
-    for (name, h) in [
-        ("Blue 0°", 0.0),
-        ("Magenta 60°", 60.0),
-        ("Red 120°", 120.0),
-        ("Yellow 180°", 180.0),
-        ("Green 240°", 240.0),
-        ("Cyan 300°", 300.0),
-    ] {
-        let p = f.at(1.0, h, 0.5);
-        let dx = p.0 - f.foot.0;
-        let align = if dx > 40.0 {
-            Align::Left
-        } else if dx < -40.0 {
-            Align::Right
-        } else {
-            Align::Centre
-        };
-        let off = if Frame3::depth(h) > 0.0 { -24.0 } else { 26.0 };
-        c.label_boxed(name, p.0 + dx.signum() * 14.0, p.1 + off, align, style);
-    }
+    name_rim(
+        c,
+        &f,
+        0.5,
+        [
+            ("Blue", 0.0),
+            ("Magenta", 60.0),
+            ("Red", 120.0),
+            ("Yellow", 180.0),
+            ("Green", 240.0),
+            ("Cyan", 300.0),
+        ],
+        style,
+    );
     hue_arc(c, &f, 0.5, "H");
     let apex = f.at(0.0, 0.0, 0.0);
     c.label_boxed("Black (L = 0)", apex.0 + 26.0, apex.1 - 4.0, Align::Left, style);

@@ -78,14 +78,15 @@ pub fn draw(c: &mut Canvas) {
     let small = Style::new(SMALL - 2.0, INK);
     let bold = Style::new(LABEL, INK).bold();
     let area = crate::draw::place::Bounds::new(x0, y0, x1, y1);
+    let edge = at(POSITION.x + 2.2, POSITION.z + 5.6);
+    c.label_boxed("cone edge: φ = δ", edge.0 - 16.0, edge.1, Align::Right, small);
     c.label_near("light", light, bold, &area);
     c.label_near("P", pp, bold, &area);
     let axis_end = at(POSITION.x + 4.5 * d.x, POSITION.z + 4.5 * d.z);
     c.label_near("L", axis_end, bold.coloured(LIGHT), &area);
     c.label_boxed("flap x = 7.5", at(fx, 1.2).0 + 10.0, at(fx, 1.2).1, Align::Left, small.coloured(flap));
     c.label_boxed("flap z = 8.5", at(1.0, fz).0, at(1.0, fz).1 + 24.0, Align::Left, small.coloured(flap));
-    let edge = at(POSITION.x + 2.2, POSITION.z + 5.6);
-    c.label_boxed("cone edge: φ = δ", edge.0 - 16.0, edge.1, Align::Right, small);
+
     let f = factor_at(&s, p.0, p.1);
     let to_p = (DVec3::new(p.0, 0.0, p.1) - POSITION).normalize();
     let phi = to_p.dot(d).clamp(-1.0, 1.0).acos().to_degrees();

@@ -312,7 +312,7 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>) -
             line = format!("{line}; z at the centre: {}", z.join(", "));
         }
         ly += 22.0;
-        c.text(&fit(&line, 620.0, style), lx + 16.0, ly, Align::Left, style.coloured(MUTED));
+        c.text(&text::cut(&line, style, 620.0), lx + 16.0, ly, Align::Left, style.coloured(MUTED));
     }
     if chosen.len() > listed {
         ly += 27.0;
@@ -343,21 +343,6 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>) -
         Style::new(SMALL - 6.0, MUTED),
     );
     Ok(())
-}
-
-/// `s` cut to `width` pixels in `style`, with an ellipsis if it had to be cut.
-fn fit(s: &str, width: f32, style: Style) -> String {
-    if text::width(s, style) <= width {
-        return s.to_string();
-    }
-    let mut out = String::new();
-    for ch in s.chars() {
-        if text::width(&format!("{out}{ch}…"), style) > width {
-            break;
-        }
-        out.push(ch);
-    }
-    out + "…"
 }
 
 /// The legend: the decisions that occur, the level's frame, the polygons' outlines.
