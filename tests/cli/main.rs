@@ -1,6 +1,7 @@
 //! The command line, end to end: exit codes, error lines, files written or not.
 
 mod auto;
+mod browser;
 mod cases_guide;
 mod chart;
 mod cie;
@@ -17,3 +18,4 @@ mod replay;
 mod shading;
 mod stability;
 mod trace_figures;
+mod trace_view;

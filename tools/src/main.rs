@@ -8,6 +8,7 @@ mod budget;
 mod chart;
 mod cie;
 mod colour;
+mod deck;
 #[allow(dead_code)] // the parts the trace figures and `chiaro chart` (issue 9) use as they land
 mod draw;
 mod draw_case;
@@ -19,6 +20,8 @@ mod render;
 mod replay;
 mod show;
 mod stability;
+mod trace;
+mod view;
 
 use std::process::ExitCode;
 
@@ -44,12 +47,14 @@ enum Command {
     Draw(draw_case::DrawArgs),
     /// Replay corpus cases (default: the whole corpus) against their expectations.
     Replay(replay::ReplayArgs),
-    /// Print the steps of a case's trace, one per line.
-    Trace(replay::TraceArgs),
     /// Print (or write with -o) a template of a case kind to fill in by hand.
     New(show::NewArgs),
     /// Print what chiaro computes for a case, in the case's `expect` syntax, as a draft to check by hand.
     Show(show::ShowArgs),
+    /// Print a case's trace: sentences in the notes' words, RON to paste into a case, or JSON Lines.
+    Trace(trace::TraceArgs),
+    /// Write a page that plays a case's trace step by step (one self-contained HTML file).
+    View(view::ViewArgs),
     /// Colour-model conversions and the CIE chromaticity diagram.
     #[command(subcommand)]
     Colour(colour::ColourCommand),
@@ -70,18 +75,30 @@ fn main() -> ExitCode {
     output::remove_temporaries_on_interrupt();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            let _ = e.print(); // --help, --version
+            return ExitCode::SUCCESS;
+        }
         Err(e) => {
-            let _ = e.print();
-            return if e.use_stderr() { ExitCode::from(2) } else { ExitCode::SUCCESS };
+            // A usage error on one line, like every other bad input (clap spreads it over several).
+            let text = e.render().to_string();
+            let lines = text
+                .lines()
+                .map(str::trim)
+                .filter(|l| !l.is_empty() && !l.starts_with("For more information"));
+            let line = lines.filter(|l| !l.starts_with("Usage:")).collect::<Vec<_>>().join(" ");
+            eprintln!("chiaro: {line}");
+            return ExitCode::from(2);
         }
     };
     let result = match cli.command.unwrap_or(Command::Figures(figures::FiguresArgs::default())) {
         Command::Figures(args) => figures::run(args),
         Command::Draw(args) => draw_case::run(args),
         Command::Replay(args) => replay::replay(args),
-        Command::Trace(args) => replay::trace(args),
         Command::New(args) => show::new(args),
         Command::Show(args) => show::show(args),
+        Command::Trace(args) => trace::run(args),
+        Command::View(args) => view::run(args),
         Command::Colour(cmd) => colour::run(cmd),
         Command::Halftone(args) => halftone::run(args),
         Command::Stability(args) => stability::run(args),

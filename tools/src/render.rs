@@ -148,6 +148,15 @@ pub struct RenderArgs {
     /// dither method, which always keeps the size).
     #[arg(long, requires = "halftone")]
     pub same_size: bool,
+    /// Also write the render's trace to this file (as `chiaro trace` prints a case's).
+    #[arg(long)]
+    pub trace: Option<PathBuf>,
+    /// With --trace: text (sentences), ron (steps to paste into a case) or json (JSON Lines).
+    #[arg(long, value_enum, requires = "trace")]
+    pub format: Option<crate::trace::Format>,
+    /// Also write a page that plays the render's trace step by step (HTML).
+    #[arg(long)]
+    pub view: Option<PathBuf>,
 }
 
 /// What the shading stage was given: the preparation and, for `--shading auto`, the choices.
@@ -177,6 +186,7 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
     let png = plan.file("-o", &args.output, Format::PNG)?;
     let ids = args.ids.as_ref().map(|p| plan.file("--ids", p, Format::JSON)).transpose()?;
     let depth = args.depth_out.as_ref().map(|p| plan.file("--depth-out", p, Format::JSON)).transpose()?;
+    let traced = crate::view::plan_render_outputs(&mut plan, &args)?;
     let scene = Scene::load(&args.scene)?;
     let asked = budget::Asked {
         method: args.method,
@@ -245,6 +255,8 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
         write_depth_json(&mut w, &frame, &scene)?;
         written.push(w.finish()?);
     }
+    let sh = shading.as_ref().map(|p| &p.shading);
+    written.extend(crate::view::render_outputs(traced, &args, &scene, &options, sh, analysis.as_ref())?);
     plan.commit(written)?;
     if args.stats {
         let s = frame.stats;

@@ -29,6 +29,7 @@ mod label_test;
 
 use anyhow::{Result, bail};
 use chiaro::corpus::Case;
+use chiaro::trace::Step;
 
 use crate::draw::Canvas;
 use crate::draw::frame;
@@ -144,7 +145,7 @@ pub fn builtin() -> Vec<Figure> {
             draw: colour::hls_double,
         },
         Figure {
-            file: "light-lambert-diffuse.png",
+            file: "light-diffuse-lambert.png",
             title: "Diffuse reflection: Lambert's cos θ",
             section: "Illumination Models, Diffuse illumination (Reflection); point and distributed light sources",
             caption: "The diffuse term kd·Ip·cos θ against the angle θ between the normal and the light, computed by the illumination model at one point; and a white sphere lit by a point source beside the same sphere lit by a distributed source of the same intensity, whose samples soften the edge where the surface turns away from the light.",
@@ -388,6 +389,7 @@ pub fn num(v: f64, decimals: usize) -> String {
 ///
 /// Errors: the run fails, the trace is empty, `step` is beyond the trace, or the family has
 /// no figure.
+#[allow(dead_code)] // the figure tests' entry, and `figures --cases`'s (issue 19)
 pub fn draw_case(case: &Case, step: Option<usize>) -> Result<Canvas> {
     draw_case_at(case, step, None)
 }
@@ -398,23 +400,46 @@ pub fn draw_case_at(case: &Case, step: Option<usize>, level: Option<u32>) -> Res
     if level.is_some() && !matches!(case, Case::Warnock(_)) {
         bail!("--level: only a Warnock figure has levels (this is a {} case)", case.algorithm());
     }
-    // A colour or CIE case: its answer in its model's solid or on the diagram.
+    if step.is_some() && answer_only(case) {
+        bail!("--step: the figure of a {} case shows its answer, not its steps", case.algorithm());
+    }
+    let steps = case.trace().map_err(|e| anyhow::anyhow!("the run failed: {e}"))?;
+    draw_trace(case, &steps, step, level)
+}
+
+/// Whether the figure of `case` shows its answer (a colour in its solid, a CIE construction,
+/// a motion's paths) rather than its trace, so that every step draws the same figure.
+pub fn answer_only(case: &Case) -> bool {
+    matches!(
+        case,
+        Case::ColourConvert(_)
+            | Case::ColourComplement(_)
+            | Case::ColourMix(_)
+            | Case::ColourName(_)
+            | Case::CieChromaticity(_)
+            | Case::CieSpectral(_)
+            | Case::CieDominant(_)
+            | Case::CieLight(_)
+            | Case::CieComplement(_)
+            | Case::CieGamut(_)
+            | Case::CieMix(_)
+            | Case::CieRgbSystem(_)
+            | Case::Motion(_)
+    )
+}
+
+/// [`draw_case_at`] on the case's trace, already run (`chiaro view` draws every step of one).
+pub fn draw_trace(case: &Case, steps: &[Step], step: Option<usize>, level: Option<u32>) -> Result<Canvas> {
     let mut c = Canvas::new(WIDTH, HEIGHT);
+    // A colour or CIE case: its answer in its model's solid or on the diagram; a motion's paths.
     if let Some(drawn) = colour_case::draw(&mut c, case).or_else(|| cie_case::draw(&mut c, case)) {
-        if step.is_some() {
-            bail!("--step: the figure of a {} case shows its answer, not its steps", case.algorithm());
-        }
         drawn?;
         return Ok(c);
     }
     if let Case::Motion(m) = case {
-        if step.is_some() {
-            bail!("--step: the figure of a Motion case shows its paths, not its steps");
-        }
         motion_case::draw(&mut c, m)?;
         return Ok(c);
     }
-    let steps = case.trace().map_err(|e| anyhow::anyhow!("the run failed: {e}"))?;
     if steps.is_empty() {
         bail!("the {} case's trace is empty: there is nothing to draw", case.algorithm());
     }
@@ -423,7 +448,7 @@ pub fn draw_case_at(case: &Case, step: Option<usize>, level: Option<u32>) -> Res
             bail!("--step {n}: the trace has {} steps, numbered 0 to {}", steps.len(), steps.len() - 1)
         }
         Some(n) => &steps[..=n],
-        None => &steps[..],
+        None => steps,
     };
     match case {
         Case::Illuminate(ill) => light_terms::draw(&mut c, ill, shown, step)?,

@@ -166,8 +166,8 @@ pub fn pattern_table(c: &mut Canvas, cell: CellSize, steps: &[Step], step: Optio
     let frame_chosen = chosen.iter().any(|&c| c) && !every;
     let levels = if n == 2 { "five" } else { "ten" };
     let mut title = format!("{n}×{n} pixel patterns for creating {levels} intensity levels");
-    if let Some(k) = step {
-        title.push_str(&format!(", up to step {k}"));
+    if step.is_some() {
+        title.push_str(", step by step");
     }
     frame::title(c, &title, table_section(cell));
     let layout = table_layout(cell);

@@ -69,7 +69,7 @@ pub fn pixels(
         ),
     };
     let title = match step {
-        Some(k) => format!("{what}, up to step {k}"),
+        Some(_) => format!("{what}, step by step"),
         None => what,
     };
     frame::title(c, &title, section);

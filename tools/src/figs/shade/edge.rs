@@ -40,7 +40,7 @@ pub fn draw_phong_edge(
         bail!("the trace has no edge to draw");
     }
     let title = match step {
-        Some(n) => format!("Phong: a normal down an edge, up to step {n}"),
+        Some(_) => "Phong: a normal down an edge, step by step".to_string(),
         None => "Phong: the normal interpolated down an edge".into(),
     };
     frame::title(c, &title, &frame::section(&case.source));

@@ -152,7 +152,7 @@ pub fn draw_gouraud_span(
     };
     let notes_form = notes.is_some();
     let title = match step {
-        Some(n) => format!("A Gouraud span, up to step {n}"),
+        Some(_) => "A Gouraud span, step by step".to_string(),
         None => "A Gouraud span: from A to B by the gradient".into(),
     };
     frame::title(c, &title, &frame::section(&case.source));

@@ -30,7 +30,7 @@ pub fn draw_vertex_normal(
         }
     }
     let title = match step {
-        Some(n) => format!("The vertex normal N_V, up to step {n}"),
+        Some(_) => "The vertex normal N_V, step by step".to_string(),
         None => "The vertex normal N_V = ΣNᵢ / |ΣNᵢ|".into(),
     };
     frame::title(c, &title, &frame::section(&case.source));
