@@ -15,6 +15,17 @@ use super::text::{self, Align, Style};
 /// A figure being drawn.
 pub struct Canvas {
     pixmap: Pixmap,
+    /// Every piece of text drawn, with its box: what the label test reads back.
+    labels: Vec<Label>,
+}
+
+/// A piece of text drawn on the canvas and the box it takes (a boxed label's white box).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Label {
+    /// The text.
+    pub text: String,
+    /// Its box.
+    pub bounds: Bounds,
 }
 
 fn paint(colour: Rgb, anti_alias: bool) -> Paint<'static> {
@@ -37,7 +48,7 @@ impl Canvas {
     pub fn new(width: u32, height: u32) -> Canvas {
         let mut pixmap = Pixmap::new(width.max(1), height.max(1)).expect("a non-empty pixmap");
         pixmap.fill(WHITE.skia());
-        Canvas { pixmap }
+        Canvas { pixmap, labels: Vec::new() }
     }
 
     /// The width in pixels.
@@ -101,6 +112,20 @@ impl Canvas {
     /// A filled polygon (non-zero rule), anti-aliased.
     pub fn fill_polygon(&mut self, points: &[(f32, f32)], colour: Rgb) {
         self.fill_path(path(points, true), colour);
+    }
+
+    /// A filled polygon without anti-aliasing: tiles of a surface laid edge to edge (the colour
+    /// solids' faces), which anti-aliasing would leave with faint seams between them.
+    pub fn fill_tile(&mut self, points: &[(f32, f32)], colour: Rgb) {
+        if let Some(path) = path(points, true) {
+            self.pixmap.fill_path(
+                &path,
+                &paint(colour, false),
+                FillRule::Winding,
+                Transform::identity(),
+                None,
+            );
+        }
     }
 
     /// A polygon's outline.
@@ -199,11 +224,13 @@ impl Canvas {
 
     /// Text with its baseline at `y`.
     pub fn text(&mut self, s: &str, x: f32, y: f32, align: Align, style: Style) {
-        text::draw(&mut self.pixmap, s, x, y, align, style);
+        let cap = text::cap_height(style);
+        self.text_mid(s, x, y - cap / 2.0, align, style);
     }
 
     /// Text centred vertically on `y` (the middle of a capital letter at `y`).
     pub fn text_mid(&mut self, s: &str, x: f32, y: f32, align: Align, style: Style) {
+        self.record(s, text_mid_bounds(s, x, y, align, style));
         let baseline = y + text::cap_height(style) / 2.0;
         text::draw(&mut self.pixmap, s, x, baseline, align, style);
     }
@@ -213,8 +240,70 @@ impl Canvas {
     pub fn label_boxed(&mut self, s: &str, x: f32, y: f32, align: Align, style: Style) -> Bounds {
         let (x0, y0, w, h) = label_rect(s, x, y, align, style);
         self.fill_rect(x0, y0, w, h, WHITE);
-        self.text_mid(s, x, y, align, style);
-        Bounds::new(x0, y0, x0 + w, y0 + h)
+        let baseline = y + text::cap_height(style) / 2.0;
+        text::draw(&mut self.pixmap, s, x, baseline, align, style);
+        let b = Bounds::new(x0, y0, x0 + w, y0 + h);
+        self.record(s, b);
+        b
+    }
+
+    /// A boxed label beside the point `at`: the first of a ring of places round it (right,
+    /// above, left, below and between, near then farther) whose box stays inside `area` and
+    /// overlaps no text drawn so far; the nearest place when none is free. Returns its box.
+    pub fn label_near(&mut self, s: &str, at: (f32, f32), style: Style, area: &Bounds) -> Bounds {
+        let mut places = Vec::new();
+        for r in [22.0f32, 36.0, 54.0, 76.0] {
+            for k in 0..8 {
+                let a = (k as f32 * 45.0 - 45.0).to_radians();
+                let (dx, dy) = (a.cos(), -a.sin());
+                let align = if dx > 0.3 {
+                    Align::Left
+                } else if dx < -0.3 {
+                    Align::Right
+                } else {
+                    Align::Centre
+                };
+                places.push((at.0 + r * dx, at.1 + r * dy * 0.9, align));
+            }
+        }
+        let taken: Vec<Bounds> = self.labels.iter().map(|l| l.bounds).collect();
+        let mark = Bounds::around(at, 8.0);
+        let free = |p: &(f32, f32, Align)| {
+            let b = label_bounds(s, p.0, p.1, p.2, style);
+            b.within(area) && !b.overlaps(&mark) && !taken.iter().any(|t| t.overlaps(&b))
+        };
+        let p = places.iter().copied().find(free).unwrap_or(places[0]);
+        self.label_boxed(s, p.0, p.1, p.2, style)
+    }
+
+    fn record(&mut self, s: &str, bounds: Bounds) {
+        if !s.trim().is_empty() {
+            self.labels.push(Label { text: s.to_string(), bounds });
+        }
+    }
+
+    /// Every piece of text drawn so far, in order.
+    pub fn labels(&self) -> &[Label] {
+        &self.labels
+    }
+
+    /// What is wrong with the text of the figure, one line each: a label that leaves the
+    /// canvas, or two labels whose boxes overlap (by more than a pixel each way, so text set
+    /// line under line does not count). Empty for a good figure.
+    pub fn label_problems(&self) -> Vec<String> {
+        let canvas = Bounds::new(0.0, 0.0, self.width() as f32, self.height() as f32);
+        let mut out = Vec::new();
+        for (i, a) in self.labels.iter().enumerate() {
+            if !a.bounds.within(&canvas.grow(0.5)) {
+                out.push(format!("{:?} leaves the canvas: {:?}", a.text, a.bounds));
+            }
+            for b in &self.labels[i + 1..] {
+                if a.bounds.grow(-1.0).overlaps(&b.bounds.grow(-1.0)) {
+                    out.push(format!("{:?} {:?} overlaps {:?} {:?}", a.text, a.bounds, b.text, b.bounds));
+                }
+            }
+        }
+        out
     }
 
     /// The figure as PNG bytes.
