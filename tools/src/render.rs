@@ -14,7 +14,8 @@
 //!   clamped to [0, 1]. With `--halftone`, the image's luma goes through a bilevel method
 //!   (`chiaro::shade::BilevelMethod`).
 //!
-//! Outputs (each written atomically, and only once every render has succeeded):
+//! Outputs (all or nothing, `crate::output`: checked before the work, renamed into place only
+//! when every one is written):
 //! - IMAGE.png: 8-bit RGB, each channel `round(255·clamp(c, 0, 1))`;
 //! - IDS.json: `{"width": W, "height": H, "ids": [...]}`, row-major from the top row, each
 //!   entry the visible polygon's id string or `null` for the background;
@@ -147,6 +148,15 @@ pub struct RenderArgs {
     /// dither method, which always keeps the size).
     #[arg(long, requires = "halftone")]
     pub same_size: bool,
+    /// Also write the render's trace to this file (as `chiaro trace` prints a case's).
+    #[arg(long)]
+    pub trace: Option<PathBuf>,
+    /// With --trace: text (sentences), ron (steps to paste into a case) or json (JSON Lines).
+    #[arg(long, value_enum, requires = "trace")]
+    pub format: Option<crate::trace::Format>,
+    /// Also write a page that plays the render's trace step by step (HTML).
+    #[arg(long)]
+    pub view: Option<PathBuf>,
 }
 
 /// What the shading stage was given: the preparation and, for `--shading auto`, the choices.
@@ -176,6 +186,7 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
     let png = plan.file("-o", &args.output, Format::PNG)?;
     let ids = args.ids.as_ref().map(|p| plan.file("--ids", p, Format::JSON)).transpose()?;
     let depth = args.depth_out.as_ref().map(|p| plan.file("--depth-out", p, Format::JSON)).transpose()?;
+    let traced = crate::view::plan_render_outputs(&mut plan, &args)?;
     let scene = Scene::load(&args.scene)?;
     let asked = budget::Asked {
         method: args.method,
@@ -187,6 +198,9 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
         .with_context(|| args.scene.display().to_string())?;
     let options = Options { cull_back_faces: args.cull_back_faces };
     let name = || args.scene.display().to_string();
+    if options.cull_back_faces {
+        warn_of_inconsistent_winding(&scene, &name());
+    }
 
     // Shading: the lights and normals prepared once (errors name the field); for auto, the
     // method of each polygon chosen (timed apart from the render).
@@ -241,6 +255,8 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
         write_depth_json(&mut w, &frame, &scene)?;
         written.push(w.finish()?);
     }
+    let sh = shading.as_ref().map(|p| &p.shading);
+    written.extend(crate::view::render_outputs(traced, &args, &scene, &options, sh, analysis.as_ref())?);
     plan.commit(written)?;
     if args.stats {
         let s = frame.stats;
@@ -492,4 +508,19 @@ fn write_png(mut png: Pending, frame: &Frame, halftone: Option<(BilevelMethod, L
         None => encode_png(&mut png, &frame_image(frame)?)?,
     }
     png.finish()
+}
+
+/// A warning (not an error) for each edge two faces traverse the same way: one of them is
+/// wound inside out, and culling back faces removes it where it faces the viewer.
+fn warn_of_inconsistent_winding(scene: &Scene, name: &str) {
+    for e in chiaro::scene::same_way_edges(scene) {
+        let p = |v: glam::DVec3| format!("({}, {}, {})", v.x, v.y, v.z);
+        eprintln!(
+            "chiaro: warning: {name}: polygons {:?} and {:?} both run along the edge {} → {} the same way: one is wound inside out, and culling back faces removes it where it faces the viewer",
+            e.faces.0,
+            e.faces.1,
+            p(e.from),
+            p(e.to)
+        );
+    }
 }
