@@ -17,8 +17,8 @@ impl Default for Recorder {
 }
 
 impl Recorder {
-    /// The most steps a recorder keeps by default: one million, about
-    /// `size_of::<Step>()` = 80 bytes each in memory (80 MB) and some 60 MB of text.
+    /// The most steps a recorder keeps by default: one million, `size_of::<Step>()` = 152
+    /// bytes each (measured), so about 150 MB in memory.
     pub const DEFAULT_CAP: usize = 1_000_000;
 
     /// A recorder with the default cap.
