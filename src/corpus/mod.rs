@@ -29,13 +29,17 @@ mod compare;
 mod load;
 mod matcher;
 mod replay;
+mod steps;
 
 pub use crate::ron_io::{LoadError, parse_ron, ron_options};
 pub use crate::value::{Value, to_value};
-pub use compare::{Difference, first_difference, floats_match};
+pub use compare::{
+    Difference, Tolerance, differences, first_difference, floats_match, short, vacuous_expectations,
+};
 pub use load::{discover, discover_all, load_case, parse_case};
 pub use matcher::StepMatcher;
-pub use replay::{Expect, ExpectSteps, Family, RunError, Verdict, default_tolerance, match_steps, replay};
+pub use replay::{Expect, ExpectSteps, Family, RunError, Verdict, replay};
+pub use steps::match_steps;
 
 use serde::{Deserialize, Serialize};
 
@@ -60,9 +64,38 @@ macro_rules! cases {
                 match *self { $(Case::$variant(ref c) => c.source()),* }
             }
 
+            /// The float tolerance the case is compared with.
+            pub fn tolerance(&self) -> Tolerance {
+                match *self { $(Case::$variant(ref c) => c.tolerance()),* }
+            }
+
+            /// What the case expects, as value trees: the output (if given), then each step.
+            pub fn expected_values(&self) -> Vec<Value> {
+                match *self {
+                    $(Case::$variant(ref c) => {
+                        let e = c.expect();
+                        e.output.iter().map(to_value).chain(e.steps.steps().iter().map(to_value)).collect()
+                    }),*
+                }
+            }
+
             /// Replays the case (untraced and traced) against what it expects.
             pub fn replay(&self) -> Verdict {
                 match *self { $(Case::$variant(ref c) => replay(c)),* }
+            }
+
+            /// Runs the case with a recorder: its output as RON in the case's `expect` syntax,
+            /// and its steps (for `chiaro show`, a draft to check by hand).
+            pub fn draft(&self) -> Result<(String, Vec<Step>), RunError> {
+                match *self {
+                    $(Case::$variant(ref c) => {
+                        let mut recorder = crate::trace::Recorder::new();
+                        let out = c.run(&mut recorder)?;
+                        let config = ron::ser::PrettyConfig::new().compact_arrays(true).indentor("  ");
+                        let text = ron_options().to_string_pretty(&out, config).map_err(|e| RunError(e.to_string()))?;
+                        Ok((text, recorder.into_steps()))
+                    }),*
+                }
             }
 
             /// Runs the case with a recorder and returns its steps; a trace longer than the

@@ -8,6 +8,7 @@
 mod camera;
 mod spec;
 mod validate;
+mod winding;
 
 use std::path::Path;
 
@@ -19,6 +20,7 @@ pub use spec::{Camera, PolygonSpec, Projection, SceneSpec, default_viewer};
 pub use validate::{
     MAX_COORDINATE, MAX_LIGHT_POINTS, MAX_VERTICES, MAX_VIEWPORT, PLANARITY_TOLERANCE, SceneError,
 };
+pub use winding::{SameWayEdge, same_way_edges};
 
 use crate::geom::Plane;
 use crate::light::{Light, Material};
