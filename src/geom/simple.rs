@@ -36,11 +36,7 @@ pub struct EdgesMeet {
 /// edges cross properly, so that a straight polygon is not called self-intersecting.
 pub fn self_intersection(vertices: &[DVec3]) -> Option<EdgesMeet> {
     let n = newell_normal(vertices).abs();
-<<<<<<< HEAD
-    let planes: &[[usize; 2]] = if n.max_element().partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-=======
     let planes: &[[usize; 2]] = if n.max_element().partial_cmp(&0.0) != Some(Ordering::Greater) {
->>>>>>> h3-algorithms
         &[[0, 1], [1, 2], [2, 0]]
     } else if n.z >= n.x && n.z >= n.y {
         &[[0, 1]]

@@ -126,20 +126,11 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
     };
     let name = |i: usize| scene.polygons[i].id.clone();
     let root = Area { x: 0, y: 0, w: vw, h: vh, level: 0 };
-<<<<<<< HEAD
-    // Each area with its candidates: each with its relation to the enclosing area and the
-    // edges that crossed it (a polygon surrounding an area surrounds its quadrants).
-    let all =
-        prepared.iter().enumerate().map(|(i, p)| (i, Relation::Intersecting, p.area.all_edges())).collect();
-    #[allow(clippy::type_complexity)] // an area and its polygons (index, relation, crossing edges)
-    let mut stack: Vec<(Area, Vec<(usize, Relation, Vec<u32>)>)> = vec![(root, all)];
-=======
     // Each area with its candidates: each with its relation to the enclosing area and, for a
     // polygon of many vertices, the edges that crossed it (`None`: every edge). A polygon
     // surrounding an area surrounds its quadrants.
     let all = (0..prepared.len()).map(|i| (i, Relation::Intersecting, None)).collect();
     let mut stack: Vec<(Area, Vec<Candidate>)> = vec![(root, all)];
->>>>>>> h3-algorithms
     while let Some((area, candidates)) = stack.pop() {
         // Step 1: the area.
         let Area { x, y, w, h, level } = area;
