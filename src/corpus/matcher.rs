@@ -126,8 +126,17 @@ impl Tracer for StepMatcher<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::corpus::match_steps;
+    use crate::corpus::compare::Tolerance;
     use crate::trace::{DepthVerdict, ZStep};
+
+    /// The matcher's verdict on `got`, fed one step at a time.
+    fn match_steps(expect: &ExpectSteps, got: &[Step], tol: Tolerance) -> Option<String> {
+        let mut matcher = StepMatcher::new(expect, tol);
+        for step in got {
+            matcher.step(step.clone());
+        }
+        matcher.verdict()
+    }
 
     fn test(x: u32, z: f64) -> Step {
         Step::Z(ZStep::DepthTest {
@@ -147,7 +156,7 @@ mod tests {
     #[test]
     fn each_expectation_is_judged_as_the_steps_come() {
         let got = [culled(0), test(0, 1.0), test(1, 1.0), culled(1), test(2, 1.0)];
-        let check = |e: ExpectSteps| match_steps(&e, &got, 1e-9);
+        let check = |e: ExpectSteps| match_steps(&e, &got, Tolerance::absolute(1e-9));
         assert_eq!(check(ExpectSteps::Exact(got.to_vec())), None);
         assert_eq!(check(ExpectSteps::Prefix(got[..2].to_vec())), None);
         assert_eq!(check(ExpectSteps::Contains(vec![test(1, 1.0 + 1e-12), test(2, 1.0)])), None);

@@ -110,8 +110,7 @@ impl SceneError {
             SceneError::NoPolygons | SceneError::TooManyVertices { .. } => Some("polygons".to_owned()),
             SceneError::TooFewVertices { id, .. }
             | SceneError::Collinear { id }
-            | SceneError::AreasCancel { id }
-            | SceneError::SelfIntersecting { id, .. } => polygon(id, 0, "vertices"),
+            | SceneError::AreasCancel { id } => polygon(id, 0, "vertices"),
             SceneError::NonPlanar { id, vertex, .. } => polygon(id, 0, &format!("vertices[{vertex}]")),
             SceneError::SelfIntersecting { id, first, .. } => polygon(id, 0, &format!("vertices[{first}]")),
             SceneError::DuplicateId { id } => polygon(id, 1, "id"),

@@ -10,7 +10,6 @@
 //! The output is an 8-bit grey PNG, on = 255 and off = 0, written all or nothing
 //! (`crate::output`).
 
-use std::io::Cursor;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
