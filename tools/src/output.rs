@@ -255,7 +255,7 @@ impl Plan {
             Ok(m) if m.is_dir() => return Ok(()),
             Ok(_) => bail!("{flag}: {} is not a folder", dir.display()),
             Err(e) if e.kind() == io::ErrorKind::NotFound => {}
-            Err(e) => bail!("{flag}: cannot create the folder {}: {e}", dir.display()),
+            Err(e) => bail!("{flag}: cannot use the folder {}: {e}", dir.display()),
         }
         let mut missing = Vec::new();
         let mut at = Some(dir);
