@@ -59,11 +59,15 @@ impl Plane {
     }
 }
 
-/// The rounding tolerance of a point's signed distance from a plane, for coordinates of
-/// magnitude up to `scale`: `1e-9 · (1 + scale)`. A point within it of a plane is on it (the
-/// painter's side tests, splitting, and whether a polygon is planar up to rounding).
+/// The relative rounding tolerance of the geometry's comparisons.
+pub const SIDE_EPS: f64 = 1e-9;
+
+/// The rounding tolerance of a point's signed distance from a plane, for magnitudes (of the
+/// point's coordinates and the plane's offset) up to `scale`: `SIDE_EPS · (1 + scale)`. A point
+/// within it of a plane is on it (the painter's side tests, splitting, and whether a polygon
+/// is planar up to rounding).
 pub fn side_tolerance(scale: f64) -> f64 {
-    1e-9 * (1.0 + scale)
+    SIDE_EPS * (1.0 + scale)
 }
 
 /// Newell's normal: twice the polygon's vector area (zero for a degenerate polygon).

@@ -79,16 +79,23 @@ use crate::trace::{NoTrace, PainterStep, PainterTest, PieceStep, Step, Tracer};
 /// Pieces of a split with a smaller area (in square pixels, in 3-D) are dropped as slivers.
 pub const SLIVER_AREA: f64 = 1e-9;
 
-/// The side tolerance: a vertex within `SIDE_EPS · (1 + s)` of a plane counts as on it, in
-/// tests (b)–(e) and in splitting, where s is the largest coordinate magnitude of the two
-/// polygons compared (the scale of the rounding in their signed distances): a polygon far
-/// away elsewhere in the scene changes nothing ([`pair_tolerance`]).
-pub const SIDE_EPS: f64 = 1e-9;
+/// The side tolerance, [`side_tolerance`]: `SIDE_EPS · (1 + s)`, where s is the magnitude of
+/// what is compared, the scale of the rounding in it: for a polygon's vertices against
+/// another's plane, the larger of the vertices' coordinates and the plane's offset D
+/// ([`plane_tolerance`]); for two extents, the two ends compared; for a cut at pixel centres,
+/// the terms of its line over the viewport. Never the whole scene's largest coordinate (a
+/// triangle far off the screen made extents 20 units apart touch), nor a polygon's own far
+/// vertex when its plane is tested against vertices near the screen.
+pub use crate::geom::SIDE_EPS;
 
-/// The side tolerance of a pair whose largest coordinate magnitudes are `a` and `b`
-/// ([`side_tolerance`] of the larger).
-pub fn pair_tolerance(a: f64, b: f64) -> f64 {
-    side_tolerance(a.max(b))
+/// The tolerance of the signed distances of vertices of magnitude up to `scale` from `plane`.
+pub fn plane_tolerance(scale: f64, plane: &Plane) -> f64 {
+    side_tolerance(scale.max(plane.d.abs()))
+}
+
+/// `a <= b` up to the rounding of the two.
+fn at_most(a: f64, b: f64) -> bool {
+    a <= b + side_tolerance(a.abs().max(b.abs()))
 }
 
 /// The most splits of any scene. Memory is not what binds (two pieces of about 0.5 kB a
@@ -406,11 +413,11 @@ impl<T: Tracer> Sorter<'_, T> {
     /// Tests (a)–(f) in order: whether one passes (Q does not obscure P).
     fn tests(&mut self, p: usize, q: usize) -> bool {
         let (ep, eq) = (&self.entries[p], &self.entries[q]);
-        let eps = pair_tolerance(ep.scale, eq.scale);
+
         let results: [(PainterTest, &dyn Fn() -> bool); 6] = [
             (PainterTest::A, &|| eq.kmax < ep.kmin),
-            (PainterTest::B, &|| eq.hi.y <= ep.lo.y + eps || ep.hi.y <= eq.lo.y + eps),
-            (PainterTest::C, &|| eq.hi.x <= ep.lo.x + eps || ep.hi.x <= eq.lo.x + eps),
+            (PainterTest::B, &|| at_most(eq.hi.y, ep.lo.y) || at_most(ep.hi.y, eq.lo.y)),
+            (PainterTest::C, &|| at_most(eq.hi.x, ep.lo.x) || at_most(ep.hi.x, eq.lo.x)),
             (PainterTest::D, &|| self.behind(ep, eq, ep.source >= eq.source)),
             (PainterTest::E, &|| self.in_front(eq, ep, ep.source >= eq.source)),
             (PainterTest::F, &|| !projections_overlap(&ep.vertices, &eq.vertices)),
@@ -456,7 +463,7 @@ impl<T: Tracer> Sorter<'_, T> {
     }
 
     fn one_side(&self, a: &Entry, b: &Entry, want: f64, tie: bool) -> bool {
-        let eps = pair_tolerance(a.scale, b.scale);
+        let eps = plane_tolerance(a.scale, &b.plane);
         let dist: Vec<f64> = a.vertices.iter().map(|&v| b.plane.signed_distance(v)).collect();
         if dist.iter().all(|d| d.abs() <= eps) {
             return tie;
@@ -545,7 +552,7 @@ impl<T: Tracer> Sorter<'_, T> {
     fn try_split(&mut self, x: usize, by: usize) -> bool {
         let plane = self.entries[by].plane;
         let ex = &self.entries[x];
-        let eps = pair_tolerance(ex.scale, self.entries[by].scale);
+        let eps = plane_tolerance(ex.scale, &plane);
         let split = split_by_plane(&ex.vertices, &plane, eps);
         if split.side != Side::Spanning {
             return false;
@@ -555,13 +562,13 @@ impl<T: Tracer> Sorter<'_, T> {
         // z = z0 + dz_dx·x + dz_dy·y, so the signed distance is linear in (x, y).
         let n = plane.normal;
         let cut = match DepthPlane::from_vertices(&self.scene.polygons[ex.source].vertices) {
-            Some(dp) => Cut {
-                a: n.x + n.z * dp.dz_dx,
-                b: n.y + n.z * dp.dz_dy,
-                c: n.z * dp.z0 + plane.d,
-                tol: eps,
-                negative: false,
-            },
+            Some(dp) => {
+                let (a, b, c) = (n.x + n.z * dp.dz_dx, n.y + n.z * dp.dz_dy, n.z * dp.z0 + plane.d);
+                let (w, h) = (f64::from(self.scene.viewport.width), f64::from(self.scene.viewport.height));
+                // The terms of a x + b y + c over the viewport, and of c's own sum.
+                let terms = (a * w).abs() + (b * h).abs() + (n.z * dp.z0).abs() + plane.d.abs();
+                Cut { a, b, c, tol: side_tolerance(terms), negative: false }
+            }
             // An edge-on source covers no pixel: any cut will do.
             None => Cut { a: 0.0, b: 0.0, c: 0.0, tol: 0.0, negative: false },
         };

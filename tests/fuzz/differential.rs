@@ -16,9 +16,9 @@ use std::cell::Cell;
 use std::fmt::Write as _;
 use std::time::Instant;
 
-use chiaro::geom::Plane;
+use chiaro::geom::{Plane, side_tolerance};
 use chiaro::hidden::auto;
-use chiaro::hidden::painter::{painter, pair_tolerance};
+use chiaro::hidden::painter::painter;
 use chiaro::hidden::warnock::warnock;
 use chiaro::hidden::zbuffer::{self, OwnColour, fast};
 use chiaro::scene::{Scene, SceneError, SceneSpec};
@@ -103,17 +103,14 @@ fn check(spec: &SceneSpec, refusals: &Cell<u64>) -> Result<(), TestCaseError> {
     let (want, depths) = reference(&scene);
     let w = scene.viewport.width as usize;
     let planes: Vec<Option<Plane>> = scene.polygons.iter().map(|p| Plane::newell(&p.vertices)).collect();
-    let scales: Vec<f64> = scene
-        .polygons
-        .iter()
-        .map(|p| p.vertices.iter().fold(0.0f64, |m, v| m.max(v.abs().max_element())))
-        .collect();
     // The centre's point on `g` lies within the side tolerance of `r`'s plane (or the reverse).
     let tie = |at: usize, g: usize, r: usize| {
         let (x, y) = ((at % w) as f64 + 0.5, (at / w) as f64 + 0.5);
-        let eps = 16.0 * pair_tolerance(scales[g], scales[r]);
         let near = |a: usize, b: usize| match (depths[at][a], planes[b]) {
-            (Some(z), Some(pl)) => pl.signed_distance(DVec3::new(x, y, z)).abs() <= eps,
+            (Some(z), Some(pl)) => {
+                let p = DVec3::new(x, y, z);
+                pl.signed_distance(p).abs() <= 16.0 * side_tolerance(p.abs().max_element().max(pl.d.abs()))
+            }
             _ => false,
         };
         depths[at][g].is_some() && depths[at][r].is_some() && (near(g, r) || near(r, g))
@@ -205,4 +202,21 @@ fn every_method_gives_the_reference_picture_on_hostile_scenes() {
         inputs,
         started,
     );
+}
+
+/// Every scene the fuzzer once failed on (`tests/fuzz/regressions/`), checked again.
+#[test]
+fn the_scenes_the_fuzzer_found_stay_right() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fuzz/regressions");
+    let mut checked = 0;
+    for entry in std::fs::read_dir(&dir).expect("the regressions folder") {
+        let path = entry.expect("an entry").path();
+        let text = std::fs::read_to_string(&path).expect("a scene file");
+        let spec: SceneSpec = chiaro::ron_io::parse_ron(&text, &path).expect("a scene");
+        if let Err(e) = check(&spec, &Cell::new(0)) {
+            panic!("{}: {e}", path.display());
+        }
+        checked += 1;
+    }
+    assert!(checked > 0, "no scene in {}", dir.display());
 }
