@@ -18,7 +18,8 @@
 //!
 //! Every type is `#[serde(deny_unknown_fields)]`; a malformed file fails to load with
 //! `path:line:col: message`. Replay runs each case with `NoTrace` (the output must match) and
-//! with a `Recorder` (the same output, and the steps must match); see [`replay`].
+//! traced (the same output, and the steps must match, compared as they come by a
+//! [`StepMatcher`] that keeps none); see [`replay`].
 //!
 //! A family adds its case type in `cases/<family>.rs` (implementing [`Family`]) and one line
 //! to the `cases!` list below.
@@ -26,13 +27,19 @@
 pub mod cases;
 mod compare;
 mod load;
+mod matcher;
 mod replay;
+mod steps;
 
 pub use crate::ron_io::{LoadError, parse_ron, ron_options};
 pub use crate::value::{Value, to_value};
-pub use compare::{Difference, first_difference, floats_match};
-pub use load::{discover, load_case, parse_case};
-pub use replay::{Expect, ExpectSteps, Family, RunError, Verdict, default_tolerance, match_steps, replay};
+pub use compare::{
+    Difference, Tolerance, differences, first_difference, floats_match, short, vacuous_expectations,
+};
+pub use load::{discover, discover_all, load_case, parse_case};
+pub use matcher::StepMatcher;
+pub use replay::{Expect, ExpectSteps, Family, RunError, Verdict, replay};
+pub use steps::match_steps;
 
 use serde::{Deserialize, Serialize};
 
@@ -57,20 +64,55 @@ macro_rules! cases {
                 match *self { $(Case::$variant(ref c) => c.source()),* }
             }
 
+            /// The float tolerance the case is compared with.
+            pub fn tolerance(&self) -> Tolerance {
+                match *self { $(Case::$variant(ref c) => c.tolerance()),* }
+            }
+
+            /// What the case expects, as value trees: the output (if given), then each step.
+            pub fn expected_values(&self) -> Vec<Value> {
+                match *self {
+                    $(Case::$variant(ref c) => {
+                        let e = c.expect();
+                        e.output.iter().map(to_value).chain(e.steps.steps().iter().map(to_value)).collect()
+                    }),*
+                }
+            }
+
             /// Replays the case (untraced and traced) against what it expects.
             pub fn replay(&self) -> Verdict {
                 match *self { $(Case::$variant(ref c) => replay(c)),* }
             }
 
-            /// Runs the case with a recorder and returns its steps.
-            pub fn trace(&self) -> Result<Vec<Step>, RunError> {
+            /// Runs the case with a recorder: its output as RON in the case's `expect` syntax,
+            /// and its steps (for `chiaro show`, a draft to check by hand).
+            pub fn draft(&self) -> Result<(String, Vec<Step>), RunError> {
                 match *self {
                     $(Case::$variant(ref c) => {
                         let mut recorder = crate::trace::Recorder::new();
-                        c.run(&mut recorder)?;
-                        Ok(recorder.into_steps())
+                        let out = c.run(&mut recorder)?;
+                        let config = ron::ser::PrettyConfig::new().compact_arrays(true).indentor("  ");
+                        let text = ron_options().to_string_pretty(&out, config).map_err(|e| RunError(e.to_string()))?;
+                        Ok((text, recorder.into_steps()))
                     }),*
                 }
+            }
+
+            /// Runs the case with a recorder and returns its steps; a trace longer than the
+            /// recorder's cap is an error, never a silently shortened trace.
+            pub fn trace(&self) -> Result<Vec<Step>, RunError> {
+                let mut recorder = crate::trace::Recorder::new();
+                match *self {
+                    $(Case::$variant(ref c) => { c.run(&mut recorder)?; }),*
+                }
+                if recorder.is_truncated() {
+                    return Err(RunError(format!(
+                        "its trace is longer than {} steps, the recorder's cap (too long to print or \
+                         draw; replay still checks it)",
+                        recorder.cap()
+                    )));
+                }
+                Ok(recorder.into_steps())
             }
         }
     };

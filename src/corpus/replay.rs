@@ -1,18 +1,15 @@
-//! Replaying one case: the run with [`NoTrace`] must give the expected output, the run with a
-//! [`Recorder`] the same output and the expected steps.
+//! Replaying one case: the run with [`NoTrace`] must give the expected output, the traced run
+//! the same output and the expected steps (matched as they come by a [`StepMatcher`]).
 
 use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
-use super::compare::{Difference, first_difference};
-use crate::trace::{NoTrace, Recorder, Step, Tracer, kind_of, step_line};
-use crate::value::{Value, to_value};
-
-/// The default tolerance of a case, for cases that do not state one.
-pub fn default_tolerance() -> f64 {
-    1e-9
-}
+use super::compare::{Tolerance, differences, first_difference};
+use super::matcher::StepMatcher;
+use super::steps::match_steps;
+use crate::trace::{NoTrace, Recorder, Step, Tracer};
+use crate::value::to_value;
 
 /// What a case expects.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -77,8 +74,8 @@ pub trait Family {
     type Output: Serialize;
     /// Where in the notes (or which hand calculation) the case comes from.
     fn source(&self) -> &str;
-    /// The absolute tolerance for floats.
-    fn tolerance(&self) -> f64;
+    /// The tolerance for floats.
+    fn tolerance(&self) -> Tolerance;
     /// What the case expects.
     fn expect(&self) -> &Expect<Self::Output>;
     /// Runs the algorithm on the case's input.
@@ -90,6 +87,9 @@ pub trait Family {
 pub struct Verdict {
     /// What failed, a line each, ready to print.
     pub failures: Vec<String>,
+    /// The case's input was refused (a bad scene, a light out of range) and the case did not
+    /// expect it: the case is wrong, not the algorithm (`chiaro replay` exits 2).
+    pub refused: bool,
 }
 
 impl Verdict {
@@ -106,12 +106,13 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
     let tol = case.tolerance();
     if expect.output.is_none() && expect.steps.steps().is_empty() && expect.error.is_none() {
         failures.push("the case expects nothing: give `output`, `steps` or `error`".to_owned());
-        return Verdict { failures };
+        return Verdict { failures, refused: true };
     }
 
     let untraced = case.run(&mut NoTrace);
-    let mut recorder = Recorder::new();
-    let traced = case.run(&mut recorder);
+    // The steps are matched as they come, none kept (a trace may have millions).
+    let mut matcher = StepMatcher::new(&expect.steps, tol);
+    let traced = case.run(&mut matcher);
 
     match (&expect.error, &untraced) {
         (Some(want), Err(e)) => {
@@ -122,82 +123,41 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
         (Some(want), Ok(_)) => {
             failures.push(format!("expected an error containing {want:?}, but the run succeeded"))
         }
-        (None, Err(e)) => failures.push(format!("the run failed: {e}")),
+        (None, Err(e)) => {
+            return Verdict { failures: vec![format!("the input is refused: {e}")], refused: true };
+        }
         (None, Ok(out)) => {
-            if let Some(want) = &expect.output
-                && let Some(d) = first_difference(&to_value(want), &to_value(out), tol)
-            {
-                failures.push(format!("output (untraced) {d}"));
+            if let Some(want) = &expect.output {
+                for d in differences(&to_value(want), &to_value(out), tol) {
+                    failures.push(format!("output {d}"));
+                }
             }
         }
     }
     match (&untraced, &traced) {
         (Ok(a), Ok(b)) => {
-            if let Some(d) = first_difference(&to_value(a), &to_value(b), 0.0) {
+            if let Some(d) = first_difference(&to_value(a), &to_value(b), Tolerance::EXACT) {
                 failures.push(format!("tracing changed the output: {d}"));
             }
         }
         (Err(a), Err(b)) if a == b => {}
         _ => failures.push("tracing changed whether the run fails".to_owned()),
     }
-    if let Some(line) = match_steps(&expect.steps, recorder.steps(), tol) {
-        failures.push(line);
-    }
-    Verdict { failures }
-}
-
-/// Checks recorded steps against the expected ones; `None` when they match, else one
-/// readable account of the first divergence.
-pub fn match_steps(expect: &ExpectSteps, got: &[Step], tol: f64) -> Option<String> {
-    let want = expect.steps();
-    let got_values: Vec<Value> = got.iter().map(to_value).collect();
-    let differs = |i: usize, j: usize| first_difference(&to_value(&want[i]), &got_values[j], tol);
-    let report = |i: usize, j: Option<usize>, d: Option<Difference>, what: &str| {
-        let mut s = format!("{what}\n    expected step {i}: {}", step_line(&want[i]));
-        match j {
-            Some(j) => s.push_str(&format!("\n    got      step {j}: {}", step_line(&got[j]))),
-            None => s.push_str("\n    got      nothing"),
-        }
-        if let Some(d) = d {
-            s.push_str(&format!("\n    {d}"));
-        }
-        s
-    };
-    match expect {
-        ExpectSteps::Exact(_) | ExpectSteps::Prefix(_) => {
-            for (i, _) in want.iter().enumerate() {
-                if i >= got.len() {
-                    return Some(report(i, None, None, &format!("the trace ends after {} steps", got.len())));
-                }
-                if let Some(d) = differs(i, i) {
-                    return Some(report(i, Some(i), Some(d), &format!("steps diverge at step {i}")));
-                }
-            }
-            if matches!(expect, ExpectSteps::Exact(_)) && got.len() > want.len() {
-                let extra = step_line(&got[want.len()]);
-                return Some(format!(
-                    "the trace has {} steps, {} expected; the first extra one: {extra}",
-                    got.len(),
-                    want.len()
-                ));
-            }
-            None
-        }
-        ExpectSteps::Contains(_) => {
-            let mut from = 0;
-            for (i, step) in want.iter().enumerate() {
-                match (from..got.len()).find(|&j| differs(i, j).is_none()) {
-                    Some(j) => from = j + 1,
-                    None => {
-                        // The nearest candidate: the next step of the same kind.
-                        let kind = kind_of(step);
-                        let near = (from..got.len()).find(|&j| kind_of(&got[j]) == kind);
-                        let what = format!("expected step {i} is not in the trace after step {from}");
-                        return Some(report(i, near, near.and_then(|j| differs(i, j)), &what));
-                    }
-                }
-            }
-            None
+    // On a mismatch, the whole account: every missing, extra or differing step, from the
+    // trace recorded again (within the recorder's cap; past it, the first divergence alone).
+    if let Some(first) = matcher.verdict() {
+        let mut recorder = Recorder::new();
+        let _ = case.run(&mut recorder);
+        let all = if recorder.is_truncated() {
+            Vec::new()
+        } else {
+            match_steps(&expect.steps, recorder.steps(), tol)
+        };
+        if all.is_empty() {
+            failures.push(first);
+        } else {
+            failures.extend(all);
         }
     }
+    Verdict { failures, refused: false }
 }

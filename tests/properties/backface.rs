@@ -7,7 +7,7 @@ use chiaro::trace::{Facing, NoTrace};
 use glam::DVec3;
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::{cases, rejected};
 
 /// The faces of the cube [−1, 1]³, counter-clockwise seen from outside, with their outward axes.
 fn cube() -> Vec<(Vec<DVec3>, DVec3)> {
@@ -50,7 +50,7 @@ proptest! {
             viewport: Viewport { width: 64, height: 64 },
             background: DVec3::ZERO,
             depth: Default::default(),
-            viewer: default_viewer(),
+            viewer: Some(default_viewer()),
             lights: Vec::new(),
             camera: Some(Camera {
                 eye,
@@ -71,7 +71,7 @@ proptest! {
                 })
                 .collect(),
         };
-        let Ok(scene) = Scene::from_spec(&spec) else { return Ok(()) };
+        let scene = Scene::from_spec(&spec).map_err(|_| rejected())?;
         // Only faces wholly in front of the near plane keep their index; compare those by id.
         for p in &scene.polygons {
             let i: usize = p.id[1..].parse().unwrap();

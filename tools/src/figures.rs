@@ -1,8 +1,7 @@
 //! `chiaro figures -o DIR` (the default command): replay the corpus, then write every lecture
-//! figure into DIR with a progress bar, print where each file went, and write `DIR/index.html`
-//! with every figure and a caption citing the notes.
+//! figure into DIR with a progress bar, with a step-through page beside each traced figure,
+//! print where each file went, and write `DIR/index.html`, the lecture deck (`deck.rs`).
 
-use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -11,8 +10,9 @@ use anyhow::{Context, Result};
 use chiaro::corpus::load_case;
 
 use crate::figs::{self, CASES};
-use crate::output::{write_bytes, write_png};
+use crate::output::{Format, Pending, Plan};
 use crate::replay;
+use crate::{deck, view};
 
 /// Arguments of `chiaro figures`.
 #[derive(clap::Args)]
@@ -46,16 +46,33 @@ pub fn run(args: FiguresArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// Writes every figure and the index into `dir` (created if need be).
+/// Writes every figure and the index into `dir` (created if need be), all or nothing: every
+/// path is checked first, and the files are renamed into place only once all are drawn.
 pub fn write_all(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create the folder {}", dir.display()))?;
     let builtin = figs::builtin();
-    let total = builtin.len() + CASES.len();
-    let mut written = Vec::new();
+    let mut plan = Plan::new(&[]);
+    plan.folder("-o", dir)?;
+    let files: Vec<&str> = builtin.iter().map(|f| f.file).chain(CASES.iter().map(|c| c.file)).collect();
+    let mut targets = Vec::with_capacity(files.len());
+    for file in &files {
+        targets.push(plan.check("-o", &dir.join(file), Format::PNG)?);
+    }
+    // The step-through page beside each traced figure.
+    let mut pages = Vec::with_capacity(CASES.len());
+    for cf in CASES {
+        pages.push(plan.check("-o", &dir.join(page_of(cf.file)), Format::HTML)?);
+    }
+    let index = dir.join("index.html");
+    let index_target = plan.check("-o", &index, Format::HTML)?;
+    let total = files.len();
+    let mut targets = targets.into_iter();
+    let mut next = || targets.next().context("one target per figure");
+    let mut pages = pages.into_iter();
+    let (mut written, mut files_written, mut stepped) = (Vec::new(), Vec::new(), Vec::new());
     let mut done = 0;
     for f in &builtin {
         progress(done, total, f.file);
-        write_png(&dir.join(f.file), &f.render())?;
+        files_written.push(Pending::create(next()?)?.bytes(&f.render().png()?)?);
         done += 1;
         written.push(Written {
             file: f.file.into(),
@@ -68,25 +85,42 @@ pub fn write_all(dir: &Path) -> Result<()> {
         progress(done, total, cf.file);
         let path = replay::corpus_root().join(cf.case);
         let case = load_case(&path)?;
-        let canvas = figs::draw_case(&case, None).with_context(|| path.display().to_string())?;
-        write_png(&dir.join(cf.file), &canvas)?;
+        let steps = case.trace().map_err(|e| anyhow::anyhow!("{}: the run failed: {e}", path.display()))?;
+        let canvas =
+            figs::draw_trace(&case, &steps, None, None).with_context(|| path.display().to_string())?;
+        files_written.push(Pending::create(next()?)?.bytes(&canvas.png()?)?);
+        let title = format!("{}: corpus/{}", case.algorithm(), cf.case);
+        // The step-through page, its frames drawn by the same code.
+        let html = view::page(&title, case.source(), &steps, Some(&case))
+            .with_context(|| path.display().to_string())?;
+        let target = pages.next().context("one page per traced figure")?;
+        files_written.push(Pending::create(target)?.bytes(html.as_bytes())?);
+        stepped.push((cf.file.to_string(), page_of(cf.file)));
         done += 1;
         written.push(Written {
             file: cf.file.into(),
-            title: format!("{}: corpus/{}", case.algorithm(), cf.case),
+            title,
             section: case.source().into(),
             caption: cf.caption.into(),
         });
     }
     progress(done, total, "done");
     eprintln!();
+    files_written.push(Pending::create(index_target)?.bytes(index_html(&written, &stepped).as_bytes())?);
+    plan.commit(files_written)?;
     for w in &written {
         println!("wrote {}", dir.join(&w.file).display());
     }
-    let index = dir.join("index.html");
-    write_bytes(&index, index_html(&written).as_bytes())?;
+    for (_, page) in &stepped {
+        println!("wrote {}", dir.join(page).display());
+    }
     println!("wrote {}", index.display());
     Ok(())
+}
+
+/// The step-through page of a figure: `hidden-painter-swap.png` → `hidden-painter-swap.html`.
+fn page_of(png: &str) -> String {
+    format!("{}.html", png.trim_end_matches(".png"))
 }
 
 /// A one-line progress bar on standard error.
@@ -98,34 +132,20 @@ fn progress(done: usize, total: usize, what: &str) {
     let _ = std::io::stderr().flush();
 }
 
-/// Escapes text for HTML.
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
-}
-
-/// The index page: every figure with its title, caption and the notes' section.
-fn index_html(figures: &[Written]) -> String {
-    let mut html = String::from(
-        "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>chiaro: lecture figures</title>\n\
-         <style>body{font-family:sans-serif;max-width:1000px;margin:2em auto;padding:0 1em}\
-         figure{margin:2em 0}img{width:100%;border:1px solid #ccc}figcaption{margin-top:.5em}\
-         .notes{color:#555}</style>\n</head>\n<body>\n<h1>chiaro: lecture figures</h1>\n\
-         <p>Written by <code>chiaro figures</code>; each figure names the section of the lecture notes it illustrates.</p>\n",
-    );
-    for f in figures {
-        let _ = write!(
-            html,
-            "<figure id=\"{id}\">\n<img src=\"{file}\" alt=\"{title}\">\n<figcaption><strong>{title}.</strong> {caption} \
-             <span class=\"notes\">(Notes: {section}.)</span></figcaption>\n</figure>\n",
-            id = escape(f.file.trim_end_matches(".png")),
-            file = escape(&f.file),
-            title = escape(&f.title),
-            caption = escape(&f.caption),
-            section = escape(&f.section),
-        );
-    }
-    html.push_str("</body>\n</html>\n");
-    html
+/// The index page: the lecture deck ([`deck`]), every figure with its title, caption and the
+/// notes' section, and the step-through page of each traced figure (its PNG, its page).
+fn index_html(figures: &[Written], stepped: &[(String, String)]) -> String {
+    let entries: Vec<deck::Entry> = figures
+        .iter()
+        .map(|f| deck::Entry {
+            file: f.file.clone(),
+            title: f.title.clone(),
+            section: f.section.clone(),
+            caption: f.caption.clone(),
+            steps: stepped.iter().find(|(png, _)| *png == f.file).map(|(_, page)| page.clone()),
+        })
+        .collect();
+    deck::page(&entries)
 }
 
 #[cfg(test)]
@@ -140,7 +160,7 @@ mod tests {
             section: "Colour Models & CIE".into(),
             caption: "x".into(),
         };
-        let html = index_html(&[w]);
+        let html = index_html(&[w], &[]);
         assert!(html.contains("<img src=\"a.png\""));
         assert!(html.contains("A &lt;b&gt;"));
         assert!(html.contains("(Notes: Colour Models &amp; CIE.)"));

@@ -7,9 +7,9 @@
 //! (Rec. 709 weights on the stored values, no gamma linearisation: the notes treat the stored
 //! intensity as the intensity), intensity = luma / 255. Its size is checked from the header,
 //! before any pixel is decoded: at most [`MAX_PIXELS`] pixels and [`MAX_SIDE`] per side.
-//! The output is an 8-bit grey PNG, on = 255 and off = 0, written atomically.
+//! The output is an 8-bit grey PNG, on = 255 and off = 0, written all or nothing
+//! (`crate::output`).
 
-use std::io::Cursor;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -20,7 +20,7 @@ use chiaro::shade::{BilevelImage, BilevelMethod, GreyImage, Layout, test_images}
 use chiaro::trace::NoTrace;
 use image::ImageDecoder;
 
-use crate::output;
+use crate::output::{self, Format, Plan};
 
 /// The largest input accepted, in pixels (2048 × 2048): a 3×3 halftone of it is 37.7 Mpixels.
 pub const MAX_PIXELS: u64 = 2048 * 2048;
@@ -54,9 +54,9 @@ pub struct HalftoneArgs {
     /// With --compare: the side of the square test images.
     #[arg(long, default_value_t = 256, requires = "compare")]
     pub size: usize,
-    /// With --compare: timed runs per method and image (the median is reported).
-    #[arg(long, default_value_t = 5, requires = "compare")]
-    pub repeat: usize,
+    /// With --compare: timed runs per method and image (the median is reported), 1 to 10 000.
+    #[arg(long, default_value_t = 5, requires = "compare", value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    pub repeat: u32,
     /// With --compare: one JSON object on stdout instead of the table.
     #[arg(long, requires = "compare")]
     pub json: bool,
@@ -65,7 +65,7 @@ pub struct HalftoneArgs {
 /// Runs `chiaro halftone`.
 pub fn run(args: HalftoneArgs) -> Result<ExitCode> {
     if args.compare {
-        return print_comparison(args.size, args.repeat, args.json);
+        return print_comparison(args.size, args.repeat as usize, args.json);
     }
     let Some(input) = args.input.as_deref() else {
         bail!("INPUT: give the image to halftone (or --compare)")
@@ -76,9 +76,12 @@ pub fn run(args: HalftoneArgs) -> Result<ExitCode> {
     let method: BilevelMethod = name.parse().context("--method")?;
     let layout = layout(method, args.same_size)?;
     let Some(out_path) = args.output.as_deref() else { bail!("-o/--output: give the PNG to write") };
+    let mut plan = Plan::new(&[input]);
+    let mut png = plan.file("-o", out_path, Format::PNG)?;
     let grey = read_grey(input)?;
     let bilevel = method.apply(&grey, layout, &mut NoTrace);
-    write_bilevel_png(out_path, &bilevel)?;
+    output::encode_png(&mut png, &bilevel_grey8(&bilevel)?)?;
+    plan.commit(vec![png.finish()?])?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -94,16 +97,18 @@ pub fn layout(method: BilevelMethod, same_size: bool) -> Result<Layout> {
     Ok(if same_size { Layout::SameSize } else { Layout::Grow })
 }
 
-/// Reads an image file as grey intensities, checking its size from the header first.
+/// Reads an image file as grey intensities (through the one input reader: a regular file of
+/// bounded size), checking its size from the header first.
 pub fn read_grey(path: &Path) -> Result<GreyImage> {
     let shown = path.display();
-    let reader = image::ImageReader::open(path)
-        .with_context(|| format!("{shown}: cannot read"))?
+    let bytes = chiaro::ron_io::read_input(path)?;
+    let not_an_image = |e: image::ImageError| {
+        anyhow::anyhow!("{shown}: not an image chiaro can read (PNG or GIF): {}", image_error(&e))
+    };
+    let reader = image::ImageReader::new(std::io::Cursor::new(bytes))
         .with_guessed_format()
         .with_context(|| format!("{shown}: cannot read"))?;
-    let decoder = reader
-        .into_decoder()
-        .map_err(|e| anyhow::anyhow!("{shown}: not an image chiaro can read (PNG or GIF): {e}"))?;
+    let decoder = reader.into_decoder().map_err(not_an_image)?;
     let (w, h) = decoder.dimensions();
     let pixels = u64::from(w) * u64::from(h);
     if w > MAX_SIDE || h > MAX_SIDE || pixels > MAX_PIXELS {
@@ -112,9 +117,32 @@ pub fn read_grey(path: &Path) -> Result<GreyImage> {
              (2048×2048) and {MAX_SIDE} per side"
         );
     }
-    let image = image::DynamicImage::from_decoder(decoder)
-        .map_err(|e| anyhow::anyhow!("{shown}: not an image chiaro can read (PNG or GIF): {e}"))?;
+    let image = image::DynamicImage::from_decoder(decoder).map_err(not_an_image)?;
     grey_of(&image).with_context(|| format!("{shown}: not a grey image"))
+}
+
+/// An image decoder's error as one readable line: the `image` crate's messages for PNG and GIF
+/// print the decoder's internal state (`Format error decoding Png: CorruptFlateStream
+/// { err: .. }`, `FormatErrors { .. }`), so only the kind of problem is kept.
+fn image_error(e: &image::ImageError) -> String {
+    use image::ImageError as E;
+    match e {
+        E::Unsupported(_) => "the format is not PNG or GIF".to_owned(),
+        E::Limits(_) => "the image is larger than the decoder allows".to_owned(),
+        E::IoError(e) if e.kind() == std::io::ErrorKind::UnexpectedEof => {
+            "the file ends early (truncated)".to_owned()
+        }
+        E::IoError(e) => e.to_string(),
+        E::Decoding(_) | E::Parameter(_) | E::Encoding(_) => {
+            let m = e.to_string();
+            let readable = m.split(['{', '(']).next().unwrap_or(&m).trim().trim_end_matches(':');
+            if readable.is_empty() {
+                "the image data is damaged".to_owned()
+            } else {
+                format!("{readable} (the image data is damaged)")
+            }
+        }
+    }
 }
 
 /// An image as grey intensities, luma / 255.
@@ -139,22 +167,6 @@ fn bilevel_grey8(image: &BilevelImage) -> Result<image::GrayImage> {
     let data = image.pixels().iter().map(|&on| if on { 255 } else { 0 }).collect();
     image::GrayImage::from_raw(image.width() as u32, image.height() as u32, data)
         .context("an image buffer of the right size")
-}
-
-/// Encodes a bilevel image as an 8-bit grey PNG (on = 255, off = 0).
-pub fn bilevel_png(image: &BilevelImage) -> Result<Vec<u8>> {
-    let buffer = bilevel_grey8(image)?;
-    let mut bytes = Vec::new();
-    buffer
-        .write_to(&mut Cursor::new(&mut bytes), image::ImageFormat::Png)
-        .context("cannot encode the PNG")?;
-    Ok(bytes)
-}
-
-/// Writes a bilevel image as a PNG, atomically.
-pub fn write_bilevel_png(path: &Path, image: &BilevelImage) -> Result<()> {
-    let bytes = bilevel_png(image)?;
-    output::write_bytes(path, &bytes)
 }
 
 /// One row of the comparison: one method on one test image.

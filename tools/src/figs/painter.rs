@@ -292,12 +292,13 @@ fn layout(
     let numbers: Vec<(f32, f32)> =
         order.iter().enumerate().take(painted).map(|(k, piece)| number_at(g, owner, k, piece)).collect();
     // The outlines drawn, as points a label should rather not hide.
+    let area = g.bounds();
     let outlines: Vec<(f32, f32)> = order
         .iter()
         .flat_map(|piece| {
             let pts: Vec<(f32, f32)> = piece.vertices.iter().map(|v| at(g, v.x, v.y)).collect();
             (0..pts.len())
-                .flat_map(move |i| place::along(pts[i], pts[(i + 1) % pts.len()], 6.0))
+                .flat_map(move |i| place::along(pts[i], pts[(i + 1) % pts.len()], 6.0, &area))
                 .collect::<Vec<_>>()
         })
         .collect();
@@ -379,7 +380,7 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
     let (w, h) = (scene.viewport.width, scene.viewport.height);
 
     let title = match step {
-        Some(n) => format!("The painter's algorithm, up to step {n}"),
+        Some(_) => "The painter's algorithm, step by step".to_string(),
         None => "The painter's algorithm: the depth sort".to_string(),
     };
     frame::title(c, &title, frame::section(&case.source));
@@ -529,12 +530,23 @@ mod tests {
             for (j, row) in rows.iter().enumerate() {
                 for (i, ch) in row.chars().enumerate() {
                     let want = scene.index_of(&ch.to_string()).map_or(WHITE, polygon_colour);
-                    // Points of the cell away from its middle (numbers) and its edges
-                    // (outlines), which the labels keep off where they can; an outline or a
-                    // label may still cover one or two of them, not all three.
-                    let hits =
-                        probes(&g, i, j).iter().filter(|p| c.pixel(p.0 as u32, p.1 as u32) == want).count();
-                    assert!(hits >= 1, "{name}: pixel ({i}, {j}) is {ch}");
+                    // Every pixel of the cell inside its outline: the expected polygon's colour
+                    // (or the background's) is the one most of them have, ahead of every other
+                    // polygon's; a number, a label or a splitting line covers only part of it.
+                    let (x0, y0, side) = g.rect(i, j);
+                    let mut count = |colour| {
+                        let inside = (2..side.saturating_sub(2))
+                            .flat_map(|dy| (2..side.saturating_sub(2)).map(move |dx| (dx, dy)));
+                        inside.filter(|&(dx, dy)| c.pixel(x0 as u32 + dx, y0 as u32 + dy) == colour).count()
+                    };
+                    let mine = count(want);
+                    let others =
+                        (0..scene.polygons.len()).map(polygon_colour).chain([WHITE]).filter(|&o| o != want);
+                    let rival = others.map(&mut count).max().unwrap_or(0);
+                    assert!(
+                        mine > rival,
+                        "{name}: pixel ({i}, {j}) is {ch}: {mine} pixels of its colour, {rival} of another"
+                    );
                 }
             }
         }

@@ -242,6 +242,7 @@ pub fn draw_polygon(c: &mut Canvas, scene: &Scene, steps: &[Step], method: Metho
     // What the vertex labels keep clear of: the axis numbers, the vertices' dots, the span's
     // A and B and (Phong) the normals' arrows; and what they would rather not hide: the
     // shaded cells and the outline.
+    let area = g.bounds();
     let mut taken = g.index_bounds(SMALL - 8.0);
     taken.extend(pts.iter().map(|q| Bounds::around(*q, 8.0)));
     let ab_style = Style::new(SMALL - 4.0, ACCENT).bold();
@@ -262,7 +263,7 @@ pub fn draw_polygon(c: &mut Canvas, scene: &Scene, steps: &[Step], method: Metho
             let nv = normals.get(k).map(|n| n.normalize_or_zero()).unwrap_or_default();
             let tip = (q.0 + nv.x as f32 * 70.0, q.1 + nv.y as f32 * 70.0);
             c.arrow(*q, tip, NORMAL, 4.0, 14.0);
-            taken.extend(place::along(*q, tip, 8.0).into_iter().map(|p| Bounds::around(p, 8.0)));
+            taken.extend(place::along(*q, tip, 8.0, &area).into_iter().map(|p| Bounds::around(p, 8.0)));
         }
     }
     let shaded: Vec<Bounds> = s
@@ -279,8 +280,7 @@ pub fn draw_polygon(c: &mut Canvas, scene: &Scene, steps: &[Step], method: Metho
         })
         .collect();
     let outline: Vec<(f32, f32)> =
-        (0..pts.len()).flat_map(|i| place::along(pts[i], pts[(i + 1) % pts.len()], 6.0)).collect();
-    let area = g.bounds();
+        (0..pts.len()).flat_map(|i| place::along(pts[i], pts[(i + 1) % pts.len()], 6.0, &area)).collect();
     let style = Style::new(SMALL - 2.0, INK).bold();
     for (k, q) in pts.iter().enumerate() {
         let text = match method {
@@ -579,7 +579,7 @@ pub fn draw_gouraud_span(
     };
     let notes_form = notes.is_some();
     let title = match step {
-        Some(n) => format!("A Gouraud span, up to step {n}"),
+        Some(_) => "A Gouraud span, step by step".to_string(),
         None => "A Gouraud span: from A to B by the gradient".into(),
     };
     frame::title(c, &title, frame::section(&case.source));
@@ -683,7 +683,7 @@ pub fn draw_phong_edge(
         bail!("the trace has no edge to draw");
     }
     let title = match step {
-        Some(n) => format!("Phong: a normal down an edge, up to step {n}"),
+        Some(_) => "Phong: a normal down an edge, step by step".to_string(),
         None => "Phong: the normal interpolated down an edge".into(),
     };
     frame::title(c, &title, frame::section(&case.source));
@@ -812,7 +812,7 @@ pub fn draw_vertex_normal(
         }
     }
     let title = match step {
-        Some(n) => format!("The vertex normal N_V, up to step {n}"),
+        Some(_) => "The vertex normal N_V, step by step".to_string(),
         None => "The vertex normal N_V = ΣNᵢ / |ΣNᵢ|".into(),
     };
     frame::title(c, &title, frame::section(&case.source));
