@@ -70,7 +70,7 @@ use std::collections::BTreeSet;
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
-use crate::geom::{Plane, Side, newell_normal, projections_overlap, side_tolerance, split_by_plane};
+use crate::geom::{Plane, Side, newell_normal, projections_overlap, side_tolerance, split_by_plane_within};
 use crate::hidden::zbuffer::{Fragment, Shader};
 use crate::raster::{DepthPlane, Outline, for_each_span};
 use crate::scene::{DepthConvention, Scene};
@@ -80,17 +80,19 @@ use crate::trace::{NoTrace, PainterStep, PainterTest, PieceStep, Step, Tracer};
 pub const SLIVER_AREA: f64 = 1e-9;
 
 /// The side tolerance, [`side_tolerance`]: `SIDE_EPS · (1 + s)`, where s is the magnitude of
-/// what is compared, the scale of the rounding in it: for a polygon's vertices against
-/// another's plane, the larger of the vertices' coordinates and the plane's offset D
+/// what is compared, the scale of the rounding in it: for a vertex against another polygon's
+/// plane, the larger of the vertex's coordinates and the plane's offset D
 /// ([`plane_tolerance`]); for two extents, the two ends compared; for a cut at pixel centres,
 /// the terms of its line over the viewport. Never the whole scene's largest coordinate (a
 /// triangle far off the screen made extents 20 units apart touch), nor a polygon's own far
 /// vertex when its plane is tested against vertices near the screen.
 pub use crate::geom::SIDE_EPS;
 
-/// The tolerance of the signed distances of vertices of magnitude up to `scale` from `plane`.
-pub fn plane_tolerance(scale: f64, plane: &Plane) -> f64 {
-    side_tolerance(scale.max(plane.d.abs()))
+/// The tolerance of a vertex's signed distance from `plane`: by the vertex's own coordinates
+/// and the plane's offset (a polygon's vertex far off the screen loosens nothing for the
+/// others).
+pub fn plane_tolerance(v: DVec3, plane: &Plane) -> f64 {
+    side_tolerance(v.abs().max_element().max(plane.d.abs()))
 }
 
 /// `a <= b` up to the rounding of the two.
@@ -198,8 +200,6 @@ struct Entry {
     kmax: f64,
     lo: DVec2,
     hi: DVec2,
-    /// The largest coordinate magnitude of its vertices (its tolerance's scale).
-    scale: f64,
     swapped: bool,
 }
 
@@ -302,9 +302,7 @@ impl<T: Tracer> Sorter<'_, T> {
     fn entry(&self, source: usize, name: String, vertices: Vec<DVec3>, cuts: Vec<Cut>) -> Entry {
         let (mut kmin, mut kmax) = (f64::INFINITY, f64::NEG_INFINITY);
         let (mut lo, mut hi) = (DVec2::INFINITY, DVec2::NEG_INFINITY);
-        let mut scale = 0.0f64;
         for v in &vertices {
-            scale = scale.max(v.abs().max_element());
             let k = self.depth_key(v.z);
             kmin = kmin.min(k);
             kmax = kmax.max(k);
@@ -312,7 +310,7 @@ impl<T: Tracer> Sorter<'_, T> {
             hi = hi.max(DVec2::new(v.x, v.y));
         }
         let plane = self.scene.polygons[source].plane;
-        Entry { source, name, vertices, plane, cuts, kmin, kmax, lo, hi, scale, swapped: false }
+        Entry { source, name, vertices, plane, cuts, kmin, kmax, lo, hi, swapped: false }
     }
 
     fn key(&self, i: usize) -> Key {
@@ -463,16 +461,16 @@ impl<T: Tracer> Sorter<'_, T> {
     }
 
     fn one_side(&self, a: &Entry, b: &Entry, want: f64, tie: bool) -> bool {
-        let eps = plane_tolerance(a.scale, &b.plane);
-        let dist: Vec<f64> = a.vertices.iter().map(|&v| b.plane.signed_distance(v)).collect();
-        if dist.iter().all(|d| d.abs() <= eps) {
+        let dist: Vec<(f64, f64)> =
+            a.vertices.iter().map(|&v| (b.plane.signed_distance(v), plane_tolerance(v, &b.plane))).collect();
+        if dist.iter().all(|(d, eps)| d.abs() <= *eps) {
             return tie;
         }
         let s = self.viewer_side(&b.plane);
         if s == 0.0 {
             return false;
         }
-        dist.iter().all(|d| want * s * d >= -eps)
+        dist.iter().all(|(d, eps)| want * s * d >= -eps)
     }
 
     /// Step 3b: every test failed for Q.
@@ -552,8 +550,7 @@ impl<T: Tracer> Sorter<'_, T> {
     fn try_split(&mut self, x: usize, by: usize) -> bool {
         let plane = self.entries[by].plane;
         let ex = &self.entries[x];
-        let eps = plane_tolerance(ex.scale, &plane);
-        let split = split_by_plane(&ex.vertices, &plane, eps);
+        let split = split_by_plane_within(&ex.vertices, &plane, |v| plane_tolerance(v, &plane));
         if split.side != Side::Spanning {
             return false;
         }
