@@ -70,7 +70,7 @@ use std::collections::BTreeSet;
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
-use crate::geom::{Plane, Side, newell_normal, projections_overlap, side_tolerance, split_by_plane};
+use crate::geom::{Plane, Side, newell_normal, projections_overlap, side_tolerance, split_by_plane_within};
 use crate::hidden::zbuffer::{Fragment, Shader};
 use crate::raster::{DepthPlane, Outline, for_each_span};
 use crate::scene::{DepthConvention, Scene};
@@ -79,16 +79,25 @@ use crate::trace::{NoTrace, PainterStep, PainterTest, PieceStep, Step, Tracer};
 /// Pieces of a split with a smaller area (in square pixels, in 3-D) are dropped as slivers.
 pub const SLIVER_AREA: f64 = 1e-9;
 
-/// The side tolerance: a vertex within `SIDE_EPS · (1 + s)` of a plane counts as on it, in
-/// tests (b)–(e) and in splitting, where s is the largest coordinate magnitude of the two
-/// polygons compared (the scale of the rounding in their signed distances): a polygon far
-/// away elsewhere in the scene changes nothing ([`pair_tolerance`]).
-pub const SIDE_EPS: f64 = 1e-9;
+/// The side tolerance, [`side_tolerance`]: `SIDE_EPS · (1 + s)`, where s is the magnitude of
+/// what is compared, the scale of the rounding in it: for a vertex against another polygon's
+/// plane, the larger of the vertex's coordinates and the plane's offset D
+/// ([`plane_tolerance`]); for two extents, the two ends compared; for a cut at pixel centres,
+/// the terms of its line over the viewport. Never the whole scene's largest coordinate (a
+/// triangle far off the screen made extents 20 units apart touch), nor a polygon's own far
+/// vertex when its plane is tested against vertices near the screen.
+pub use crate::geom::SIDE_EPS;
 
-/// The side tolerance of a pair whose largest coordinate magnitudes are `a` and `b`
-/// ([`side_tolerance`] of the larger).
-pub fn pair_tolerance(a: f64, b: f64) -> f64 {
-    side_tolerance(a.max(b))
+/// The tolerance of a vertex's signed distance from `plane`: by the vertex's own coordinates
+/// and the plane's offset (a polygon's vertex far off the screen loosens nothing for the
+/// others).
+pub fn plane_tolerance(v: DVec3, plane: &Plane) -> f64 {
+    side_tolerance(v.abs().max_element().max(plane.d.abs()))
+}
+
+/// `a <= b` up to the rounding of the two.
+fn at_most(a: f64, b: f64) -> bool {
+    a <= b + side_tolerance(a.abs().max(b.abs()))
 }
 
 /// The most splits of any scene. Memory is not what binds (two pieces of about 0.5 kB a
@@ -191,8 +200,6 @@ struct Entry {
     kmax: f64,
     lo: DVec2,
     hi: DVec2,
-    /// The largest coordinate magnitude of its vertices (its tolerance's scale).
-    scale: f64,
     swapped: bool,
 }
 
@@ -308,9 +315,7 @@ impl<T: Tracer> Sorter<'_, T> {
     fn entry(&self, source: usize, name: String, vertices: Vec<DVec3>, cuts: Vec<Cut>) -> Entry {
         let (mut kmin, mut kmax) = (f64::INFINITY, f64::NEG_INFINITY);
         let (mut lo, mut hi) = (DVec2::INFINITY, DVec2::NEG_INFINITY);
-        let mut scale = 0.0f64;
         for v in &vertices {
-            scale = scale.max(v.abs().max_element());
             let k = self.depth_key(v.z);
             kmin = kmin.min(k);
             kmax = kmax.max(k);
@@ -318,7 +323,7 @@ impl<T: Tracer> Sorter<'_, T> {
             hi = hi.max(DVec2::new(v.x, v.y));
         }
         let plane = self.scene.polygons[source].plane;
-        Entry { source, name, vertices, plane, cuts, kmin, kmax, lo, hi, scale, swapped: false }
+        Entry { source, name, vertices, plane, cuts, kmin, kmax, lo, hi, swapped: false }
     }
 
     fn key(&self, i: usize) -> Key {
@@ -419,11 +424,11 @@ impl<T: Tracer> Sorter<'_, T> {
     /// Tests (a)–(f) in order: whether one passes (Q does not obscure P).
     fn tests(&mut self, p: usize, q: usize) -> bool {
         let (ep, eq) = (&self.entries[p], &self.entries[q]);
-        let eps = pair_tolerance(ep.scale, eq.scale);
+
         let results: [(PainterTest, &dyn Fn() -> bool); 6] = [
             (PainterTest::A, &|| eq.kmax < ep.kmin),
-            (PainterTest::B, &|| eq.hi.y <= ep.lo.y + eps || ep.hi.y <= eq.lo.y + eps),
-            (PainterTest::C, &|| eq.hi.x <= ep.lo.x + eps || ep.hi.x <= eq.lo.x + eps),
+            (PainterTest::B, &|| at_most(eq.hi.y, ep.lo.y) || at_most(ep.hi.y, eq.lo.y)),
+            (PainterTest::C, &|| at_most(eq.hi.x, ep.lo.x) || at_most(ep.hi.x, eq.lo.x)),
             (PainterTest::D, &|| self.behind(ep, eq, ep.source >= eq.source)),
             (PainterTest::E, &|| self.in_front(eq, ep, ep.source >= eq.source)),
             (PainterTest::F, &|| !projections_overlap(&ep.vertices, &eq.vertices)),
@@ -469,16 +474,16 @@ impl<T: Tracer> Sorter<'_, T> {
     }
 
     fn one_side(&self, a: &Entry, b: &Entry, want: f64, tie: bool) -> bool {
-        let eps = pair_tolerance(a.scale, b.scale);
-        let dist: Vec<f64> = a.vertices.iter().map(|&v| b.plane.signed_distance(v)).collect();
-        if dist.iter().all(|d| d.abs() <= eps) {
+        let dist: Vec<(f64, f64)> =
+            a.vertices.iter().map(|&v| (b.plane.signed_distance(v), plane_tolerance(v, &b.plane))).collect();
+        if dist.iter().all(|(d, eps)| d.abs() <= *eps) {
             return tie;
         }
         let s = self.viewer_side(&b.plane);
         if s == 0.0 {
             return false;
         }
-        dist.iter().all(|d| want * s * d >= -eps)
+        dist.iter().all(|(d, eps)| want * s * d >= -eps)
     }
 
     /// Step 3b: every test failed for Q.
@@ -558,8 +563,7 @@ impl<T: Tracer> Sorter<'_, T> {
     fn try_split(&mut self, x: usize, by: usize) -> bool {
         let plane = self.entries[by].plane;
         let ex = &self.entries[x];
-        let eps = pair_tolerance(ex.scale, self.entries[by].scale);
-        let split = split_by_plane(&ex.vertices, &plane, eps);
+        let split = split_by_plane_within(&ex.vertices, &plane, |v| plane_tolerance(v, &plane));
         if split.side != Side::Spanning {
             return false;
         }
@@ -568,13 +572,13 @@ impl<T: Tracer> Sorter<'_, T> {
         // z = z0 + dz_dx·x + dz_dy·y, so the signed distance is linear in (x, y).
         let n = plane.normal;
         let cut = match DepthPlane::from_vertices(&self.scene.polygons[ex.source].vertices) {
-            Some(dp) => Cut {
-                a: n.x + n.z * dp.dz_dx,
-                b: n.y + n.z * dp.dz_dy,
-                c: n.z * dp.z0 + plane.d,
-                tol: eps,
-                negative: false,
-            },
+            Some(dp) => {
+                let (a, b, c) = (n.x + n.z * dp.dz_dx, n.y + n.z * dp.dz_dy, n.z * dp.z0 + plane.d);
+                let (w, h) = (f64::from(self.scene.viewport.width), f64::from(self.scene.viewport.height));
+                // The terms of a x + b y + c over the viewport, and of c's own sum.
+                let terms = (a * w).abs() + (b * h).abs() + (n.z * dp.z0).abs() + plane.d.abs();
+                Cut { a, b, c, tol: side_tolerance(terms), negative: false }
+            }
             // An edge-on source covers no pixel: any cut will do.
             None => Cut { a: 0.0, b: 0.0, c: 0.0, tol: 0.0, negative: false },
         };
