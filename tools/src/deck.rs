@@ -151,7 +151,7 @@ pub fn page(figures: &[Entry]) -> String {
             if last.is_some() {
                 h.push_str("</ol></li>\n");
             }
-            let _ = write!(h, "<li><a href=\"#{}\">{}</a><ol>\n", slug(chapter), escape(chapter));
+            let _ = writeln!(h, "<li><a href=\"#{}\">{}</a><ol>", slug(chapter), escape(chapter));
         }
         if last != Some((c, s)) {
             let _ = writeln!(h, "<li><a href=\"#{}\">{}</a></li>", slug(section), escape(section));

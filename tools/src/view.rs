@@ -127,7 +127,7 @@ pub fn frames(steps: &[Step], mut draw: impl FnMut(usize) -> Result<crate::draw:
         }
         let (w, h) = (canvas.width(), canvas.height());
         let bands = match &last {
-            Some(prev) if f.frames.len() % KEY_EVERY != 0 && (w, h) == (f.width, f.height) => {
+            Some(prev) if !f.frames.len().is_multiple_of(KEY_EVERY) && (w, h) == (f.width, f.height) => {
                 changed_bands(prev, data, w)
             }
             _ => Vec::new(),
