@@ -18,6 +18,20 @@ pub enum PainterTest {
     F,
 }
 
+impl PainterTest {
+    /// The notes' letter of the test, `a` to `f`.
+    pub fn letter(self) -> char {
+        match self {
+            PainterTest::A => 'a',
+            PainterTest::B => 'b',
+            PainterTest::C => 'c',
+            PainterTest::D => 'd',
+            PainterTest::E => 'e',
+            PainterTest::F => 'f',
+        }
+    }
+}
+
 /// A piece made by a split: its name and vertices.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

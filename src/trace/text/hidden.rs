@@ -158,17 +158,6 @@ fn question(test: PainterTest, p: &str, q: &str) -> String {
     }
 }
 
-fn letter(test: PainterTest) -> char {
-    match test {
-        PainterTest::A => 'a',
-        PainterTest::B => 'b',
-        PainterTest::C => 'c',
-        PainterTest::D => 'd',
-        PainterTest::E => 'e',
-        PainterTest::F => 'f',
-    }
-}
-
 /// The painter's sort: the tests on a pair, swaps and splits nested under the list.
 pub(super) fn painter(s: &PainterStep) -> (usize, String) {
     match s {
@@ -177,7 +166,7 @@ pub(super) fn painter(s: &PainterStep) -> (usize, String) {
         }
         PainterStep::Test { p, q, test, passed } => {
             let answer = if *passed { format!("yes: {q} cannot obscure {p}") } else { "no".into() };
-            (1, format!("P = {p}, Q = {q}, test ({}): {} {answer}", letter(*test), question(*test, p, q)))
+            (1, format!("P = {p}, Q = {q}, test ({}): {} {answer}", test.letter(), question(*test, p, q)))
         }
         PainterStep::Reversed { p, q, test, passed } => {
             // The roles swapped: can Q be scan-converted before P?
@@ -186,7 +175,7 @@ pub(super) fn painter(s: &PainterStep) -> (usize, String) {
                 1,
                 format!(
                     "every test failed; reversed test ({}) for {q} before {p}: {} {answer}",
-                    letter(*test),
+                    test.letter(),
                     question(*test, q, p)
                 ),
             )

@@ -16,7 +16,7 @@ use anyhow::{Result, bail};
 use chiaro::corpus::cases::painter::PainterCase;
 use chiaro::hidden::painter::{PaintedPiece, PainterOptions, depth_sort_with, paint};
 use chiaro::scene::Scene;
-use chiaro::trace::{NoTrace, PainterStep, PainterTest, Step};
+use chiaro::trace::{NoTrace, PainterStep, Step};
 
 use crate::draw::canvas::{label_bounds, text_mid_bounds};
 use crate::draw::cells::{Cell, Grid};
@@ -49,17 +49,6 @@ struct Line {
     text: String,
     colour: crate::draw::palette::Rgb,
     bold: bool,
-}
-
-fn letter(t: PainterTest) -> char {
-    match t {
-        PainterTest::A => 'a',
-        PainterTest::B => 'b',
-        PainterTest::C => 'c',
-        PainterTest::D => 'd',
-        PainterTest::E => 'e',
-        PainterTest::F => 'f',
-    }
 }
 
 /// What the trace says, read once.
@@ -121,7 +110,7 @@ pub fn story(steps: &[Step], tests: bool) -> Story {
                 if reversed && !r.contains("reversed") {
                     r.push_str(" | reversed");
                 }
-                r.push_str(&format!(" {}{}", letter(*test), if *passed { "✓" } else { "✗" }));
+                r.push_str(&format!(" {}{}", test.letter(), if *passed { "✓" } else { "✗" }));
             }
             other => {
                 flush(&mut s, &mut pair);
