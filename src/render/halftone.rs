@@ -13,11 +13,15 @@ use crate::shade::{BilevelImage, BilevelMethod, GreyImage, ImageError, Layout};
 use crate::trace::Tracer;
 
 /// The luminance of `c` clamped to the unit cube: YIQ's Y (Foley's NTSC row), in [0, 1].
+///
+/// Written as G + wr·(R − G) + wb·(B − G), which is the same sum (the weights add to 1) but
+/// gives a grey exactly its own value: summed plainly, white's 0.299 + 0.587 + 0.114 is
+/// 0.9999999999999999, one level below full on every halftone table.
 #[inline]
 pub fn luminance(c: DVec3) -> f64 {
-    let [r, g, b] = YiqMatrix::NTSC_FOLEY.forward[0];
+    let [wr, _, wb] = YiqMatrix::NTSC_FOLEY.forward[0];
     let c = c.clamp(DVec3::ZERO, DVec3::ONE);
-    (r * c.x + g * c.y + b * c.z).clamp(0.0, 1.0)
+    (c.y + wr * (c.x - c.y) + wb * (c.z - c.y)).clamp(0.0, 1.0)
 }
 
 /// The bilevel image of a render's f64 colour (`width` × `height`, row-major from the top
@@ -47,8 +51,13 @@ mod tests {
         // The notes' weights: white 1, the primaries 0.299, 0.587, 0.114.
         assert_eq!(luminance(DVec3::ONE), 1.0);
         assert_eq!(luminance(DVec3::X), 0.299);
-        assert_eq!(luminance(DVec3::Y), 0.587);
+        assert!((luminance(DVec3::Y) - 0.587).abs() < 1e-15);
         assert_eq!(luminance(DVec3::Z), 0.114);
+        // A grey is its own luminance, exactly (a halftone table's levels are exact fractions).
+        for k in 0..=100 {
+            let v = f64::from(k) / 100.0;
+            assert_eq!(luminance(DVec3::splat(v)), v);
+        }
         // Out of the cube: clamped first.
         assert_eq!(luminance(DVec3::new(2.0, -1.0, 0.0)), 0.299);
     }
