@@ -138,7 +138,8 @@ fn a_step_through_page_plays_in_a_real_browser_and_shows_what_draw_draws() {
 #[test]
 fn a_page_without_a_figure_plays_its_steps_in_a_real_browser() {
     let dir = scratch("browser-nofigure");
-    let case = repo_root().join("corpus/colour/cmy/cyan-ink-subtracts-red.ron");
+    // `--method auto` has no figure (colour cases have one now: the colour in its solid).
+    let case = repo_root().join("corpus/hidden/auto/layers-in-order-paint-without-depth-buffer.ron");
     let out = chiaro_in(&dir, &["view", case.to_str().unwrap(), "-o", "cmy.html"]);
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     let mut b = Browser::launch(1000, 700);

@@ -112,7 +112,8 @@ fn milestones_are_what_each_algorithm_settles() {
 
 #[test]
 fn a_family_without_a_figure_still_plays_its_steps() {
-    let case = case("colour/cmy/cyan-ink-subtracts-red.ron");
+    // `--method auto` has no figure (colour cases have one now: the colour in its solid).
+    let case = case("hidden/auto/layers-in-order-paint-without-depth-buffer.ron");
     let steps = case.trace().unwrap();
     let html = page("x", case.source(), &steps, Some(&case)).unwrap();
     assert!(html.contains("id=\"nofigure\""));
