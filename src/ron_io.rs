@@ -91,8 +91,9 @@ fn message(code: &ron::Error, text: &str, (line, col): (usize, usize)) -> String
         E::SuggestRawIdentifier(found) | E::InvalidIdentifier(found) => {
             format!("`{found}` is not a name; expected a field name or a value")
         }
-        E::ExpectedDifferentStructName { expected, found } => {
-            format!("expected `{expected}`, found `{found}`")
+        // `expected` is the Rust type's name, which the file never needs to write.
+        E::ExpectedDifferentStructName { found, .. } => {
+            format!("unexpected name `{found}` before the bracket (leave it out)")
         }
         E::ExpectedNamedStructLike(_) | E::ExpectedStructName(_) => "expected opening `(`".to_owned(),
         E::ExceededRecursionLimit => "nested too deeply (more than 128 levels of brackets)".to_owned(),
