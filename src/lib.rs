@@ -22,6 +22,7 @@ pub mod light;
 pub mod motion;
 pub mod number;
 pub mod raster;
+pub mod render;
 pub mod ron_io;
 pub mod scene;
 pub mod shade;

@@ -100,6 +100,12 @@ struct Area {
 
 /// Warnock's algorithm on a scene.
 pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
+    warnock_of(scene, &(0..scene.polygons.len()).collect::<Vec<_>>(), t)
+}
+
+/// Warnock's algorithm on the polygons `drawn` only (scene indices, in scene order): the
+/// others, back faces removed before hidden-surface removal, are never classified.
+pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> WarnockFrame {
     let near_is_small = scene.depth == DepthConvention::NearIsSmall;
     let key = move |z: f64| if near_is_small { z } else { -z };
     let background = key(f64::INFINITY);
@@ -129,7 +135,7 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
     // Each area with its candidates: each with its relation to the enclosing area and, for a
     // polygon of many vertices, the edges that crossed it (`None`: every edge). A polygon
     // surrounding an area surrounds its quadrants.
-    let all = (0..prepared.len()).map(|i| (i, Relation::Intersecting, None)).collect();
+    let all = drawn.iter().map(|&i| (i, Relation::Intersecting, None)).collect();
     let mut stack: Vec<(Area, Vec<Candidate>)> = vec![(root, all)];
     while let Some((area, candidates)) = stack.pop() {
         // Step 1: the area.

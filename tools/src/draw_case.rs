@@ -33,8 +33,11 @@ pub fn run(args: DrawArgs) -> Result<ExitCode> {
     let mut plan = Plan::new(&[&args.case]);
     let png = plan.file("-o", &args.output, Format::PNG)?;
     let case = load_case(&args.case)?;
-    let canvas =
+    let mut canvas =
         figs::draw_case_at(&case, args.step, args.level).with_context(|| args.case.display().to_string())?;
+    if let Some(warning) = figs::warn_if_failing(&mut canvas, &case) {
+        eprintln!("warning: {}: {warning}", args.case.display());
+    }
     plan.commit(vec![png.bytes(&canvas.png()?)?])?;
     println!("wrote {}", args.output.display());
     Ok(ExitCode::SUCCESS)

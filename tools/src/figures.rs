@@ -20,11 +20,15 @@ pub struct FiguresArgs {
     /// The folder to write the figures into.
     #[arg(short, long, default_value = "figures")]
     pub output: PathBuf,
+    /// Draw the cases of this folder (one's own worked examples) instead of the lecture set:
+    /// a figure per case whose family has one, each captioned with the case's source.
+    #[arg(long)]
+    pub cases: Option<PathBuf>,
 }
 
 impl Default for FiguresArgs {
     fn default() -> Self {
-        FiguresArgs { output: PathBuf::from("figures") }
+        FiguresArgs { output: PathBuf::from("figures"), cases: None }
     }
 }
 
@@ -38,6 +42,10 @@ struct Written {
 
 /// Replays the corpus (a failure stops here with its exit code), then writes the figures.
 pub fn run(args: FiguresArgs) -> Result<ExitCode> {
+    if let Some(cases) = &args.cases {
+        write_cases(cases, &args.output)?;
+        return Ok(ExitCode::SUCCESS);
+    }
     let code = replay::replay(replay::ReplayArgs::default())?;
     if code != ExitCode::SUCCESS {
         return Ok(code);
@@ -89,13 +97,16 @@ pub fn write_all(dir: &Path) -> Result<()> {
         let canvas =
             figs::draw_trace(&case, &steps, None, None).with_context(|| path.display().to_string())?;
         files_written.push(Pending::create(next()?)?.bytes(&canvas.png()?)?);
-        let title = format!("{}: corpus/{}", case.algorithm(), cf.case);
-        // The step-through page, its frames drawn by the same code.
-        let html = view::page(&title, case.source(), &steps, Some(&case))
-            .with_context(|| path.display().to_string())?;
+        let title = cf.title.to_string();
+        // The step-through page, its frames drawn by the same code (none for a figure of the
+        // answer alone: a motion's paths are the same at every step).
         let target = pages.next().context("one page per traced figure")?;
-        files_written.push(Pending::create(target)?.bytes(html.as_bytes())?);
-        stepped.push((cf.file.to_string(), page_of(cf.file)));
+        if !figs::answer_only(&case) {
+            let html = view::page(&title, case.source(), &steps, Some(&case))
+                .with_context(|| path.display().to_string())?;
+            files_written.push(Pending::create(target)?.bytes(html.as_bytes())?);
+            stepped.push((cf.file.to_string(), page_of(cf.file)));
+        }
         done += 1;
         written.push(Written {
             file: cf.file.into(),
@@ -113,6 +124,56 @@ pub fn write_all(dir: &Path) -> Result<()> {
     }
     for (_, page) in &stepped {
         println!("wrote {}", dir.join(page).display());
+    }
+    println!("wrote {}", index.display());
+    Ok(())
+}
+
+/// Draws every case under `cases` whose family has a figure into `dir`, with an index; a
+/// case that does not pass is drawn with a warning on it and on standard error, a case whose
+/// family has no figure is named and skipped. A folder with no case to draw is an error.
+pub fn write_cases(cases: &Path, dir: &Path) -> Result<()> {
+    let paths = chiaro::corpus::discover(cases)
+        .with_context(|| format!("cannot read the folder of cases {}", cases.display()))?;
+    let mut drawn = Vec::new();
+    for path in &paths {
+        let case = load_case(path)?;
+        match figs::draw_case(&case, None) {
+            Ok(mut canvas) => {
+                if let Some(w) = figs::warn_if_failing(&mut canvas, &case) {
+                    eprintln!("warning: {}: {w}", path.display());
+                }
+                let rel = path.strip_prefix(cases).unwrap_or(path);
+                let stem = rel.with_extension("").display().to_string().replace(['/', '\\'], "-");
+                drawn.push((
+                    format!("{stem}.png"),
+                    stem.replace('-', " "),
+                    case.source().to_string(),
+                    canvas,
+                ));
+            }
+            Err(e) => eprintln!("{}: no figure: {e:#}", path.display()),
+        }
+    }
+    if drawn.is_empty() {
+        anyhow::bail!("{}: no case there has a figure ({} cases read)", cases.display(), paths.len());
+    }
+    // All or nothing, as the lecture set: every path checked, then renamed together.
+    let mut plan = Plan::new(&[]);
+    plan.folder("-o", dir)?;
+    let mut files = Vec::new();
+    let mut written = Vec::new();
+    for (file, title, source, canvas) in drawn {
+        files.push(plan.file("-o", &dir.join(&file), Format::PNG)?.bytes(&canvas.png()?)?);
+        let section = crate::draw::frame::section(&source);
+        let section = section.strip_prefix("Source: ").unwrap_or(&section).to_string();
+        written.push(Written { file, title, section, caption: source });
+    }
+    let index = dir.join("index.html");
+    files.push(plan.file("-o", &index, Format::HTML)?.bytes(index_html(&written, &[]).as_bytes())?);
+    plan.commit(files)?;
+    for w in &written {
+        println!("wrote {}", dir.join(&w.file).display());
     }
     println!("wrote {}", index.display());
     Ok(())

@@ -17,6 +17,7 @@ mod figures;
 mod halftone;
 mod output;
 mod render;
+mod render_stats;
 mod replay;
 mod show;
 mod stability;

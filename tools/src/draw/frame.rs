@@ -17,21 +17,25 @@ pub const SMALL: f32 = 24.0;
 /// Draws the title and, under it, "Notes: <section>".
 pub fn title(canvas: &mut Canvas, title: &str, section: &str) {
     let cx = canvas.width() as f32 / 2.0;
-    canvas.text(title, cx, 62.0, Align::Centre, Style::new(TITLE, INK).bold());
-    // A long section line is set smaller rather than cut off at the edges.
-    let line = format!("Notes: {section}");
+    // A long title or section line is set smaller rather than cut off at the edges.
     let room = canvas.width() as f32 - 40.0;
-    let wide = text::width(&line, Style::new(SMALL + 2.0, MUTED));
-    let size = if wide > room { ((SMALL + 2.0) * room / wide).max(14.0) } else { SMALL + 2.0 };
-    canvas.text(&line, cx, 106.0, Align::Centre, Style::new(size, MUTED));
+    canvas.text(title, cx, 62.0, Align::Centre, text::fitted(title, Style::new(TITLE, INK).bold(), room));
+    // A case's source that is not the notes says so ("Source: …", from [`section`]).
+    let line =
+        if section.starts_with("Source: ") { section.to_string() } else { format!("Notes: {section}") };
+    // A source too long even so (one's own case) is cut, with an ellipsis.
+    let style = text::fitted(&line, Style::new(SMALL + 2.0, MUTED), room);
+    canvas.text(&text::cut(&line, style, room), cx, 106.0, Align::Centre, style);
 }
 
-/// A case's `source` as a section of the notes: without a leading "notes, " (the frame says
-/// "Notes:") nor a trailing "; hand calculation ..." (the arithmetic is the case file's).
-pub fn section(source: &str) -> &str {
-    let s = source.strip_prefix("notes, ").unwrap_or(source);
+/// A case's `source` as the line under its figure's title: a section of the notes without
+/// the leading "notes, " (the frame says "Notes:") nor a trailing "; hand calculation ..."
+/// (the arithmetic is the case file's); any other source (a book, one's own calculation)
+/// as it is, after "Source: ".
+pub fn section(source: &str) -> String {
+    let Some(s) = source.strip_prefix("notes, ") else { return format!("Source: {source}") };
     match s.find("; hand calculation") {
-        Some(i) if i > 0 => &s[..i],
-        _ => s,
+        Some(i) if i > 0 => s[..i].to_string(),
+        _ => s.to_string(),
     }
 }
