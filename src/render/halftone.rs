@@ -13,9 +13,9 @@ use crate::shade::{BilevelImage, BilevelMethod, GreyImage, ImageError, Layout};
 use crate::trace::Tracer;
 
 /// The luminance of `c` clamped to the unit cube: YIQ's Y (Foley's NTSC row), in [0, 1],
-/// written as Y = B + 0.299 (R − B) + 0.587 (G − B) (the same row, since the weights add up to
-/// 1) so that a grey is its own luminance exactly: the sum of the three products rounds white
-/// to 0.9999999999999999, which a halftone threshold at 1 would see.
+/// written as Y = B + 0.299 (R − B) + 0.587 (G − B), the same row since its weights add up to
+/// one, so that a grey is its own luminance exactly: the sum of the three products rounds
+/// white to 0.9999999999999999, which a halftone threshold at 1 would see.
 #[inline]
 pub fn luminance(c: DVec3) -> f64 {
     let [r, g, _] = YiqMatrix::NTSC_FOLEY.forward[0];
