@@ -9,7 +9,7 @@ use chiaro::trace::{AutoMethod, NoTrace};
 use glam::{DMat3, DVec3};
 use proptest::prelude::*;
 
-use crate::{cases, rejected};
+use crate::{config, rejected};
 
 const W: u32 = 32;
 const H: u32 = 24;
@@ -52,7 +52,7 @@ fn cube(c: DVec3, s: f64, r: DMat3) -> Vec<Vec<DVec3>> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(48)))]
+    #![proptest_config(config(48))]
 
     #[test]
     fn auto_equals_the_zbuffer_on_random_polygons(

@@ -13,7 +13,7 @@ use chiaro::trace::{NoTrace, Recorder, SceneStep, ShadingReason, Step};
 use glam::DVec3;
 use proptest::prelude::*;
 
-use crate::{cases, rejected};
+use crate::{config, rejected};
 
 const W: u32 = 32;
 const H: u32 = 24;
@@ -114,7 +114,7 @@ fn agree(scene: &Scene, method: Method, same_ids: bool) -> Result<(), TestCaseEr
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(24)))]
+    #![proptest_config(config(24))]
 
     #[test]
     fn every_method_shades_like_the_z_buffer_where_the_ids_agree(

@@ -7,7 +7,7 @@ use chiaro::trace::{Facing, NoTrace};
 use glam::DVec3;
 use proptest::prelude::*;
 
-use crate::{cases, rejected};
+use crate::{config, rejected};
 
 /// The faces of the cube [−1, 1]³, counter-clockwise seen from outside, with their outward axes.
 fn cube() -> Vec<(Vec<DVec3>, DVec3)> {
@@ -26,7 +26,7 @@ fn cube() -> Vec<(Vec<DVec3>, DVec3)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(64)))]
+    #![proptest_config(config(64))]
 
     #[test]
     fn a_cube_seen_from_outside_keeps_exactly_the_faces_towards_the_eye(

@@ -10,7 +10,7 @@ use chiaro::trace::{NoTrace, Recorder};
 use glam::{DVec2, DVec3};
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::config;
 
 fn white() -> impl Strategy<Value = WhitePoint> {
     prop_oneof![
@@ -42,7 +42,7 @@ fn boundary_point(d: &Dominance) -> Option<DVec2> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(256)))]
+    #![proptest_config(config(256))]
 
     /// A mixture of white and a locus point, f of the way: purity f (so in [0, 1]), the
     /// locus point's wavelength, and the same answer traced or not.

@@ -12,7 +12,7 @@ use chiaro::colour::{
 use chiaro::trace::{NoTrace, Recorder};
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::config;
 
 const TOL: f64 = 1e-12;
 
@@ -102,7 +102,7 @@ fn closed_forms(c: Rgb) -> (f64, [f64; 2], [f64; 2]) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(256)))]
+    #![proptest_config(config(256))]
 
     /// RGB → HSV, HLS (both origins) and CMY against the closed forms: the hue weighted by the
     /// chroma (see the module doc), Tektronix's 120° further round, CMY = 1 − RGB.

@@ -2,14 +2,13 @@
 //! documented 3×3 level 4), every method keeps the mean intensity it promises, error diffusion conserves the total up to the border, and
 //! tracing never changes an output.
 
+use crate::config;
 use chiaro::shade::dither::BayerSize;
 use chiaro::shade::halftone::{self, CellSize, Layout, is_on, level};
 use chiaro::shade::{BilevelMethod, GreyImage};
 use chiaro::trace::{HalftoneStep, NoTrace, Recorder, Step};
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
-
-use super::cases;
 
 fn grey_image(max_side: usize) -> impl Strategy<Value = GreyImage> {
     (1..=max_side, 1..=max_side).prop_flat_map(|(w, h)| {
@@ -110,7 +109,7 @@ fn a_large_flat_area_shows_a_stripe_exactly_where_the_cell_analysis_says() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(64)))]
+    #![proptest_config(config(64))]
 
     #[test]
     fn level_is_monotone_and_matches_the_notes_intervals(i in 0.0f64..=1.0) {

@@ -8,7 +8,7 @@ use chiaro::trace::NoTrace;
 use glam::DVec3;
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::config;
 
 fn unit() -> impl Strategy<Value = DVec3> {
     (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0)
@@ -155,7 +155,7 @@ fn material() -> impl Strategy<Value = Material> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(64)))]
+    #![proptest_config(config(64))]
 
     #[test]
     fn every_light_and_overflow_rule_gives_the_notes_formula(

@@ -32,3 +32,15 @@ pub fn rejected() -> proptest::test_runner::TestCaseError {
 pub fn cases(default: u32) -> u32 {
     std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(default)
 }
+
+/// A property's configuration: [`cases`] cases, and room for rejected inputs in proportion
+/// (four per case, at least proptest's default of 1024), so that the heavy run is not stopped
+/// by the same share of rejected scenes that the light run allows; a generator that rejects
+/// more than four in five still fails.
+pub fn config(default: u32) -> proptest::test_runner::Config {
+    let cases = cases(default);
+    proptest::test_runner::Config {
+        max_global_rejects: (4 * cases).max(1024),
+        ..proptest::test_runner::Config::with_cases(cases)
+    }
+}

@@ -10,7 +10,7 @@ use chiaro::geom::{projections_overlap, signed_area_xy, triangulate_xy};
 use glam::{DVec2, DVec3};
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::config;
 
 /// A star-shaped polygon of 3–8 vertices around `c`, counter-clockwise or not. Coordinates are
 /// on a 1/8 grid, so touching configurations (shared edges and vertices) come up often.
@@ -81,7 +81,7 @@ fn intersection_area(a: &[DVec2; 3], b: &[DVec2; 3]) -> f64 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(256)))]
+    #![proptest_config(config(256))]
 
     #[test]
     fn overlap_is_exact_for_star_shaped_polygons((ca, a) in star(), (cb, b) in star()) {

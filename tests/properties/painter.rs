@@ -23,7 +23,7 @@ use chiaro::trace::NoTrace;
 use glam::DVec3;
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::config;
 
 #[path = "../fuzz/reference.rs"]
 mod reference;
@@ -77,7 +77,7 @@ pub(crate) fn as_ron(spec: &SceneSpec) -> String {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(48)))]
+    #![proptest_config(config(48))]
 
     #[test]
     fn painter_warnock_and_the_z_buffer_agree_at_every_pixel_centre(spec in scene()) {

@@ -5,7 +5,7 @@ use chiaro::raster::{Outline, spans};
 use glam::DVec3;
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::config;
 
 const W: u32 = 24;
 const H: u32 = 16;
@@ -47,7 +47,7 @@ fn coverage(polygons: &[Vec<DVec3>]) -> Vec<u32> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(48)))]
+    #![proptest_config(config(48))]
 
     #[test]
     fn a_triangle_mesh_tiling_the_viewport_writes_every_pixel_exactly_once(

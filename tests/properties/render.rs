@@ -12,7 +12,7 @@ use chiaro::trace::NoTrace;
 use glam::DVec3;
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::config;
 use crate::painter::{as_ron, scene};
 
 /// The method's id buffer of `scene`, with culling as asked (auto analysed with the same).
@@ -29,7 +29,7 @@ fn ids_by(scene: &Scene, name: &str, cull_back_faces: bool) -> Vec<u32> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(48)))]
+    #![proptest_config(config(48))]
 
     #[test]
     fn culling_is_the_method_on_the_scene_without_its_back_faces(spec in scene()) {

@@ -10,7 +10,7 @@ use chiaro::trace::NoTrace;
 use glam::DVec3;
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::config;
 
 /// A vertex on the rasteriser's 1/256-pixel grid. The spans' edges come from the snapped
 /// vertices: off the grid, a vertex snapped onto a row's centre line hands the row to the next
@@ -42,7 +42,7 @@ fn phong_model(n: DVec3, to_light: DVec3, c: DVec3) -> DVec3 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(24)))]
+    #![proptest_config(config(24))]
 
     #[test]
     fn walks_equal_barycentric_interpolation_at_pixel_centres(

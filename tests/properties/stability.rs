@@ -153,10 +153,10 @@ mod random {
     use chiaro::stability::*;
     use proptest::prelude::*;
 
-    use crate::cases;
+    use crate::config;
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(cases(12)))]
+        #![proptest_config(config(12))]
 
         #[test]
         fn the_painter_breaks_cyclic_sticks_of_any_resolvable_tilt(log_tilt in -6.0f64..0.0) {

@@ -5,7 +5,7 @@ use chiaro::colour::{Model, Rgb};
 use chiaro::hidden::depth_precision::DepthFormat;
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::config;
 
 fn format() -> impl Strategy<Value = DepthFormat> {
     prop_oneof![
@@ -17,7 +17,7 @@ fn format() -> impl Strategy<Value = DepthFormat> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(256)))]
+    #![proptest_config(config(256))]
 
     #[test]
     fn a_stored_depth_never_reverses_the_order_of_two_depths(f in format(), a in 0.0f64..=1.0, b in 0.0f64..=1.0) {

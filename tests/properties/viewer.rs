@@ -13,7 +13,7 @@ use chiaro::trace::NoTrace;
 use glam::DVec3;
 use proptest::prelude::*;
 
-use crate::cases;
+use crate::config;
 
 const W: u32 = 24;
 const H: u32 = 20;
@@ -176,7 +176,7 @@ fn same_pictures(spec: &SceneSpec) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(16)))]
+    #![proptest_config(config(16))]
 
     #[test]
     fn a_scene_and_its_mirror_under_the_other_convention_are_one_picture(

@@ -9,7 +9,7 @@ use chiaro::trace::{DepthVerdict, NoTrace, Recorder, Step, ZStep};
 use glam::{DMat3, DVec3};
 use proptest::prelude::*;
 
-use crate::{cases, rejected};
+use crate::{config, rejected};
 
 const W: u32 = 32;
 const H: u32 = 24;
@@ -65,7 +65,7 @@ fn cube() -> Vec<Vec<DVec3>> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(32)))]
+    #![proptest_config(config(32))]
 
     #[test]
     fn the_image_does_not_depend_on_polygon_order(
@@ -199,7 +199,7 @@ fn the_fast_path_gives_the_reference_ids_on_every_corpus_case() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(16)))]
+    #![proptest_config(config(16))]
 
     /// Many small triangles over several 64-row tiles, both conventions: the fast path's short
     /// spans (one or two masked vector steps), long spans and tile seams give the reference's
@@ -236,7 +236,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(16)))]
+    #![proptest_config(config(16))]
 
     /// Large overlapping triangles (spans across many 64-pixel blocks, most depth tests failing),
     /// both conventions: the fast path's skipping of blocks by their farthest depth gives the
@@ -267,7 +267,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(cases(64)))]
+    #![proptest_config(config(64))]
 
     /// Triangles with their vertices on the half-pixel grid, so that pixel centres lie exactly
     /// on their edges and vertices: horizontal, vertical and sloped edges, both windings, small
