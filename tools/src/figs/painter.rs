@@ -217,7 +217,9 @@ fn number_at(g: &Grid, owner: &[Option<usize>], k: usize, piece: &PaintedPiece) 
 /// nearer its ends), above it, below it, or to either side, inside the picture and clear of
 /// the `taken` boxes (the numbers, their names, the labels placed before); of those the place
 /// that hides the fewest of the cells' [`probes`], then the fewest points of the `outlines`.
-/// When no place is clear, centred above the middle.
+/// When no place inside the picture is clear (a tiny viewport, a long list of planes), `None`:
+/// the line is drawn without its label (the legend names what a splitting line is), rather
+/// than a label over the title or another label.
 fn line_label_at(
     g: &Grid,
     text: &str,
@@ -225,7 +227,7 @@ fn line_label_at(
     (pa, pb): ((f32, f32), (f32, f32)),
     taken: &[Bounds],
     outlines: &[(f32, f32)],
-) -> (f32, f32, Align) {
+) -> Option<(f32, f32, Align)> {
     let mut places = Vec::new();
     for t in [0.5, 0.35, 0.65, 0.2, 0.8] {
         let p = (pa.0 + (pb.0 - pa.0) * t, pa.1 + (pb.1 - pa.1) * t);
@@ -245,7 +247,7 @@ fn line_label_at(
             .sum();
         cells * 10_000 + outlines.iter().filter(|p| b.contains(**p)).count()
     };
-    place::best(&boxes, taken, &area, hidden).map_or(places[0], |i| places[i])
+    place::best(&boxes, taken, &area, hidden).map(|i| places[i])
 }
 
 /// The radius of a paint-order number's disc.
@@ -306,7 +308,9 @@ fn layout(
         let names: Vec<String> = by.iter().map(|b| format!("{b}'s plane")).collect();
         let text = names.join(", ");
         let ends = (at(g, a.0, a.1), at(g, b.0, b.1));
-        let (x, y, align) = line_label_at(g, &text, LINE_LABEL, ends, &taken, &outlines);
+        let Some((x, y, align)) = line_label_at(g, &text, LINE_LABEL, ends, &taken, &outlines) else {
+            continue;
+        };
         taken.push(label_bounds(&text, x, y, align, LINE_LABEL));
         labels.push((text, x, y, align));
     }
