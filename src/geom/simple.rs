@@ -47,11 +47,30 @@ pub fn self_intersection(vertices: &[DVec3]) -> Option<EdgesMeet> {
     };
     let flat = planes.len() > 1;
     planes.iter().find_map(|&[u, v]| {
+        if let [a, b, c] = vertices
+            && triangle_is_simple([a, b, c].map(|p| DVec2::new(p[u], p[v])))
+        {
+            return None;
+        }
         let points: Vec<(DVec2, usize)> =
             vertices.iter().enumerate().map(|(i, p)| (DVec2::new(p[u], p[v]), i)).collect();
         let found = meeting_edges(&points)?;
         (!flat || found.proper).then_some(found.edges)
     })
+}
+
+/// A triangle of three different corners, every pair of its edges consecutive: the sweep can
+/// find only two edges that run back over each other at a corner, so without such a corner it
+/// finds nothing (asked first, it spares a triangle the sweep's allocations: a scene of 100 000
+/// triangles spent a third of its loading time in them).
+fn triangle_is_simple(p: [DVec2; 3]) -> bool {
+    let runs_back = |shared: DVec2, before: DVec2, after: DVec2| {
+        orient(shared, before, after) == 0.0 && (before - shared).dot(after - shared) > 0.0
+    };
+    p[0] != p[1]
+        && p[1] != p[2]
+        && p[2] != p[0]
+        && (0..3).all(|k| !runs_back(p[k], p[(k + 2) % 3], p[(k + 1) % 3]))
 }
 
 /// Twice the signed area of (a, b, c).

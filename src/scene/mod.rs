@@ -6,6 +6,7 @@
 //! vertices, planar, with finite numbers and unique ids.
 
 mod camera;
+mod plain;
 mod spec;
 mod validate;
 mod winding;
@@ -16,6 +17,7 @@ use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 pub use camera::project;
+pub use plain::read_plain;
 pub use spec::{Camera, PolygonSpec, Projection, SceneSpec, default_viewer};
 pub use validate::{
     MAX_COORDINATE, MAX_LIGHT_POINTS, MAX_VERTICES, MAX_VIEWPORT, PLANARITY_TOLERANCE, SceneError,
@@ -93,9 +95,13 @@ impl Scene {
         validate::validate(spec)
     }
 
-    /// Parses and validates RON scene text; `path` is used in errors only.
+    /// Parses and validates RON scene text; `path` is used in errors only. A plainly written
+    /// file is read directly (`plain.rs`), anything else, and every error, by `ron`.
     pub fn from_ron(text: &str, path: &Path) -> Result<Scene, SceneFileError> {
-        let spec: SceneSpec = parse_ron(text, path)?;
+        let spec = match read_plain(text) {
+            Some(spec) => spec,
+            None => parse_ron::<SceneSpec>(text, path)?,
+        };
         validate::validate_owned(spec).map_err(|(error, at)| SceneFileError::Invalid {
             path: path.display().to_string(),
             position: at.and_then(|at| locate(text, &at)),

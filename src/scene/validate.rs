@@ -258,10 +258,7 @@ fn check_lights(lights: &[Light]) -> Result<(), SceneError> {
 fn check_polygon(p: &PolygonSpec, index: usize) -> Result<Plane, SceneError> {
     let id = || p.id.clone();
     let n = p.vertices.len();
-    // Distinct vertices by a set of their bits (-0 counted as 0): linear, where a scan of the
-    // earlier vertices took 76 s for a 400 000-vertex polygon.
-    let key = |v: &DVec3| (*v + DVec3::ZERO).to_array().map(f64::to_bits);
-    let distinct = p.vertices.iter().map(key).collect::<std::collections::HashSet<_>>().len();
+    let distinct = distinct_vertices(&p.vertices);
     if distinct < 3 {
         return Err(SceneError::TooFewVertices { id: id(), distinct });
     }
@@ -301,6 +298,26 @@ fn check_polygon(p: &PolygonSpec, index: usize) -> Result<Plane, SceneError> {
         }
     }
     Ok(plane)
+}
+
+/// The number of different vertices (-0 counted as 0), by their bits: by comparing every pair
+/// for a few vertices (no allocation for a triangle), by a set for more, where a scan of the
+/// earlier vertices took 76 s for a 400 000-vertex polygon.
+fn distinct_vertices(vertices: &[DVec3]) -> usize {
+    let key = |v: &DVec3| (*v + DVec3::ZERO).to_array().map(f64::to_bits);
+    if vertices.len() <= 8 {
+        let mut seen = [[0u64; 3]; 8];
+        let mut count = 0;
+        for v in vertices {
+            let k = key(v);
+            if !seen[..count].contains(&k) {
+                seen[count] = k;
+                count += 1;
+            }
+        }
+        return count;
+    }
+    vertices.iter().map(key).collect::<std::collections::HashSet<_>>().len()
 }
 
 /// Why a polygon of at least three distinct vertices has no Newell plane: its vertices are

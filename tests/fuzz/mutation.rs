@@ -18,7 +18,8 @@ use std::time::{Duration, Instant};
 
 use chiaro::corpus::parse_case;
 use chiaro::motion::animation::Animation;
-use chiaro::scene::Scene;
+use chiaro::ron_io::parse_ron;
+use chiaro::scene::{Scene, SceneSpec, read_plain};
 
 use crate::{Budget, report, write_failure};
 
@@ -168,7 +169,14 @@ fn load(kind: &str, bytes: &[u8]) -> Option<String> {
     let text = String::from_utf8_lossy(bytes);
     let path = Path::new("fuzzed.ron");
     let outcome = catch_unwind(AssertUnwindSafe(|| match kind {
-        "scene" => drop(Scene::from_ron(&text, path)),
+        "scene" => {
+            // The direct reader of plain files answers as `ron` does, or leaves the file to it.
+            if let Some(spec) = read_plain(&text) {
+                let by_ron = parse_ron::<SceneSpec>(&text, path).map(|s| format!("{s:?}"));
+                assert_eq!(Ok(format!("{spec:?}")), by_ron, "the plain reader differs from ron");
+            }
+            drop(Scene::from_ron(&text, path))
+        }
         "case" => drop(parse_case(&text, path)),
         _ => drop(Animation::from_ron(&text, path, 0.0)),
     }));
@@ -216,6 +224,55 @@ fn no_ron_loader_panics_on_mutated_files() {
         inputs += 1;
     }
     report("mutational fuzzer, RON loaders", &budget, inputs, started);
+}
+
+/// Scenes written plainly, as a script writes a large one: every field the direct reader reads
+/// itself, and the lights and camera it hands to `ron`.
+const PLAIN_SCENES: [&str; 2] = [
+    "(viewport: (width: 16, height: 12), background: (0.1, 0.2, 0.3), depth: NearIsLarge,\n\
+     viewer: (0.0, 0.0, 1.0), lights: [Ambient(intensity: 0.2), Point(position: (1.0, 2.0, -3.0), intensity: 0.5)],\n\
+     polygons: [\n\
+     (id: \"t0\", colour: (0.5, 0.25, 1.0), vertices: [(1.5, 1.25, 3.0), (12.0, 2.0, 3.5), (2.0, 10.0, 2.75)]),\n\
+     (id: \"t1\", colours: [(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)], vertices: [(0.0, 0.0, 1.0), (8.0, 0.0, 1.0), (0.0, 8.0, 1.0)],\n\
+      normals: [(0.0, 0.0, 1.0), (0.0, 0.1, 1.0), (0.1, 0.0, 1.0)], material: (ka: 0.1, kd: 0.5, ks: 0.3, n: 8.0)),\n\
+     ],\n)\n",
+    "// a camera scene\n(viewport: (width: 8, height: 8), camera: (eye: (0.0, 0.0, -10.0), look_at: (0.0, 0.0, 0.0),\n\
+     projection: Perspective(fov_y: 60.0, near: 1.0, far: 100.0)), polygons: [\n\
+     (id: \"a\", vertices: [(-1.0, -1.0, 0.0), (1.0, -1.0, 0.0), (1.0, 1.0, 0.0), (-1.0, 1.0, 0.0)]), // a square\n\
+     (id: \"b\", vertices: [(-1e1, -2E-1, 5), (1.0e+1, -1.0, 5), (0.0, 3.0, 5)], material: ())])\n",
+];
+
+/// The direct reader of plain scene files (`chiaro::scene::read_plain`) on mutated plain files:
+/// whenever it answers, its scene is `ron`'s (compared by their debug text, so that a NaN of a
+/// light equals itself), and no load panics.
+#[test]
+fn the_plain_reader_answers_as_ron_does_on_mutated_files() {
+    let budget = Budget::from_env(400);
+    let started = Instant::now();
+    for text in PLAIN_SCENES {
+        assert!(read_plain(text).is_some(), "a seed the direct reader reads: {text}");
+    }
+    let mut rng = Rng(budget.seed ^ 0x706C_6169_6E00);
+    let mut inputs = 0u64;
+    while budget.more(inputs) {
+        let (a, b) = (PLAIN_SCENES[rng.below(2)], PLAIN_SCENES[rng.below(2)]);
+        let mut input = a.as_bytes().to_vec();
+        for _ in 0..rng.below(3) {
+            input = mutate(&mut rng, &input, b.as_bytes());
+        }
+        if let Some(message) = load("scene", &input) {
+            let small = shrink(input, |i| load("scene", i).is_some());
+            let text = format!(
+                "// mutational fuzzer (tests/fuzz/mutation.rs), plain scenes, seed {}, input {inputs}: {message}\n{}",
+                budget.seed,
+                String::from_utf8_lossy(&small)
+            );
+            let path = write_failure(&format!("plain-seed{}-{inputs}.ron", budget.seed), &text);
+            panic!("the plain scene reader failed ({message}); the shrunk input is in {}", path.display());
+        }
+        inputs += 1;
+    }
+    report("mutational fuzzer, plain scene reader", &budget, inputs, started);
 }
 
 /// A small grey gradient as PNG and as GIF.
