@@ -10,14 +10,16 @@
 //! - `random`: 1 000 random triangles (depth complexity about 2, some interpenetrating) in
 //!   256 × 256 — auto takes the z-buffer.
 //!
-//! For each: `analysis` (auto's analysis alone), `auto` (analysis + render, as `chiaro render
-//! --method auto` does: the painting choices through the fast path's rasteriser without a depth
-//! buffer, the z-buffer its fast path), `chosen_alone` (that render without the analysis: the
-//! fixed method auto chose), `zbuffer` (the fast path), `painter` (the depth sort
-//! with its tests and splitting).
+//! For each, every render through the library's pipeline (`chiaro::render`, asked for the id
+//! buffer), as the commands render: `analysis` (auto's analysis alone), `auto` (analysis +
+//! render, as `chiaro render --method auto` does: the painting choices through the fast path's
+//! rasteriser without a depth buffer, the z-buffer its fast path), `chosen_alone` (that render
+//! without the analysis: the fixed method auto chose), `zbuffer` (its fast path), `painter`
+//! (the depth sort with its tests and splitting).
 //!
 //! Shading (`shading_auto/<method>`): the lit sphere (a directional light with a highlight),
-//! z-buffer (reference path) shaded flat, Gouraud, Phong and auto at E = 1/255 (`auto_render`:
+//! z-buffer (the pipeline's reference path, asked for f64 colour) shaded flat, Gouraud, Phong
+//! and auto at E = 1/255 (`auto_render`:
 //! the render with auto's choices; `auto_analysis`: the choosing alone).
 //!
 //! `cargo bench --bench auto -- --warm-up-time 1 --measurement-time 3`
@@ -25,12 +27,13 @@
 use std::hint::black_box;
 
 use chiaro::hidden::auto::{self, Analysis};
-use chiaro::hidden::painter::painter;
-use chiaro::hidden::zbuffer::{self, Frame, Options, fast};
+use chiaro::hidden::painter::PainterOptions;
+use chiaro::hidden::zbuffer::Options;
 use chiaro::light::{Intensity, Light, Material, Overflow};
+use chiaro::render::{self, Colouring, Outputs, Request};
 use chiaro::scene::{DepthConvention, Scene, SceneSpec};
 use chiaro::shade::accuracy::uv_sphere;
-use chiaro::shade::{self, Method, Shading, StageShader};
+use chiaro::shade::{self, Method, Shading};
 use chiaro::trace::{AutoMethod, NoTrace};
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::DVec3;
@@ -81,17 +84,17 @@ fn random() -> SceneSpec {
     scene(256, tris)
 }
 
-/// What `chiaro render --method auto` runs once the analysis is done (unshaded).
-fn render_chosen(scene: &Scene, options: &Options, a: &Analysis) -> Frame {
-    match a.method {
-        AutoMethod::ZBuffer => fast::Prepared::new(scene, options).render(),
-        m => {
-            let mut frame = Frame::new(0, 0, scene.background, 0.0);
-            fast::Prepared::ordered(scene, &a.order, a.stats)
-                .paint_into(m == AutoMethod::BackFaces, &mut frame);
-            frame
-        }
-    }
+/// What `chiaro render --method auto` runs once the analysis is done (unshaded): the library's
+/// pipeline with auto's analysis, asked for the id buffer.
+fn render_chosen(scene: &Scene, options: &Options, a: &Analysis) -> Vec<u32> {
+    ids_by(scene, options, render::Method::Auto(a))
+}
+
+/// The id buffer by `method` through the library's pipeline (`chiaro::render`), as every
+/// command renders.
+fn ids_by(scene: &Scene, options: &Options, method: render::Method<'_>) -> Vec<u32> {
+    let request = Request { cull_back_faces: options.cull_back_faces, ..Request::new(method).ids_only() };
+    render::render(scene, &request, &mut NoTrace).ids.unwrap_or_default()
 }
 
 fn hidden(c: &mut Criterion) {
@@ -107,8 +110,8 @@ fn hidden(c: &mut Criterion) {
         let a = auto::analyse(&scene, &options, &mut NoTrace);
         assert_eq!(a.method, want, "{name}: {:?}", a.reason);
         // The benchmark measures the same picture every way.
-        let ids = fast::render(&scene, &options).ids;
-        assert_eq!(render_chosen(&scene, &options, &a).ids, ids, "{name}");
+        let ids = ids_by(&scene, &options, render::Method::ZBuffer);
+        assert_eq!(render_chosen(&scene, &options, &a), ids, "{name}");
         println!("{name}: auto chose {:?} ({:?}), {} polygons", a.method, a.reason, scene.polygons.len());
         g.bench_function(format!("{name}/analysis"), |b| {
             b.iter(|| auto::analyse(black_box(&scene), &options, &mut NoTrace).order.len())
@@ -116,18 +119,21 @@ fn hidden(c: &mut Criterion) {
         g.bench_function(format!("{name}/auto"), |b| {
             b.iter(|| {
                 let a = auto::analyse(black_box(&scene), &options, &mut NoTrace);
-                render_chosen(&scene, &options, &a).ids.len()
+                render_chosen(&scene, &options, &a).len()
             })
         });
         g.bench_function(format!("{name}/chosen_alone"), |b| {
-            b.iter(|| render_chosen(black_box(&scene), &options, &a).ids.len())
+            b.iter(|| render_chosen(black_box(&scene), &options, &a).len())
         });
         g.bench_function(format!("{name}/zbuffer"), |b| {
-            b.iter(|| fast::Prepared::new(black_box(&scene), &options).render().ids.len())
+            b.iter(|| ids_by(black_box(&scene), &options, render::Method::ZBuffer).len())
         });
         if !cull {
             g.bench_function(format!("{name}/painter"), |b| {
-                b.iter(|| painter(black_box(&scene), &mut NoTrace).ids.len())
+                b.iter(|| {
+                    ids_by(black_box(&scene), &options, render::Method::Painter(PainterOptions::default()))
+                        .len()
+                })
             });
         }
     }
@@ -158,28 +164,21 @@ fn shading(c: &mut Criterion) {
     );
     let mut g = c.benchmark_group("shading_auto");
     g.sample_size(10);
+    // Shaded renders through the library's pipeline, asked for the f64 colour.
+    let shaded = |sh: &Shading| {
+        let request = Request {
+            cull_back_faces: options.cull_back_faces,
+            colouring: Colouring::Shaded(sh),
+            outputs: Outputs { colour: true, ..Outputs::default() },
+            ..Request::new(render::Method::ZBuffer)
+        };
+        render::render(black_box(&scene), &request, &mut NoTrace).counts.visible
+    };
     for method in Method::ALL {
         let shading = Shading::new(&scene, method, Overflow::Clamp, &mut NoTrace).expect("valid");
-        g.bench_function(method.name(), |b| {
-            b.iter(|| {
-                zbuffer::render(
-                    black_box(&scene),
-                    &options,
-                    &mut StageShader::new(&scene, &shading),
-                    &mut NoTrace,
-                )
-                .ids
-                .len()
-            })
-        });
+        g.bench_function(method.name(), |b| b.iter(|| shaded(&shading)));
     }
-    g.bench_function("auto_render", |b| {
-        b.iter(|| {
-            zbuffer::render(black_box(&scene), &options, &mut StageShader::new(&scene, &chosen), &mut NoTrace)
-                .ids
-                .len()
-        })
-    });
+    g.bench_function("auto_render", |b| b.iter(|| shaded(&chosen)));
     g.bench_function("auto_analysis", |b| b.iter(|| choose().1.len()));
     g.finish();
 }

@@ -2,7 +2,8 @@
 //! z-buffer's two 1920×1080 scenes (100 000 small triangles, 1 000 large ones): loading the
 //! RON text (parsing and validation), the render through `chiaro::render` asking for the RGBA8
 //! image only (what the command asks for when only a PNG is written) on one thread and on two,
-//! and encoding the PNG with the command's settings. `scripts/time-render.py` times the
+//! and encoding the PNG with the command's settings (`fast, Paeth`) beside the others measured
+//! (each file's size printed once). `scripts/time-render.py` times the
 //! command itself against llvmpipe.
 //!
 //! `cargo bench --bench command -- --warm-up-time 1 --measurement-time 3`
@@ -17,17 +18,38 @@ use chiaro::scene::Scene;
 use chiaro::trace::NoTrace;
 use common::triangles::{ron_text, triangles};
 use criterion::{Criterion, criterion_group, criterion_main};
-use image::ImageEncoder;
-use image::codecs::png::{CompressionType, FilterType, PngEncoder};
 
-/// The PNG of an RGBA8 image as `chiaro render` encodes it (8-bit RGB, fast compression,
-/// adaptive filters: `tools/src/render.rs`'s `png_rgb8`).
-fn encode(width: u32, height: u32, image: &[[u8; 4]]) -> Vec<u8> {
+/// The PNG settings measured: the commands' one encoder (`tools/src/output.rs`'s `write_png`)
+/// uses the first; zlib's default (`balanced`) is what the `image` crate's encoder would use.
+const SETTINGS: [(&str, png::Compression, Option<png::Filter>); 5] = [
+    ("fast, Paeth", png::Compression::Fast, Some(png::Filter::Paeth)),
+    ("fast, adaptive", png::Compression::Fast, None),
+    ("fastest, Up", png::Compression::Fastest, None),
+    ("balanced, adaptive", png::Compression::Balanced, None),
+    ("high, adaptive", png::Compression::High, None),
+];
+
+/// The PNG of an RGBA8 image as 8-bit RGB, with a compression and (when given) a filter in
+/// place of the compression's own.
+fn encode(
+    width: u32,
+    height: u32,
+    image: &[[u8; 4]],
+    compression: png::Compression,
+    filter: Option<png::Filter>,
+) -> Vec<u8> {
     let rgb: Vec<u8> = image.iter().flat_map(|&[r, g, b, _]| [r, g, b]).collect();
     let mut bytes = Vec::new();
-    PngEncoder::new_with_quality(&mut bytes, CompressionType::Fast, FilterType::Adaptive)
-        .write_image(&rgb, width, height, image::ExtendedColorType::Rgb8)
-        .unwrap();
+    let mut encoder = png::Encoder::new(&mut bytes, width, height);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_compression(compression);
+    if let Some(f) = filter {
+        encoder.set_filter(f);
+    }
+    let mut writer = encoder.write_header().unwrap();
+    writer.write_image_data(&rgb).unwrap();
+    writer.finish().unwrap();
     bytes
 }
 
@@ -57,9 +79,13 @@ fn command(c: &mut Criterion) {
         }
         let answer = render::render(&scene, &request, &mut NoTrace);
         let image = answer.image.unwrap();
-        g.bench_function("encode", |b| {
-            b.iter(|| encode(answer.width, answer.height, black_box(&image)).len())
-        });
+        for (setting, compression, filter) in SETTINGS {
+            let size = encode(answer.width, answer.height, &image, compression, filter).len();
+            eprintln!("{name}: PNG {setting}: {size} bytes");
+            g.bench_function(format!("encode, {setting}"), |b| {
+                b.iter(|| encode(answer.width, answer.height, black_box(&image), compression, filter).len())
+            });
+        }
         g.finish();
     }
 }

@@ -1,12 +1,16 @@
 //! The z-buffer at 1920×1080, tracing off: 100 000 small triangles (about 50 px each), 1 000
 //! large ones (about 100 000 px each), and a terrain of 40 000 triangles from a spade
 //! triangulation of random points. Side by side in one run:
-//! - `fast/1 thread` and `fast/2 bands`: the fast path (`hidden::zbuffer::fast`) writing an
-//!   RGBA8 colour image (what llvmpipe writes), depths and ids, preparation (snapping, planes,
-//!   binning) included in `1 thread`; `prepared` without it, and `f64 colour` with the
-//!   reference's f64 RGB colour image instead of RGBA8, and `baseline vectors` (with and
-//!   without the preparation) with the plain build's own code (SSE2) instead of the
-//!   run-time-dispatched AVX-512F/AVX2 copy;
+//! - `render/1 thread` and `render/2 thread(s)`: what `chiaro render --method zbuffer` runs,
+//!   the library's pipeline (`chiaro::render`) asked for the RGBA8 image alone (what llvmpipe
+//!   writes), which takes the fast path (`hidden::zbuffer::fast`): preparation (snapping,
+//!   planes, binning) and the frame's buffers included; `render/1 thread, f64 colour` asked for
+//!   the f64 RGB colour instead (as halftoning does);
+//! - beneath the pipeline, the fast path's parts: `fast/1 thread` (preparation included, into a
+//!   frame kept from run to run), `prepared` without the preparation, `f64 colour` into the
+//!   reference's f64 RGB image, `baseline vectors` (with and without the preparation) with the
+//!   plain build's own code (SSE2) instead of the run-time-dispatched AVX-512F/AVX2 copy, and
+//!   `2 bands, prepared`;
 //! - `tiny-skia fill`: tiny-skia filling the same triangles (anti-aliasing off, paths built
 //!   beforehand), a raw fill-rate reference with no depth test;
 //! - `reference NoTrace` against `reference untraced copy`: the traced reference path with
@@ -22,6 +26,7 @@ use std::time::Instant;
 
 use chiaro::hidden::zbuffer::{Frame, Options, OwnColour, Rgba8, fast, initial_depth, render};
 use chiaro::raster::{DepthPlane, Outline, for_each_span};
+use chiaro::render::{self, Method, Outputs, Request};
 use chiaro::scene::Scene;
 use chiaro::trace::NoTrace;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -114,6 +119,21 @@ fn bench_scene(c: &mut Criterion, name: &str, tris: &[[DVec3; 3]], reference: bo
     g.throughput(Throughput::Elements(tris.len() as u64));
     let mut frame = prepared.render();
     let mut frame8: Frame<Rgba8> = Frame::new(0, 0, [0; 4], 0.0);
+    // What `chiaro render --method zbuffer -o OUT.png` runs: the library's pipeline asked for
+    // the RGBA8 image alone (preparation and the frame's buffers included), on 1 and 2 threads.
+    let image =
+        Request { outputs: Outputs { image: true, ..Outputs::default() }, ..Request::new(Method::ZBuffer) };
+    for threads in [1, 2] {
+        let request = Request { threads, ..image };
+        g.bench_function(format!("render/{threads} thread(s)"), |b| {
+            b.iter(|| render::render(black_box(&scene), &request, &mut NoTrace).counts.visible)
+        });
+    }
+    let colour = Request { outputs: Outputs { colour: true, ..Outputs::default() }, ..image };
+    g.bench_function("render/1 thread, f64 colour", |b| {
+        b.iter(|| render::render(black_box(&scene), &colour, &mut NoTrace).counts.visible)
+    });
+    // The fast path's parts, beneath the pipeline.
     g.bench_function("fast/1 thread", |b| {
         b.iter(|| {
             fast::Prepared::new(black_box(&scene), &options).render_into(&mut frame8);
@@ -147,7 +167,7 @@ fn bench_scene(c: &mut Criterion, name: &str, tris: &[[DVec3; 3]], reference: bo
             black_box(frame8.ids[0])
         })
     });
-    g.bench_function("fast/2 bands", |b| {
+    g.bench_function("fast/2 bands, prepared", |b| {
         b.iter(|| {
             prepared.render_bands_into(2, &mut frame8);
             black_box(frame8.ids[0])

@@ -404,18 +404,61 @@ impl Drop for Written {
     }
 }
 
-/// Encodes an 8-bit image as PNG into `w` as it goes (no copy of the encoded file in memory).
+/// How a PNG's 8-bit samples are laid out, one row after another from the top.
+#[derive(Debug, Clone, Copy)]
+pub enum PngPixels<'a> {
+    Grey,
+    Rgb,
+    Rgba,
+    /// Indices into this palette of RGB triples.
+    Indexed(&'a [u8]),
+}
+
+/// The one PNG encoder of every command (renders, frames, halftones, figures, the pages'
+/// pictures), writing into `w` as it goes. Direct colour is compressed fast (fdeflate) after the
+/// Paeth filter: on a 1920×1080 render that was the quickest of the settings measured, at about
+/// 1.8 times the size of zlib's default (BENCHMARKS.md, PNG encoding). Indexed pictures, the
+/// small pieces a page carries, keep zlib's default, for the page's size.
+pub fn write_png(w: &mut dyn Write, width: u32, height: u32, pixels: PngPixels, data: &[u8]) -> Result<()> {
+    let mut encoder = png::Encoder::new(w, width, height);
+    encoder.set_depth(png::BitDepth::Eight);
+    match pixels {
+        PngPixels::Indexed(palette) => {
+            encoder.set_color(png::ColorType::Indexed);
+            encoder.set_palette(palette.to_vec());
+            encoder.set_compression(png::Compression::Balanced);
+        }
+        direct => {
+            encoder.set_color(match direct {
+                PngPixels::Grey => png::ColorType::Grayscale,
+                PngPixels::Rgb => png::ColorType::Rgb,
+                _ => png::ColorType::Rgba,
+            });
+            encoder.set_compression(png::Compression::Fast);
+            encoder.set_filter(png::Filter::Paeth);
+        }
+    }
+    let fail = |e: png::EncodingError| match e {
+        png::EncodingError::IoError(e) => anyhow::Error::from(e),
+        e => anyhow::anyhow!("cannot encode the PNG: {e}"),
+    };
+    let mut writer = encoder.write_header().map_err(fail)?;
+    writer.write_image_data(data).map_err(fail)?;
+    writer.finish().map_err(fail)
+}
+
+/// Encodes an 8-bit grey, RGB or RGBA image as PNG into `w` ([`write_png`]).
 pub fn encode_png<P>(w: &mut dyn Write, image: &image::ImageBuffer<P, Vec<u8>>) -> Result<()>
 where
     P: image::PixelWithColorType<Subpixel = u8>,
 {
-    use image::ImageEncoder;
-    image::codecs::png::PngEncoder::new(w)
-        .write_image(image.as_raw(), image.width(), image.height(), P::COLOR_TYPE)
-        .map_err(|e| match e {
-            image::ImageError::IoError(e) => anyhow::Error::from(e),
-            e => anyhow::anyhow!("cannot encode the PNG: {e}"),
-        })
+    let pixels = match P::COLOR_TYPE {
+        image::ExtendedColorType::L8 => PngPixels::Grey,
+        image::ExtendedColorType::Rgb8 => PngPixels::Rgb,
+        image::ExtendedColorType::Rgba8 => PngPixels::Rgba,
+        other => anyhow::bail!("cannot encode the PNG: {other:?} pixels"),
+    };
+    write_png(w, image.width(), image.height(), pixels, image.as_raw())
 }
 
 /// Blocks SIGINT, SIGTERM and SIGHUP in every thread and starts one that waits for them: it

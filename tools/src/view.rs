@@ -220,19 +220,13 @@ pub fn compact_png(rgba: &[u8], width: u32, (x, y, w, h): (u32, u32, u32, u32)) 
         indices.push(k);
     }
     let mut out = Vec::new();
-    let mut enc = png::Encoder::new(&mut out, w, h);
-    enc.set_depth(png::BitDepth::Eight);
-    let data = if palette.is_empty() {
-        enc.set_color(png::ColorType::Rgb);
-        rows().flatten().collect()
+    if palette.is_empty() {
+        let rgb: Vec<u8> = rows().flatten().collect();
+        crate::output::write_png(&mut out, w, h, crate::output::PngPixels::Rgb, &rgb)
     } else {
-        enc.set_color(png::ColorType::Indexed);
-        enc.set_palette(palette);
-        indices
-    };
-    let mut writer = enc.write_header().context("cannot encode a frame")?;
-    writer.write_image_data(&data).context("cannot encode a frame")?;
-    writer.finish().context("cannot encode a frame")?;
+        crate::output::write_png(&mut out, w, h, crate::output::PngPixels::Indexed(&palette), &indices)
+    }
+    .context("cannot encode a frame")?;
     Ok(out)
 }
 

@@ -5,7 +5,7 @@
 //! pixels have exactly its colour and a test can read them back; everything else is
 //! anti-aliased.
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use tiny_skia::{FillRule, Paint, PathBuilder, Pixmap, Rect, Stroke, StrokeDash, Transform};
 
 use super::palette::{Rgb, WHITE};
@@ -306,9 +306,21 @@ impl Canvas {
         out
     }
 
-    /// The figure as PNG bytes.
+    /// The figure as PNG bytes (through the commands' one encoder, `output::write_png`).
     pub fn png(&self) -> Result<Vec<u8>> {
-        self.pixmap.encode_png().context("cannot encode the PNG")
+        let rgba: Vec<u8> = self
+            .pixmap
+            .pixels()
+            .iter()
+            .flat_map(|p| {
+                let c = p.demultiply();
+                [c.red(), c.green(), c.blue(), c.alpha()]
+            })
+            .collect();
+        let mut out = Vec::new();
+        let (w, h) = (self.pixmap.width(), self.pixmap.height());
+        crate::output::write_png(&mut out, w, h, crate::output::PngPixels::Rgba, &rgba)?;
+        Ok(out)
     }
 }
 
