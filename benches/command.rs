@@ -20,7 +20,8 @@ use common::triangles::{ron_text, triangles};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 /// The PNG settings measured: the commands' one encoder (`tools/src/output.rs`'s `write_png`)
-/// uses the first; zlib's default (`balanced`) is what the `image` crate's encoder would use.
+/// uses the first; `fast, adaptive` is the `image` crate's default, which `chiaro render` used
+/// before, and `balanced` (zlib's default level) tiny-skia's, which the figures used.
 const SETTINGS: [(&str, png::Compression, Option<png::Filter>); 5] = [
     ("fast, Paeth", png::Compression::Fast, Some(png::Filter::Paeth)),
     ("fast, adaptive", png::Compression::Fast, None),

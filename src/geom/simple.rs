@@ -61,8 +61,8 @@ pub fn self_intersection(vertices: &[DVec3]) -> Option<EdgesMeet> {
 
 /// A triangle of three different corners, every pair of its edges consecutive: the sweep can
 /// find only two edges that run back over each other at a corner, so without such a corner it
-/// finds nothing (asked first, it spares a triangle the sweep's allocations: a scene of 100 000
-/// triangles spent a third of its loading time in them).
+/// finds nothing (asked first, it spares a triangle the sweep's allocations, which were most of
+/// the validation of a scene of triangles: BENCHMARKS.md, the command line).
 fn triangle_is_simple(p: [DVec2; 3]) -> bool {
     let runs_back = |shared: DVec2, before: DVec2, after: DVec2| {
         orient(shared, before, after) == 0.0 && (before - shared).dot(after - shared) > 0.0

@@ -1,9 +1,10 @@
 //! A direct reader of scene files written plainly: the RON a script or an exporter writes for a
 //! large scene (fields by name, numbers as digits, ids as plain strings, white space and line
 //! comments between them). It reads such a file into the same [`SceneSpec`] as `ron` does, in
-//! one pass over the bytes with no allocation but the spec's own, several times faster than
-//! serde's generic path (a 100 000-triangle file spends most of its loading time there, in the
-//! twelve numbers of each triangle).
+//! one pass over the bytes with no allocation but the spec's own, where `ron`'s general path
+//! spends most of a large scene's loading time on the numbers (each tried against six spellings
+//! of infinity and NaN and copied into a string before it is read; BENCHMARKS.md, the command
+//! line).
 //!
 //! At anything outside that plain form, and at any error, it gives up (`None`): `ron` then reads
 //! the whole file, so every error and its `path:line:col` is `ron`'s, worded by

@@ -150,8 +150,8 @@ pub fn validate_owned(mut spec: SceneSpec) -> Result<Scene, (SceneError, Option<
 /// polygon's plane.
 fn check(spec: &SceneSpec) -> Result<(DVec3, Vec<Plane>), SceneError> {
     // Non-finite numbers anywhere: a quick walk of the typed spec, then, only when it finds
-    // one, the serialised tree to name its field (building that tree for every scene took
-    // half the loading time of a 100 000-polygon scene).
+    // one, the serialised tree to name its field (building that tree for every scene was a
+    // large part of a large scene's loading time).
     if has_non_finite(spec)
         && let Some((field, path)) = first_non_finite(&to_value(spec), spec)
     {
@@ -174,7 +174,7 @@ fn check(spec: &SceneSpec) -> Result<(DVec3, Vec<Plane>), SceneError> {
         return Err(SceneError::TooManyVertices { count });
     }
     let mut planes = Vec::with_capacity(spec.polygons.len());
-    // A set, not a scan of the earlier polygons: a 100 000-polygon scene loads in well under a second.
+    // A set, not a scan of the earlier polygons: linear in the polygons.
     let mut seen = std::collections::HashSet::with_capacity(spec.polygons.len());
     for (i, p) in spec.polygons.iter().enumerate() {
         if p.id.is_empty() {
@@ -301,8 +301,8 @@ fn check_polygon(p: &PolygonSpec, index: usize) -> Result<Plane, SceneError> {
 }
 
 /// The number of different vertices (-0 counted as 0), by their bits: by comparing every pair
-/// for a few vertices (no allocation for a triangle), by a set for more, where a scan of the
-/// earlier vertices took 76 s for a 400 000-vertex polygon.
+/// for a few vertices (no allocation for a triangle), by a set for more (linear, where a scan
+/// of the earlier vertices is quadratic in a polygon's vertices).
 fn distinct_vertices(vertices: &[DVec3]) -> usize {
     let key = |v: &DVec3| (*v + DVec3::ZERO).to_array().map(f64::to_bits);
     if vertices.len() <= 8 {

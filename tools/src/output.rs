@@ -416,8 +416,8 @@ pub enum PngPixels<'a> {
 
 /// The one PNG encoder of every command (renders, frames, halftones, figures, the pages'
 /// pictures), writing into `w` as it goes. Direct colour is compressed fast (fdeflate) after the
-/// Paeth filter: on a 1920×1080 render that was the quickest of the settings measured, at about
-/// 1.8 times the size of zlib's default (BENCHMARKS.md, PNG encoding). Indexed pictures, the
+/// Paeth filter: on a 1920×1080 render the quickest of the settings measured, many times faster
+/// than zlib's default for a larger file (BENCHMARKS.md, PNG encoding). Indexed pictures, the
 /// small pieces a page carries, keep zlib's default, for the page's size.
 pub fn write_png(w: &mut dyn Write, width: u32, height: u32, pixels: PngPixels, data: &[u8]) -> Result<()> {
     let mut encoder = png::Encoder::new(w, width, height);
