@@ -4,7 +4,8 @@ use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
 use super::Case;
-use crate::ron_io::{LoadError, parse_ron, read_text};
+use crate::ron_io::{LoadError, locate, parse_ron, read_text};
+use crate::scene::Scene;
 
 /// Parses the text of a case; `path` is used in errors only.
 pub fn parse_case(text: &str, path: &Path) -> Result<Case, LoadError> {
@@ -13,7 +14,22 @@ pub fn parse_case(text: &str, path: &Path) -> Result<Case, LoadError> {
 
 /// Reads and parses one case file.
 pub fn load_case(path: &Path) -> Result<Case, LoadError> {
-    parse_case(&read_text(path)?, path)
+    Ok(load_case_text(path)?.0)
+}
+
+/// Reads and parses one case file, keeping its text (to locate a refused input in it,
+/// [`refusal_position`]).
+pub fn load_case_text(path: &Path) -> Result<(Case, String), LoadError> {
+    let text = read_text(path)?;
+    Ok((parse_case(&text, path)?, text))
+}
+
+/// Where in the case's `text` its refused input is: the line and column of the field a bad
+/// scene's error names (`scene.` and the scene's path), when the file writes it.
+pub fn refusal_position(case: &Case, text: &str) -> Option<(usize, usize)> {
+    let spec = case.scene()?;
+    let path = Scene::from_spec(spec).err()?.path_in(spec)?;
+    locate(text, &format!("scene.{path}"))
 }
 
 /// Every `.ron` file under `root` (or `root` itself if it is not a folder: loading it then says

@@ -36,13 +36,14 @@ pub use crate::value::{Value, to_value};
 pub use compare::{
     Difference, Tolerance, differences, first_difference, floats_match, short, vacuous_expectations,
 };
-pub use load::{discover, discover_all, load_case, parse_case};
+pub use load::{discover, discover_all, load_case, load_case_text, parse_case, refusal_position};
 pub use matcher::StepMatcher;
 pub use replay::{Expect, ExpectSteps, Family, RunError, Verdict, replay};
 pub use steps::match_steps;
 
 use serde::{Deserialize, Serialize};
 
+use crate::scene::SceneSpec;
 use crate::trace::Step;
 
 macro_rules! cases {
@@ -169,4 +170,20 @@ cases! {
     Auto(cases::auto::AutoCase),
     /// `--shading auto`: the checks and the method chosen for each polygon (issue 9).
     AutoShading(cases::auto::AutoShadingCase),
+}
+
+impl Case {
+    /// The case's scene, for the kinds that have one (a kind with a `scene` field is listed
+    /// here, so a bad scene's error finds its line and column).
+    pub fn scene(&self) -> Option<&SceneSpec> {
+        match self {
+            Case::ZBuffer(c) => Some(&c.scene),
+            Case::BackFace(c) => Some(&c.scene),
+            Case::Painter(c) => Some(&c.scene),
+            Case::Warnock(c) => Some(&c.scene),
+            Case::Auto(c) => Some(&c.scene),
+            Case::AutoShading(c) => Some(&c.scene),
+            _ => None,
+        }
+    }
 }

@@ -162,9 +162,56 @@ fn a_bad_scene_in_a_case_is_exit_2_and_one_line() {
     ]), expect: (output: (rows: [\"AAAA\", \"AAAA\", \"AAAA\", \"AAAA\"])))";
     let (code, lines) = replay_one(&dir, "bad.ron", case);
     assert_eq!(code, 2, "{lines:?}");
-    assert_eq!(lines.len(), 2, "{lines:?}");
-    assert!(lines[0].starts_with("error bad.ron: the input is refused: polygon \"A\""), "{lines:?}");
-    assert_eq!(lines[1], "0 passed, 1 failed");
+    assert_eq!(
+        lines,
+        [
+            "error bad.ron:2:27: the input is refused: polygon \"A\": vertices: 2 distinct vertices, a polygon needs at least 3",
+            "0 passed, 1 failed",
+        ]
+    );
+    // A repeated id points at the second polygon's id; `chiaro show` says the same.
+    let case = "ZBuffer(
+  source: \"x\",
+  scene: (
+    viewport: (width: 4, height: 4),
+    polygons: [
+      (id: \"A\", vertices: [(0.0, 0.0, 1.0), (4.0, 0.0, 1.0), (0.0, 4.0, 1.0)]),
+      (id: \"A\", vertices: [(0.0, 0.0, 2.0), (4.0, 0.0, 2.0), (0.0, 4.0, 2.0)]),
+    ],
+  ),
+  expect: (error: \"never\"),
+)";
+    let (code, lines) = replay_one(&dir, "twice.ron", case);
+    assert_eq!(code, 1, "a case that expects an error gets the scene's: {lines:?}");
+    let case = case.replace("expect: (error: \"never\")", "expect: (output: (ids: [], depth: []))");
+    let (code, lines) = replay_one(&dir, "twice.ron", &case);
+    assert_eq!(code, 2, "{lines:?}");
+    let want = "twice.ron:7:12: the input is refused: polygon \"A\": id: used by an earlier polygon";
+    assert_eq!(lines[0], format!("error {want}"), "{lines:?}");
+    let out = chiaro_in(&dir, &["show", "twice.ron"]);
+    assert_eq!((super::common::code(&out), stderr(&out)), (2, format!("chiaro: error: {want}\n")));
+}
+
+#[test]
+fn warnocks_relations_may_be_written_in_the_notes_other_words() {
+    // The notes: "Overlapping or Intersecting", "Inside or contained", "Outside or Disjoint".
+    let dir = scratch("replay-notes-words");
+    let case = std::fs::read_to_string(repo_root().join("corpus/hidden/warnock/four-relations-surrounding-in-front.ron"))
+        .unwrap()
+        .replace("relation: Intersecting", "relation: Overlapping")
+        .replace("relation: Contained", "relation: Inside")
+        .replace("relation: Disjoint", "relation: Outside");
+    let (code, lines) = replay_one(&dir, "words.ron", &case);
+    assert_eq!((code, lines.as_slice()), (0, ["ok    words.ron", "1 passed, 0 failed"].map(String::from).as_slice()));
+    // Another word is refused, naming every word that is accepted.
+    let case = case.replace("relation: Overlapping", "relation: Partial");
+    let (code, lines) = replay_one(&dir, "partial.ron", &case);
+    assert_eq!(code, 2, "{lines:?}");
+    assert_eq!(
+        lines[0],
+        "error partial.ron:22:48: unknown name `Partial`; expected one of `Surrounding`, `Intersecting`, \
+         `Overlapping`, `Contained`, `Inside`, `Disjoint`, `Outside`"
+    );
 }
 
 #[test]

@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use chiaro::corpus::{discover_all, load_case};
+use chiaro::corpus::{LoadError, discover_all, load_case_text, refusal_position};
 
 /// Arguments of `chiaro replay`.
 #[derive(clap::Args, Default)]
@@ -38,16 +38,21 @@ pub fn replay(args: ReplayArgs) -> Result<ExitCode> {
     }
     let (mut passed, mut failed, mut invalid) = (0, 0, 0);
     for file in &files {
-        match load_case(file) {
+        match load_case_text(file) {
             Err(e) => {
                 invalid += 1;
                 println!("error {e}");
             }
-            Ok(case) => {
+            Ok((case, text)) => {
                 let verdict = case.replay();
                 if verdict.refused {
                     invalid += 1;
-                    println!("error {}: {}", file.display(), verdict.failures.join("; "));
+                    let refusal = LoadError {
+                        path: file.clone(),
+                        position: refusal_position(&case, &text),
+                        message: verdict.failures.join("; "),
+                    };
+                    println!("error {refusal}");
                 } else if verdict.passed() {
                     passed += 1;
                     println!("ok    {}", file.display());

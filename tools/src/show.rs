@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Result, bail};
-use chiaro::corpus::load_case;
+use chiaro::corpus::{LoadError, load_case_text, refusal_position};
 use chiaro::trace::step_line;
 
 use crate::output::{Format, Plan};
@@ -64,9 +64,12 @@ pub fn new(args: NewArgs) -> Result<ExitCode> {
 
 /// Prints what the engine computes for a case, as a draft for its `expect`.
 pub fn show(args: ShowArgs) -> Result<ExitCode> {
-    let case = load_case(&args.case)?;
-    let (output, steps) =
-        case.draft().map_err(|e| anyhow::anyhow!("{}: the input is refused: {e}", args.case.display()))?;
+    let (case, text) = load_case_text(&args.case)?;
+    let (output, steps) = case.draft().map_err(|e| LoadError {
+        path: args.case.clone(),
+        position: refusal_position(&case, &text),
+        message: format!("the input is refused: {e}"),
+    })?;
     println!("// DRAFT computed by chiaro from {}: not a hand calculation.", args.case.display());
     println!("// Check every value by hand before it goes in a case; no case in corpus/ is written");
     println!("// by running the engine (docs/cases.md).");

@@ -6,11 +6,15 @@ use serde::{Deserialize, Serialize};
 pub enum Relation {
     /// It completely encloses the area.
     Surrounding,
-    /// It is partly inside and partly outside the area ("overlapping or intersecting").
+    /// It is partly inside and partly outside the area ("overlapping or intersecting"; a case
+    /// may write the notes' other word, `Overlapping`).
+    #[serde(alias = "Overlapping")]
     Intersecting,
-    /// It is completely inside the area ("inside or contained").
+    /// It is completely inside the area ("inside or contained"; or `Inside`).
+    #[serde(alias = "Inside")]
     Contained,
-    /// It is completely outside the area ("outside or disjoint").
+    /// It is completely outside the area ("outside or disjoint"; or `Outside`).
+    #[serde(alias = "Outside")]
     Disjoint,
 }
 
