@@ -29,6 +29,7 @@ mod compare;
 mod load;
 mod matcher;
 mod replay;
+pub mod schema;
 mod steps;
 
 pub use crate::ron_io::{LoadError, parse_ron, ron_options};

@@ -50,6 +50,8 @@ enum Command {
     Replay(replay::ReplayArgs),
     /// Print (or write with -o) a template of a case kind to fill in by hand.
     New(show::NewArgs),
+    /// Print the reference of the case kinds (or of one, or of a scene): fields, defaults, output, steps.
+    Schema(show::SchemaArgs),
     /// Print what chiaro computes for a case, in the case's `expect` syntax, as a draft to check by hand.
     Show(show::ShowArgs),
     /// Print a case's trace: sentences in the notes' words, RON to paste into a case, or JSON Lines.
@@ -98,6 +100,7 @@ fn main() -> ExitCode {
         Command::Replay(args) => replay::replay(args),
         Command::New(args) => show::new(args),
         Command::Show(args) => show::show(args),
+        Command::Schema(args) => show::schema(args),
         Command::Trace(args) => trace::run(args),
         Command::View(args) => view::run(args),
         Command::Colour(cmd) => colour::run(cmd),

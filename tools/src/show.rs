@@ -1,11 +1,12 @@
 //! `chiaro new KIND [-o FILE]`: a case template to fill in by hand; `chiaro show CASE`: the
-//! computed output and steps in the case's own `expect` syntax, headed as a draft to check.
+//! computed output and steps in the case's own `expect` syntax, headed as a draft to check;
+//! `chiaro schema [KIND]`: the reference of every kind (or one, or `Scene`).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Result, bail};
-use chiaro::corpus::{LoadError, load_case_text, refusal_position};
+use chiaro::corpus::{LoadError, load_case_text, refusal_position, schema};
 use chiaro::trace::step_line;
 
 use crate::output::{Format, Plan};
@@ -34,6 +35,30 @@ pub struct NewArgs {
 pub struct ShowArgs {
     /// The case file.
     pub case: PathBuf,
+}
+
+/// Arguments of `chiaro schema`.
+#[derive(clap::Args)]
+pub struct SchemaArgs {
+    /// A case kind (or `Scene`); none: the whole reference, as docs/cases.md has it.
+    pub kind: Option<String>,
+}
+
+/// Prints the reference of a kind, of a scene, or of everything.
+pub fn schema(args: SchemaArgs) -> Result<ExitCode> {
+    let text = match args.kind.as_deref() {
+        None => schema::reference(),
+        Some(k) if k.eq_ignore_ascii_case("scene") => schema::render_scene(),
+        Some(k) => match schema::kind(k) {
+            Some(kind) => schema::render_kind(kind),
+            None => {
+                let known: Vec<&str> = schema::KINDS.iter().map(|k| k.name).collect();
+                bail!("no case kind {k:?}: the kinds are {}, and Scene", known.join(", "));
+            }
+        },
+    };
+    print!("{text}");
+    Ok(ExitCode::SUCCESS)
 }
 
 /// The template of a case kind.
