@@ -75,6 +75,37 @@ fn the_guides_table_names_every_case_kind() {
 }
 
 #[test]
+fn the_guides_reference_is_chiaro_schema() {
+    let out = chiaro(&["schema"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let guide = guide();
+    let (begin, end) = ("<!-- chiaro schema: begin -->\n", "<!-- chiaro schema: end -->");
+    let start = guide.find(begin).expect("the guide marks the reference") + begin.len();
+    let stop = guide.find(end).expect("and its end");
+    assert!(
+        guide[start..stop] == stdout(&out),
+        "docs/cases.md's reference is not `chiaro schema`'s output: paste it again between the marks"
+    );
+    // One kind: its fields, its output, and its steps in full.
+    let out = chiaro(&["schema", "warnock"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(text.starts_with("### `Warnock`: Warnock's area subdivision\n"), "{text}");
+    assert!(text.contains("\n- `scene`: a scene (below); required."), "{text}");
+    assert!(text.contains("\nOutput: the picture, as the painter's: `(rows: [text, ..])`.\n"), "{text}");
+    assert!(
+        text.contains("- `Warnock(Classify(polygon: text, relation: Surrounding | Intersecting | Overlapping | Contained | Inside | Disjoint | Outside))`"),
+        "{text}"
+    );
+    assert!(!text.contains("Painter("), "only Warnock's steps: {text}");
+    let out = chiaro(&["schema", "Scene"]);
+    assert!(stdout(&out).contains("- `depth`: NearIsSmall | NearIsLarge; default NearIsSmall."), "{}", stdout(&out));
+    let out = chiaro(&["schema", "Nonsense"]);
+    assert_eq!(code(&out), 2);
+    assert!(stderr(&out).starts_with("chiaro: error: no case kind \"Nonsense\": the kinds are Illuminate, ColourConvert,"));
+}
+
+#[test]
 fn every_template_loads_and_new_of_an_unknown_kind_names_the_known_ones() {
     let dir = scratch("guide-templates");
     for kind in ["Painter", "ColourConvert"] {
