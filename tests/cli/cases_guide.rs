@@ -106,20 +106,36 @@ fn the_guides_reference_is_chiaro_schema() {
 }
 
 #[test]
-fn every_template_loads_and_new_of_an_unknown_kind_names_the_known_ones() {
+fn every_kind_has_a_template_with_every_field_that_loads_as_its_kind() {
+    use chiaro::corpus::schema::{KINDS, POLYGON_FIELDS, SCENE_FIELDS};
     let dir = scratch("guide-templates");
-    for kind in ["Painter", "ColourConvert"] {
-        let out = chiaro_in(&dir, &["new", kind, "-o", &format!("{kind}.ron")]);
+    for kind in KINDS {
+        let file = format!("{}.ron", kind.name);
+        let out = chiaro_in(&dir, &["new", kind.name, "-o", &file]);
         assert_eq!(code(&out), 0, "{}", stderr(&out));
-        // It loads and runs: the replay fails on the placeholders, not on the file.
-        let out = chiaro_in(&dir, &["replay", &format!("{kind}.ron")]);
-        assert_eq!(code(&out), 1, "{kind}: {}", stdout(&out));
+        let text = std::fs::read_to_string(dir.join(&file)).unwrap();
+        // As written, its blanks hold placeholders of the right shape: it loads as its kind.
+        let case = chiaro::corpus::parse_case(&text, std::path::Path::new(&file))
+            .unwrap_or_else(|e| panic!("the {} template: {e}", kind.name));
+        assert_eq!(case.algorithm(), kind.name);
+        assert!(text.contains("// hand calculation:\n//   "), "{}: a hand calculation block", kind.name);
+        // Every field is in it, written or commented out with its default.
+        let scene = case.scene().is_some();
+        let fields = kind.fields.iter().chain(if scene { SCENE_FIELDS.iter().chain(POLYGON_FIELDS) } else { [].iter().chain(&[]) });
+        for field in fields {
+            assert!(text.contains(&format!("{}: ", field.name)), "{}: the field {}", kind.name, field.name);
+        }
+        // It runs (its input is not refused), and the placeholders are not the answer.
+        let out = chiaro_in(&dir, &["replay", &file]);
+        assert_eq!(code(&out), 1, "{}: {}", kind.name, stdout(&out));
+        assert!(stdout(&out).starts_with(&format!("FAIL  {file}  (hand calculation: ...)\n")), "{}", stdout(&out));
     }
     let out = chiaro_in(&dir, &["new", "Nonsense"]);
     assert_eq!(code(&out), 2);
+    let kinds: Vec<&str> = KINDS.iter().map(|k| k.name).collect();
     assert_eq!(
         stderr(&out).trim(),
-        "chiaro: error: no template for \"Nonsense\": the kinds with one are Painter, ColourConvert"
+        format!("chiaro: error: no template for \"Nonsense\": the kinds are {}", kinds.join(", "))
     );
 }
 

@@ -14,16 +14,39 @@ use crate::output::{Format, Plan};
 /// A case file.
 const RON: Format = Format { name: "RON", extensions: &["ron"] };
 
-/// The kinds with a template, and the template (tools/templates/KIND.ron).
+/// The template of every case kind (tools/templates/KIND.ron), in the order of `chiaro schema`.
 const TEMPLATES: &[(&str, &str)] = &[
-    ("Painter", include_str!("../templates/Painter.ron")),
+    ("Illuminate", include_str!("../templates/Illuminate.ron")),
     ("ColourConvert", include_str!("../templates/ColourConvert.ron")),
+    ("ColourComplement", include_str!("../templates/ColourComplement.ron")),
+    ("ColourMix", include_str!("../templates/ColourMix.ron")),
+    ("ColourName", include_str!("../templates/ColourName.ron")),
+    ("CieChromaticity", include_str!("../templates/CieChromaticity.ron")),
+    ("CieSpectral", include_str!("../templates/CieSpectral.ron")),
+    ("CieDominant", include_str!("../templates/CieDominant.ron")),
+    ("CieLight", include_str!("../templates/CieLight.ron")),
+    ("CieComplement", include_str!("../templates/CieComplement.ron")),
+    ("CieGamut", include_str!("../templates/CieGamut.ron")),
+    ("CieMix", include_str!("../templates/CieMix.ron")),
+    ("CieRgbSystem", include_str!("../templates/CieRgbSystem.ron")),
+    ("Motion", include_str!("../templates/Motion.ron")),
+    ("MotionPeriod", include_str!("../templates/MotionPeriod.ron")),
+    ("VertexNormal", include_str!("../templates/VertexNormal.ron")),
+    ("GouraudSpan", include_str!("../templates/GouraudSpan.ron")),
+    ("PhongEdge", include_str!("../templates/PhongEdge.ron")),
+    ("Halftone", include_str!("../templates/Halftone.ron")),
+    ("ZBuffer", include_str!("../templates/ZBuffer.ron")),
+    ("BackFace", include_str!("../templates/BackFace.ron")),
+    ("Painter", include_str!("../templates/Painter.ron")),
+    ("Warnock", include_str!("../templates/Warnock.ron")),
+    ("Auto", include_str!("../templates/Auto.ron")),
+    ("AutoShading", include_str!("../templates/AutoShading.ron")),
 ];
 
 /// Arguments of `chiaro new`.
 #[derive(clap::Args)]
 pub struct NewArgs {
-    /// The case kind, as written in a case file (Painter, ColourConvert).
+    /// The case kind, as written in a case file (Painter, ColourConvert, ..: `chiaro schema` lists them).
     pub kind: String,
     /// Write the template here (it must not exist yet) instead of printing it.
     #[arg(short = 'o', long = "output")]
@@ -70,7 +93,7 @@ pub fn template(kind: &str) -> Option<&'static str> {
 pub fn new(args: NewArgs) -> Result<ExitCode> {
     let Some(text) = template(&args.kind) else {
         let known: Vec<&str> = TEMPLATES.iter().map(|(k, _)| *k).collect();
-        bail!("no template for {:?}: the kinds with one are {}", args.kind, known.join(", "));
+        bail!("no template for {:?}: the kinds are {}", args.kind, known.join(", "));
     };
     match args.output {
         None => print!("{text}"),
