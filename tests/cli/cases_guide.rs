@@ -155,3 +155,57 @@ fn show_prints_a_draft_in_the_expect_syntax() {
     assert!(text.contains("    Painter(Sorted(order: [\"B\", \"A\"])),"), "{text}");
     assert!(text.trim_end().ends_with("Painter(Paint(polygon: \"B\")),\n  ]),\n),"), "{text}");
 }
+
+#[test]
+fn show_lists_the_defaults_the_case_relies_on() {
+    let dir = scratch("guide-show-defaults");
+    let case = "ZBuffer(
+  source: \"hand calculation: x\",
+  scene: (
+    viewport: (width: 2, height: 2),
+    depth: NearIsLarge,
+    lights: [Ambient(intensity: 1.0)],
+    polygons: [
+      (id: \"A\", vertices: [(0.0, 0.0, 1.0), (2.0, 0.0, 1.0), (0.0, 2.0, 1.0)]),
+      (id: \"B\", vertices: [(0.0, 0.0, 2.0), (2.0, 0.0, 2.0), (0.0, 2.0, 2.0)], material: (kd: 0.5, ks: 0.1)),
+    ],
+  ),
+  expect: (output: (ids: [], depth: [])),
+)";
+    std::fs::write(dir.join("lit.ron"), case).unwrap();
+    let out = chiaro_in(&dir, &["show", "lit.ron"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let text = stdout(&out);
+    let listed: Vec<&str> = text.lines().skip_while(|l| !l.starts_with("// Defaults used")).skip(1).take_while(|l| l.starts_with("//   ")).collect();
+    assert_eq!(
+        listed,
+        [
+            "//   cull_back_faces: false",
+            "//   scene.viewer: (0, 0, 1), from the near side under NearIsLarge",
+            "//   scene.polygons[..].normals of \"A\", \"B\": the plane's normal",
+            "//   scene.polygons[..].material of \"A\": kd = 1, ks = 0, n = 1, ka = kd",
+            "//   scene.polygons[..].material.ka of \"B\": kd, as in the notes' I = kd·Ia",
+            "//   scene.polygons[..].material.n of \"B\": 1",
+        ],
+        "{text}"
+    );
+    // An unlit scene uses no normal or material; an Illuminate case's own material is listed.
+    let unlit = case
+        .replace("    lights: [Ambient(intensity: 1.0)],\n", "    viewer: (0.0, 0.0, 1.0),\n")
+        .replace("  source:", "  cull_back_faces: true,\n  source:");
+    std::fs::write(dir.join("unlit.ron"), &unlit).unwrap();
+    let out = chiaro_in(&dir, &["show", "unlit.ron"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert!(!stdout(&out).contains("// Defaults used"), "{}", stdout(&out));
+    std::fs::write(
+        dir.join("lamp.ron"),
+        "Illuminate(source: \"x\", lights: [Ambient(intensity: 0.2)], points: [(position: (0.0, 0.0, 0.0), normal: (0.0, 0.0, -1.0))], expect: (output: []))",
+    )
+    .unwrap();
+    let out = chiaro_in(&dir, &["show", "lamp.ron"]);
+    let text = stdout(&out);
+    assert!(
+        text.contains("//   viewer: (0, 0, -1)\n//   overflow: Clamp\n//   material: kd = 1, ks = 0, n = 1, ka = kd\n//   colour: (1, 1, 1), white\nexpect: ("),
+        "{text}"
+    );
+}

@@ -121,6 +121,13 @@ pub fn show(args: ShowArgs) -> Result<ExitCode> {
     println!("// DRAFT computed by chiaro from {}: not a hand calculation.", args.case.display());
     println!("// Check every value by hand before it goes in a case; no case in corpus/ is written");
     println!("// by running the engine (docs/cases.md).");
+    let defaults = schema::defaults_used(&case, &text);
+    if !defaults.is_empty() {
+        println!("// Defaults used (fields the case leaves out whose default changes the result):");
+        for line in &defaults {
+            println!("//   {line}");
+        }
+    }
     println!("expect: (");
     println!("  output: {},", output.replace('\n', "\n  "));
     println!("  steps: Exact([");

@@ -4,9 +4,11 @@
 //! types' own `Deserialize` ([`probe`]); the defaults and meanings are the table below, whose
 //! field names a test checks against the types', so neither can drift.
 
+mod defaults;
 mod probe;
 mod render;
 
+pub use defaults::defaults_used;
 pub use probe::{Shape, describe, describe_shape, shape_of};
 pub use render::{reference, render_kind, render_scene, render_steps};
 
@@ -388,6 +390,14 @@ pub const POLYGON_FIELDS: &[Field] = &[
     req("vertices", "(x, y, z) in order: x right, y down, z the depth"),
     opt("normals", "the plane's normal", "a normal per vertex").physics(),
     opt("material", "kd = 1, ks = 0, n = 1, ka = kd", "the surface's coefficients").physics(),
+];
+
+/// A material's fields (a polygon's `material`, an `Illuminate` case's).
+pub const MATERIAL_FIELDS: &[Field] = &[
+    opt("ka", "kd, as in the notes' I = kd·Ia", "the ambient coefficient").physics(),
+    opt("kd", "1", "the diffuse coefficient").physics(),
+    opt("ks", "0", "the specular coefficient").physics(),
+    opt("n", "1", "the specular exponent").physics(),
 ];
 
 /// The kind named `name` (as a file writes it; any case).

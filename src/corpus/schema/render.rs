@@ -4,7 +4,7 @@
 use std::fmt::Write;
 
 use super::probe::{Shape, describe, describe_shape, shape_of};
-use super::{Field, KINDS, Kind, POLYGON_FIELDS, SCENE_FIELDS};
+use super::{Field, KINDS, Kind, MATERIAL_FIELDS, POLYGON_FIELDS, SCENE_FIELDS};
 use crate::corpus::Case;
 use crate::scene::SceneSpec;
 use crate::trace::Step;
@@ -83,6 +83,8 @@ pub fn render_scene() -> String {
     });
     out.push_str("\nA polygon:\n\n");
     fields(&mut out, POLYGON_FIELDS, |f| describe::<SceneSpec>(&["polygons", f], DEPTH));
+    out.push_str("\nA material (a polygon's, an `Illuminate` case's):\n\n");
+    fields(&mut out, MATERIAL_FIELDS, |f| describe::<SceneSpec>(&["polygons", "material", f], DEPTH));
     out
 }
 
