@@ -24,9 +24,14 @@ pub fn load_case_text(path: &Path) -> Result<(Case, String), LoadError> {
     Ok((parse_case(&text, path)?, text))
 }
 
-/// Where in the case's `text` its refused input is: the line and column of the field a bad
-/// scene's error names (`scene.` and the scene's path), when the file writes it.
-pub fn refusal_position(case: &Case, text: &str) -> Option<(usize, usize)> {
+/// A case's refused input as an error of its file `path` (whose text is `text`): at the line
+/// and column of the field a bad scene's error names, when the file writes it.
+pub fn refusal(path: &Path, case: &Case, text: &str, message: String) -> LoadError {
+    LoadError { path: path.to_owned(), position: refusal_position(case, text), message }
+}
+
+/// Where a bad scene's error is in the case's text: `scene.` and the scene's path.
+fn refusal_position(case: &Case, text: &str) -> Option<(usize, usize)> {
     let spec = case.scene()?;
     let path = Scene::from_spec(spec).err()?.path_in(spec)?;
     locate(text, &format!("scene.{path}"))

@@ -37,7 +37,7 @@ pub use crate::value::{Value, to_value};
 pub use compare::{
     Difference, Tolerance, differences, first_difference, floats_match, short, vacuous_expectations,
 };
-pub use load::{discover, discover_all, load_case, load_case_text, parse_case, refusal_position};
+pub use load::{discover, discover_all, load_case, load_case_text, parse_case, refusal};
 pub use matcher::StepMatcher;
 pub use replay::{Expect, ExpectSteps, Family, RunError, Verdict, replay};
 pub use steps::match_steps;

@@ -84,7 +84,7 @@ fn the_guides_reference_is_chiaro_schema() {
     let stop = guide.find(end).expect("and its end");
     assert!(
         guide[start..stop] == stdout(&out),
-        "docs/cases.md's reference is not `chiaro schema`'s output: paste it again between the marks"
+        "docs/cases.md's reference is not `chiaro schema`'s output: run scripts/update-case-reference"
     );
     // One kind: its fields, its output, and its steps in full.
     let out = chiaro(&["schema", "warnock"]);

@@ -190,6 +190,9 @@ fn a_bad_scene_in_a_case_is_exit_2_and_one_line() {
     assert_eq!(lines[0], format!("error {want}"), "{lines:?}");
     let out = chiaro_in(&dir, &["show", "twice.ron"]);
     assert_eq!((super::common::code(&out), stderr(&out)), (2, format!("chiaro: error: {want}\n")));
+    let out = chiaro_in(&dir, &["trace", "twice.ron"]);
+    let want = want.replace("the input is refused", "the run failed");
+    assert_eq!((super::common::code(&out), stderr(&out)), (2, format!("chiaro: error: {want}\n")));
 }
 
 #[test]

@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use chiaro::corpus::{LoadError, discover_all, load_case_text, refusal_position};
+use chiaro::corpus::{discover_all, load_case_text, refusal};
 
 /// Arguments of `chiaro replay`.
 #[derive(clap::Args, Default)]
@@ -47,12 +47,7 @@ pub fn replay(args: ReplayArgs) -> Result<ExitCode> {
                 let verdict = case.replay();
                 if verdict.refused {
                     invalid += 1;
-                    let refusal = LoadError {
-                        path: file.clone(),
-                        position: refusal_position(&case, &text),
-                        message: verdict.failures.join("; "),
-                    };
-                    println!("error {refusal}");
+                    println!("error {}", refusal(file, &case, &text, verdict.failures.join("; ")));
                 } else if verdict.passed() {
                     passed += 1;
                     println!("ok    {}", file.display());

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Result, bail};
-use chiaro::corpus::{LoadError, load_case_text, refusal_position, schema};
+use chiaro::corpus::{load_case_text, refusal, schema};
 use chiaro::trace::step_line;
 
 use crate::output::{Format, Plan};
@@ -113,11 +113,8 @@ pub fn new(args: NewArgs) -> Result<ExitCode> {
 /// Prints what the engine computes for a case, as a draft for its `expect`.
 pub fn show(args: ShowArgs) -> Result<ExitCode> {
     let (case, text) = load_case_text(&args.case)?;
-    let (output, steps) = case.draft().map_err(|e| LoadError {
-        path: args.case.clone(),
-        position: refusal_position(&case, &text),
-        message: format!("the input is refused: {e}"),
-    })?;
+    let (output, steps) =
+        case.draft().map_err(|e| refusal(&args.case, &case, &text, format!("the input is refused: {e}")))?;
     println!("// DRAFT computed by chiaro from {}: not a hand calculation.", args.case.display());
     println!("// Check every value by hand before it goes in a case; no case in corpus/ is written");
     println!("// by running the engine (docs/cases.md).");

@@ -22,7 +22,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use chiaro::corpus::{Value, load_case, to_value};
+use chiaro::corpus::{Value, load_case_text, refusal, to_value};
 use chiaro::trace::{Narrator, Step, Tracer, kind_of, step_line};
 use clap::ValueEnum;
 use serde_json::json;
@@ -54,8 +54,8 @@ pub const CAP: usize = 1_000_000;
 
 /// Prints a case's trace in the form asked.
 pub fn run(args: TraceArgs) -> Result<ExitCode> {
-    let case = load_case(&args.case)?;
-    let steps = case.trace().map_err(|e| anyhow::anyhow!("{}: the run failed: {e}", args.case.display()))?;
+    let (case, text) = load_case_text(&args.case)?;
+    let steps = case.trace().map_err(|e| refusal(&args.case, &case, &text, format!("the run failed: {e}")))?;
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());
     let mut writer = Writer::new(args.format, &mut out, &args.case.display().to_string())?;
     for step in steps {

@@ -32,7 +32,7 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use chiaro::corpus::cases::{painter::PainterCase, warnock::WarnockCase, zbuffer::ZBufferCase};
-use chiaro::corpus::{Case, Expect, load_case};
+use chiaro::corpus::{Case, Expect, load_case_text, refusal};
 use chiaro::trace::Recorder;
 use chiaro::trace::{HalftoneStep, PainterStep, Sentence, ShadeStep, Step, WarnockStep, ZStep, sentences};
 
@@ -56,8 +56,8 @@ pub const MOST_DRAWN: usize = 2000;
 pub fn run(args: ViewArgs) -> Result<ExitCode> {
     let mut plan = Plan::new(&[&args.case]);
     let out = plan.file("-o", &args.output, Format::HTML)?;
-    let case = load_case(&args.case)?;
-    let steps = case.trace().map_err(|e| anyhow::anyhow!("{}: the run failed: {e}", args.case.display()))?;
+    let (case, text) = load_case_text(&args.case)?;
+    let steps = case.trace().map_err(|e| refusal(&args.case, &case, &text, format!("the run failed: {e}")))?;
     let title = format!("{}: {}", case.algorithm(), file_stem(&args.case));
     let html = page(&title, case.source(), &steps, Some(&case))?;
     plan.commit(vec![out.bytes(html.as_bytes())?])?;
