@@ -99,10 +99,18 @@ fn the_guides_reference_is_chiaro_schema() {
     );
     assert!(!text.contains("Painter("), "only Warnock's steps: {text}");
     let out = chiaro(&["schema", "Scene"]);
-    assert!(stdout(&out).contains("- `depth`: NearIsSmall | NearIsLarge; default NearIsSmall."), "{}", stdout(&out));
+    assert!(
+        stdout(&out).contains("- `depth`: NearIsSmall | NearIsLarge; default NearIsSmall."),
+        "{}",
+        stdout(&out)
+    );
     let out = chiaro(&["schema", "Nonsense"]);
     assert_eq!(code(&out), 2);
-    assert!(stderr(&out).starts_with("chiaro: error: no case kind \"Nonsense\": the kinds are Illuminate, ColourConvert,"));
+    assert!(
+        stderr(&out).starts_with(
+            "chiaro: error: no case kind \"Nonsense\": the kinds are Illuminate, ColourConvert,"
+        )
+    );
 }
 
 #[test]
@@ -121,14 +129,22 @@ fn every_kind_has_a_template_with_every_field_that_loads_as_its_kind() {
         assert!(text.contains("// hand calculation:\n//   "), "{}: a hand calculation block", kind.name);
         // Every field is in it, written or commented out with its default.
         let scene = case.scene().is_some();
-        let fields = kind.fields.iter().chain(if scene { SCENE_FIELDS.iter().chain(POLYGON_FIELDS) } else { [].iter().chain(&[]) });
+        let fields = kind.fields.iter().chain(if scene {
+            SCENE_FIELDS.iter().chain(POLYGON_FIELDS)
+        } else {
+            [].iter().chain(&[])
+        });
         for field in fields {
             assert!(text.contains(&format!("{}: ", field.name)), "{}: the field {}", kind.name, field.name);
         }
         // It runs (its input is not refused), and the placeholders are not the answer.
         let out = chiaro_in(&dir, &["replay", &file]);
         assert_eq!(code(&out), 1, "{}: {}", kind.name, stdout(&out));
-        assert!(stdout(&out).starts_with(&format!("FAIL  {file}  (hand calculation: ...)\n")), "{}", stdout(&out));
+        assert!(
+            stdout(&out).starts_with(&format!("FAIL  {file}  (hand calculation: ...)\n")),
+            "{}",
+            stdout(&out)
+        );
     }
     let out = chiaro_in(&dir, &["new", "Nonsense"]);
     assert_eq!(code(&out), 2);
@@ -176,7 +192,12 @@ fn show_lists_the_defaults_the_case_relies_on() {
     let out = chiaro_in(&dir, &["show", "lit.ron"]);
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     let text = stdout(&out);
-    let listed: Vec<&str> = text.lines().skip_while(|l| !l.starts_with("// Defaults used")).skip(1).take_while(|l| l.starts_with("//   ")).collect();
+    let listed: Vec<&str> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("// Defaults used"))
+        .skip(1)
+        .take_while(|l| l.starts_with("//   "))
+        .collect();
     assert_eq!(
         listed,
         [

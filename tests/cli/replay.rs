@@ -199,13 +199,18 @@ fn a_bad_scene_in_a_case_is_exit_2_and_one_line() {
 fn warnocks_relations_may_be_written_in_the_notes_other_words() {
     // The notes: "Overlapping or Intersecting", "Inside or contained", "Outside or Disjoint".
     let dir = scratch("replay-notes-words");
-    let case = std::fs::read_to_string(repo_root().join("corpus/hidden/warnock/four-relations-surrounding-in-front.ron"))
-        .unwrap()
-        .replace("relation: Intersecting", "relation: Overlapping")
-        .replace("relation: Contained", "relation: Inside")
-        .replace("relation: Disjoint", "relation: Outside");
+    let case = std::fs::read_to_string(
+        repo_root().join("corpus/hidden/warnock/four-relations-surrounding-in-front.ron"),
+    )
+    .unwrap()
+    .replace("relation: Intersecting", "relation: Overlapping")
+    .replace("relation: Contained", "relation: Inside")
+    .replace("relation: Disjoint", "relation: Outside");
     let (code, lines) = replay_one(&dir, "words.ron", &case);
-    assert_eq!((code, lines.as_slice()), (0, ["ok    words.ron", "1 passed, 0 failed"].map(String::from).as_slice()));
+    assert_eq!(
+        (code, lines.as_slice()),
+        (0, ["ok    words.ron", "1 passed, 0 failed"].map(String::from).as_slice())
+    );
     // Another word is refused, naming every word that is accepted.
     let case = case.replace("relation: Overlapping", "relation: Partial");
     let (code, lines) = replay_one(&dir, "partial.ron", &case);

@@ -55,7 +55,8 @@ pub const CAP: usize = 1_000_000;
 /// Prints a case's trace in the form asked.
 pub fn run(args: TraceArgs) -> Result<ExitCode> {
     let (case, text) = load_case_text(&args.case)?;
-    let steps = case.trace().map_err(|e| refusal(&args.case, &case, &text, format!("the run failed: {e}")))?;
+    let steps =
+        case.trace().map_err(|e| refusal(&args.case, &case, &text, format!("the run failed: {e}")))?;
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());
     let mut writer = Writer::new(args.format, &mut out, &args.case.display().to_string())?;
     for step in steps {

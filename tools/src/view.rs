@@ -57,7 +57,8 @@ pub fn run(args: ViewArgs) -> Result<ExitCode> {
     let mut plan = Plan::new(&[&args.case]);
     let out = plan.file("-o", &args.output, Format::HTML)?;
     let (case, text) = load_case_text(&args.case)?;
-    let steps = case.trace().map_err(|e| refusal(&args.case, &case, &text, format!("the run failed: {e}")))?;
+    let steps =
+        case.trace().map_err(|e| refusal(&args.case, &case, &text, format!("the run failed: {e}")))?;
     let title = format!("{}: {}", case.algorithm(), file_stem(&args.case));
     let html = page(&title, case.source(), &steps, Some(&case))?;
     plan.commit(vec![out.bytes(html.as_bytes())?])?;

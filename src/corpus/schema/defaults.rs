@@ -21,7 +21,13 @@ pub fn defaults_used(case: &Case, text: &str) -> Vec<String> {
             let default = match f.name {
                 "viewer" => {
                     let v = spec.viewer();
-                    format!("({}, {}, {}), from the near side under {:?}", Short(v.x), Short(v.y), Short(v.z), spec.depth)
+                    format!(
+                        "({}, {}, {}), from the near side under {:?}",
+                        Short(v.x),
+                        Short(v.y),
+                        Short(v.z),
+                        spec.depth
+                    )
                 }
                 _ => f.default.unwrap_or_default().to_owned(),
             };
@@ -48,7 +54,11 @@ pub fn defaults_used(case: &Case, text: &str) -> Vec<String> {
             let shown: Vec<String> = ids.iter().take(8).map(|id| format!("{id:?}")).collect();
             let more = if ids.len() > 8 { format!(" and {} more", ids.len() - 8) } else { String::new() };
             let default = f.default.unwrap_or_default();
-            out.push(format!("scene.polygons[..].{within}{} of {}{more}: {default}", f.name, shown.join(", ")));
+            out.push(format!(
+                "scene.polygons[..].{within}{} of {}{more}: {default}",
+                f.name,
+                shown.join(", ")
+            ));
         }
     }
     out

@@ -67,14 +67,17 @@ pub struct Kind {
     pub steps: &'static [&'static str],
 }
 
-const SOURCE: Field = req("source", "where the case comes from: a section of the notes, or \"hand calculation: ..\"");
-const TOLERANCE: Field = opt("tolerance", "rtol 1e-9, atol 1e-15", "|got − expected| ≤ atol + rtol·|expected|");
+const SOURCE: Field =
+    req("source", "where the case comes from: a section of the notes, or \"hand calculation: ..\"");
+const TOLERANCE: Field =
+    opt("tolerance", "rtol 1e-9, atol 1e-15", "|got − expected| ≤ atol + rtol·|expected|");
 const EXPECT: Field = req("expect", "what the run must give: at least one of output, steps, error")
     .shaped("(output: .., steps: Exact([..]) | Prefix([..]) | Contains([..]), error: text)");
 const SCENE: Field = req("scene", "the scene, screen space unless it has a camera").shaped("a scene (below)");
 const CULL: Field = opt("cull_back_faces", "false", "remove back faces (N·V ≤ 0) first").physics();
 const WHITE: Field = opt("white", "C", "the white point").physics();
-const MODEL_VALUES: Field = req("values", "the colour in the model's letter order (HLS is H, L, S), hue in degrees");
+const MODEL_VALUES: Field =
+    req("values", "the colour in the model's letter order (HLS is H, L, S), hue in degrees");
 
 /// Every case kind, in the order of [`super::Case`].
 pub const KINDS: &[Kind] = &[
@@ -375,8 +378,12 @@ pub const SCENE_FIELDS: &[Field] = &[
     req("viewport", "pixels; pixel (i, j) is sampled at its centre (i + 0.5, j + 0.5)"),
     opt("background", "(0, 0, 0), black", "the background colour"),
     opt("depth", "NearIsSmall", "which z is nearer: NearIsSmall (smaller z) or NearIsLarge").physics(),
-    opt("viewer", "(0, 0, -1) under NearIsSmall, (0, 0, 1) under NearIsLarge", "the unit vector towards the viewer")
-        .physics(),
+    opt(
+        "viewer",
+        "(0, 0, -1) under NearIsSmall, (0, 0, 1) under NearIsLarge",
+        "the unit vector towards the viewer",
+    )
+    .physics(),
     opt("lights", "none: each polygon shows its own colour", "the light sources; light 0 is the first"),
     opt("camera", "none: the coordinates are screen space", "eye, look-at, up and a projection"),
     req("polygons", "the polygons, each simple and planar"),

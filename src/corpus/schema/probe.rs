@@ -137,7 +137,8 @@ impl<'de> Deserializer<'de> for Prober<'_> {
     }
     fn deserialize_option<V: Visitor<'de>>(self, v: V) -> Result<V::Value, Found> {
         let at_end = self.path.is_empty();
-        v.visit_some(self).map_err(|Found(s)| Found(if at_end { wrap(s, |s| Shape::Optional(Box::new(s))) } else { s }))
+        v.visit_some(self)
+            .map_err(|Found(s)| Found(if at_end { wrap(s, |s| Shape::Optional(Box::new(s))) } else { s }))
     }
     fn deserialize_unit<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
         found(Shape::Unit)
@@ -227,7 +228,10 @@ struct Elements<'p> {
 
 impl<'p> Elements<'p> {
     fn tuple(path: &'p [&'p str], len: usize) -> Elements<'p> {
-        match path.split_first().and_then(|(first, rest)| Some((ELEMENTS.iter().position(|e| e == first)?, rest))) {
+        match path
+            .split_first()
+            .and_then(|(first, rest)| Some((ELEMENTS.iter().position(|e| e == first)?, rest)))
+        {
             Some((skip, rest)) => Elements { path: rest, len: Some(0), skip },
             None => Elements { path, len: Some(len), skip: 0 },
         }
@@ -281,7 +285,12 @@ impl<'de> Deserializer<'de> for Filler {
     fn deserialize_tuple<V: Visitor<'de>>(self, len: usize, v: V) -> Result<V::Value, Found> {
         v.visit_seq(Fill(len))
     }
-    fn deserialize_tuple_struct<V: Visitor<'de>>(self, _: &'static str, len: usize, v: V) -> Result<V::Value, Found> {
+    fn deserialize_tuple_struct<V: Visitor<'de>>(
+        self,
+        _: &'static str,
+        len: usize,
+        v: V,
+    ) -> Result<V::Value, Found> {
         v.visit_seq(Fill(len))
     }
     serde::forward_to_deserialize_any! {
@@ -350,7 +359,11 @@ impl<'de> VariantAccess<'de> for Prober<'_> {
     fn tuple_variant<V: Visitor<'de>>(self, len: usize, v: V) -> Result<V::Value, Found> {
         v.visit_seq(Elements::tuple(self.path, len))
     }
-    fn struct_variant<V: Visitor<'de>>(self, fields: &'static [&'static str], v: V) -> Result<V::Value, Found> {
+    fn struct_variant<V: Visitor<'de>>(
+        self,
+        fields: &'static [&'static str],
+        v: V,
+    ) -> Result<V::Value, Found> {
         into_struct(self.path, fields, v)
     }
 }

@@ -76,7 +76,8 @@ fn capitalised(s: &str) -> String {
 
 /// A scene's and a polygon's fields.
 pub fn render_scene() -> String {
-    let mut out = String::from("### A scene\n\nThe `scene` of a hidden-surface or shading case, and a scene file.\n\n");
+    let mut out =
+        String::from("### A scene\n\nThe `scene` of a hidden-surface or shading case, and a scene file.\n\n");
     fields(&mut out, SCENE_FIELDS, |f| match f {
         "polygons" => "[a polygon, ..]".to_owned(),
         _ => describe::<SceneSpec>(&[f], DEPTH),

@@ -20,7 +20,10 @@ fn the_table_has_every_kind_and_every_field_of_each_in_order() {
         assert_eq!(shape_of::<Case>(&[k.name]), Shape::Struct(&names(k.fields).leak()[..]), "{}", k.name);
     }
     assert_eq!(shape_of::<SceneSpec>(&[]), Shape::Struct(names(SCENE_FIELDS).leak()));
-    assert_eq!(shape_of::<SceneSpec>(&["polygons"]), Shape::List(Box::new(Shape::Struct(names(POLYGON_FIELDS).leak()))));
+    assert_eq!(
+        shape_of::<SceneSpec>(&["polygons"]),
+        Shape::List(Box::new(Shape::Struct(names(POLYGON_FIELDS).leak())))
+    );
     assert_eq!(
         shape_of::<SceneSpec>(&["polygons", "material"]),
         Shape::Optional(Box::new(Shape::Struct(names(MATERIAL_FIELDS).leak())))

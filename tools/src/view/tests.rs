@@ -1,4 +1,5 @@
 use super::*;
+use chiaro::corpus::load_case;
 use chiaro::trace::{DepthVerdict, HalftoneStep, PainterStep, ZStep};
 
 fn case(path: &str) -> Case {
