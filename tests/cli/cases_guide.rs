@@ -91,7 +91,10 @@ fn the_guides_reference_is_chiaro_schema() {
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     let text = stdout(&out);
     assert!(text.starts_with("### `Warnock`: Warnock's area subdivision\n"), "{text}");
-    assert!(text.contains("\n- `scene`: a scene (below); required."), "{text}");
+    assert!(
+        text.contains("\n- `scene`: a scene (`chiaro schema Scene`, \"A scene\" below); required."),
+        "{text}"
+    );
     assert!(text.contains("\nOutput: the picture, as the painter's: `(rows: [text, ..])`.\n"), "{text}");
     assert!(
         text.contains("- `Warnock(Classify(polygon: text, relation: Surrounding | Intersecting | Overlapping | Contained | Inside | Disjoint | Outside))`"),

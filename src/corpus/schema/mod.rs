@@ -73,7 +73,8 @@ const TOLERANCE: Field =
     opt("tolerance", "rtol 1e-9, atol 1e-15", "|got − expected| ≤ atol + rtol·|expected|");
 const EXPECT: Field = req("expect", "what the run must give: at least one of output, steps, error")
     .shaped("(output: .., steps: Exact([..]) | Prefix([..]) | Contains([..]), error: text)");
-const SCENE: Field = req("scene", "the scene, screen space unless it has a camera").shaped("a scene (below)");
+const SCENE: Field = req("scene", "the scene, screen space unless it has a camera")
+    .shaped("a scene (`chiaro schema Scene`, \"A scene\" below)");
 const CULL: Field = opt("cull_back_faces", "false", "remove back faces (N·V ≤ 0) first").physics();
 const WHITE: Field = opt("white", "C", "the white point").physics();
 const MODEL_VALUES: Field =

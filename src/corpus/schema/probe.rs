@@ -77,6 +77,15 @@ fn expecting(visitor: &dyn Expected) -> String {
     format!("{visitor}")
 }
 
+/// The methods that answer with a shape of their own.
+macro_rules! leaves {
+    ($($method:ident => $shape:ident),* $(,)?) => {
+        $(fn $method<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
+            found(Shape::$shape)
+        })*
+    };
+}
+
 struct Prober<'p> {
     path: &'p [&'p str],
 }
@@ -87,47 +96,12 @@ impl<'de> Deserializer<'de> for Prober<'_> {
     fn deserialize_any<V: Visitor<'de>>(self, v: V) -> Result<V::Value, Found> {
         found(Shape::Custom(expecting(&v)))
     }
-    fn deserialize_bool<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
-        found(Shape::Bool)
-    }
-    fn deserialize_i8<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
-        found(Shape::Integer)
-    }
-    fn deserialize_i16<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
-        found(Shape::Integer)
-    }
-    fn deserialize_i32<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
-        found(Shape::Integer)
-    }
-    fn deserialize_i64<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
-        found(Shape::Integer)
-    }
-    fn deserialize_u8<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
-        found(Shape::Integer)
-    }
-    fn deserialize_u16<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
-        found(Shape::Integer)
-    }
-    fn deserialize_u32<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
-        found(Shape::Integer)
-    }
-    fn deserialize_u64<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
-        found(Shape::Integer)
-    }
-    fn deserialize_f32<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
-        found(Shape::Number)
-    }
-    fn deserialize_f64<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
-        found(Shape::Number)
-    }
-    fn deserialize_char<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
-        found(Shape::Char)
-    }
-    fn deserialize_str<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
-        found(Shape::Text)
-    }
-    fn deserialize_string<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Found> {
-        found(Shape::Text)
+    leaves! {
+        deserialize_bool => Bool,
+        deserialize_i8 => Integer, deserialize_i16 => Integer, deserialize_i32 => Integer, deserialize_i64 => Integer,
+        deserialize_u8 => Integer, deserialize_u16 => Integer, deserialize_u32 => Integer, deserialize_u64 => Integer,
+        deserialize_f32 => Number, deserialize_f64 => Number,
+        deserialize_char => Char, deserialize_str => Text, deserialize_string => Text,
     }
     fn deserialize_bytes<V: Visitor<'de>>(self, v: V) -> Result<V::Value, Found> {
         found(Shape::Custom(expecting(&v)))
