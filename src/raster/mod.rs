@@ -37,7 +37,9 @@
 //! gives the same to rounding (a test checks they agree).
 //!
 //! Limits: vertices further than 2^32 pixels from the origin are clamped there (the fixed-point
-//! range), which changes the polygon; no anti-aliasing (one sample per pixel).
+//! range), which would change the polygon; validation refuses such a vertex on any polygon that
+//! reaches the viewport ([`crate::scene::MAX_SCREEN_COORDINATE`]), so only polygons wholly off
+//! the screen are ever clamped, and they stay off it. No anti-aliasing (one sample per pixel).
 
 pub mod depth;
 pub(crate) mod outline;

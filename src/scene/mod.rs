@@ -18,7 +18,8 @@ use serde::{Deserialize, Serialize};
 pub use camera::project;
 pub use spec::{Camera, PolygonSpec, Projection, SceneSpec, default_viewer};
 pub use validate::{
-    MAX_COORDINATE, MAX_LIGHT_POINTS, MAX_VERTICES, MAX_VIEWPORT, PLANARITY_TOLERANCE, SceneError,
+    MAX_COORDINATE, MAX_LIGHT_POINTS, MAX_SCREEN_COORDINATE, MAX_VERTICES, MAX_VIEWPORT, PLANARITY_TOLERANCE,
+    SceneError,
 };
 pub use winding::{SameWayEdge, same_way_edges};
 

@@ -22,6 +22,14 @@ pub const MAX_VERTICES: usize = 1_000_000;
 /// 1.8e308, so no test can mistake an overflow for a degenerate polygon.
 pub const MAX_COORDINATE: f64 = 1e50;
 
+/// The largest screen-space x or y of a vertex, in pixels (2^32), of a polygon that reaches
+/// the viewport: the rasteriser's fixed-point grid ([`crate::raster::snap`]) holds exactly this
+/// far. A vertex beyond it would be moved, changing the polygon's edges on the screen, so such
+/// a polygon is refused instead. A polygon whose bounding box misses the viewport is kept
+/// wherever it is (moving its vertices towards the screen keeps it off it). A scene without a
+/// camera writes screen space; a camera's projection is checked after it is made.
+pub const MAX_SCREEN_COORDINATE: f64 = 4_294_967_296.0;
+
 /// The most point sources a scene's lights may add up to (a distributed light counts as its
 /// samples): each is evaluated at every lit pixel.
 pub const MAX_LIGHT_POINTS: u64 = 16384;
@@ -44,6 +52,14 @@ pub enum SceneError {
     NonFinite { field: String, path: String },
     #[error("{field}: {} is beyond the coordinate limit of ±{}", Short(*value), Short(MAX_COORDINATE))]
     TooLarge { field: String, path: String, value: f64 },
+    /// `path`: where the file writes the number (none when a camera's projection made it).
+    #[error(
+        "{field}: {} is beyond the screen's limit of ±{} pixels (the rasteriser's fixed-point range){}",
+        Short(*value),
+        Short(MAX_SCREEN_COORDINATE),
+        if path.is_none() { "; move the camera's near plane further out or the polygon away from the eye" } else { "" }
+    )]
+    OffScreenRange { field: String, path: Option<String>, value: f64 },
     #[error("polygons: the scene has none")]
     NoPolygons,
     #[error("polygons: {count} vertices in all, over the limit of {MAX_VERTICES}")]
@@ -107,6 +123,7 @@ impl SceneError {
             SceneError::NonFinite { path, .. }
             | SceneError::TooLarge { path, .. }
             | SceneError::ColourRange { path, .. } => Some(path.clone()),
+            SceneError::OffScreenRange { path, .. } => path.clone(),
             SceneError::NoPolygons | SceneError::TooManyVertices { .. } => Some("polygons".to_owned()),
             SceneError::TooFewVertices { id, .. }
             | SceneError::Collinear { id }
@@ -205,6 +222,12 @@ fn assemble(
     };
     if let Some(cam) = &spec.camera {
         camera::project(&mut scene, cam)?;
+        for p in &scene.polygons {
+            if let Some((j, k, value)) = off_screen_range(&p.vertices, scene.viewport) {
+                let field = format!("polygon {:?}: vertices[{j}][{k}], as the camera projects it", p.id);
+                return Err(SceneError::OffScreenRange { field, path: None, value });
+            }
+        }
     }
     Ok(scene)
 }
@@ -230,7 +253,31 @@ fn check_coordinates(spec: &SceneSpec) -> Result<(), SceneError> {
             }
         }
     }
+    if spec.camera.is_none() {
+        for (i, p) in spec.polygons.iter().enumerate() {
+            if let Some((j, k, value)) = off_screen_range(&p.vertices, spec.viewport) {
+                return Err(SceneError::OffScreenRange {
+                    field: format!("polygon {:?}: vertices[{j}][{k}]", p.id),
+                    path: Some(format!("polygons[{i}].vertices[{j}][{k}]")),
+                    value,
+                });
+            }
+        }
+    }
     Ok(())
+}
+
+/// The first screen-space x or y beyond [`MAX_SCREEN_COORDINATE`] of a polygon whose bounding
+/// box meets the viewport: (vertex, axis, value).
+fn off_screen_range(vertices: &[DVec3], viewport: Viewport) -> Option<(usize, usize, f64)> {
+    let beyond = vertices
+        .iter()
+        .enumerate()
+        .find_map(|(j, v)| (0..2).find(|&k| v[k].abs() > MAX_SCREEN_COORDINATE).map(|k| (j, k, v[k])))?;
+    let (lo, hi) = bounds(vertices)?;
+    let meets =
+        lo.x <= f64::from(viewport.width) && hi.x >= 0.0 && lo.y <= f64::from(viewport.height) && hi.y >= 0.0;
+    meets.then_some(beyond)
 }
 
 /// Every light usable by the model, whether or not this run shades (a scene is valid or not
@@ -479,6 +526,26 @@ mod tests {
             Err(SceneFileError::Invalid { error, .. }) => error.to_string(),
             other => panic!("expected a validation error, got {other:?}"),
         }
+    }
+
+    /// A vertex past the rasteriser's range on a polygon that reaches the screen would be moved
+    /// (its edges then cross the screen elsewhere: A's lower edge y = 0.3 x would become
+    /// y = 0.7 x, losing pixel (8, 4)), so it is refused; a polygon wholly off the screen is kept.
+    #[test]
+    fn a_vertex_past_the_screen_range_is_refused_only_where_it_would_change_the_picture() {
+        assert_eq!(
+            error("(id: \"A\", vertices: [(0.0, 0.0, 1.0), (1e10, 3e9, 1.0), (0.0, 16.0, 1.0)])"),
+            "polygon \"A\": vertices[1][0]: 10000000000 is beyond the screen's limit of ±4294967296 pixels \
+             (the rasteriser's fixed-point range)"
+        );
+        let far = "(id: \"F\", vertices: [(1e10, 1e10, 1.0), (1e10, 2e10, 1.0), (2e10, 1e10, 1.0)])";
+        let near = "(id: \"N\", vertices: [(0.0, 0.0, 1.0), (4.0, 0.0, 1.0), (0.0, 4.0, 1.0)])";
+        let text = format!("(viewport: (width: 8, height: 8), polygons: [{far}, {near}])");
+        assert!(Scene::from_ron(&text, Path::new("s.ron")).is_ok());
+        // The fixed-point grid holds the limit exactly.
+        let limit = super::MAX_SCREEN_COORDINATE;
+        assert_eq!(crate::raster::snap(limit), (limit as i64) << crate::raster::SUBPIXEL_BITS);
+        assert_eq!(crate::raster::snap(-limit), -((limit as i64) << crate::raster::SUBPIXEL_BITS));
     }
 
     #[test]

@@ -225,6 +225,29 @@ fn overflow_and_cancelling_areas_are_not_called_collinear_or_zero() {
         &[],
         "scene.ron:1:70: polygon \"A\": vertices[0][0]: 1e77 is beyond the coordinate limit of ±1e50",
     );
+    // Past the rasteriser's range on a polygon that reaches the screen: it would be moved.
+    render_fails(
+        "off-range",
+        &one("(0.0, 0.0, 5.0), (1e10, 3e9, 5.0), (0.0, 16.0, 5.0)"),
+        &[],
+        "scene.ron:1:87: polygon \"A\": vertices[1][0]: 10000000000 is beyond the screen's limit of \
+         ±4294967296 pixels",
+    );
+    // The same through a camera whose near plane is a nanometre from the eye.
+    let camera = "camera: (eye: (0.0, 0.0, 10.0), look_at: (0.0, 0.0, 0.0), \
+                  projection: Perspective(fov_y: 60.0, near: 1e-9, far: 100.0)),";
+    let text = format!(
+        "(viewport: (width: 8, height: 8), {camera} polygons: [(id: \"A\", \
+         vertices: [(-5.0, -5.0, 0.0), (5.0, -5.0, 0.0), (0.0, 5.0, 20.0)])])"
+    );
+    // Hand calculation: the near plane cuts the edge from (5, -5, 0) to (0, 5, 20) at x = 2.5,
+    // 1e-9 in front of the eye; 2.5 / 1e-9 × (4 / tan 30°) + 4 = 1.732e10 pixels.
+    render_fails(
+        "off-range-camera",
+        &text,
+        &[],
+        "polygon \"A\": vertices[2][0], as the camera projects it: 173205",
+    );
     // A tiny viewer is a direction, not zero.
     let dir = scratch("tiny-viewer");
     let s = write(&dir, "scene.ron", &scene_with("viewer: (0.0, 0.0, -1e-320),"));
