@@ -233,3 +233,20 @@ fn show_lists_the_defaults_the_case_relies_on() {
         "{text}"
     );
 }
+
+#[test]
+fn show_schema_and_new_into_a_closed_pipe_end_quietly() {
+    // `chiaro schema | head`: the reader has gone before the first write; that is no error.
+    let case = repo_root().join("corpus/hidden/painter/swap.ron");
+    for args in [vec!["schema"], vec!["show", case.to_str().unwrap()], vec!["new", "Painter"]] {
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_chiaro"))
+            .args(&args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let out = child.wait_with_output().unwrap();
+        assert_eq!((code(&out), stderr(&out)), (0, String::new()), "{args:?}");
+    }
+}

@@ -2,6 +2,8 @@
 //! computed output and steps in the case's own `expect` syntax, headed as a draft to check;
 //! `chiaro schema [KIND]`: the reference of every kind (or one, or `Scene`).
 
+use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -80,8 +82,16 @@ pub fn schema(args: SchemaArgs) -> Result<ExitCode> {
             }
         },
     };
-    print!("{text}");
+    print_text(&text)?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// Prints text on stdout; a reader that closed it (`| head`) is no error.
+fn print_text(text: &str) -> Result<()> {
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
+        _ => Ok(()),
+    }
 }
 
 /// The template of a case kind.
@@ -96,7 +106,7 @@ pub fn new(args: NewArgs) -> Result<ExitCode> {
         bail!("no template for {:?}: the kinds are {}", args.kind, known.join(", "));
     };
     match args.output {
-        None => print!("{text}"),
+        None => print_text(text)?,
         Some(path) => {
             if path.exists() {
                 bail!("{}: exists already; give a new file", path.display());
@@ -115,23 +125,22 @@ pub fn show(args: ShowArgs) -> Result<ExitCode> {
     let (case, text) = load_case_text(&args.case)?;
     let (output, steps) =
         case.draft().map_err(|e| refusal(&args.case, &case, &text, format!("the input is refused: {e}")))?;
-    println!("// DRAFT computed by chiaro from {}: not a hand calculation.", args.case.display());
-    println!("// Check every value by hand before it goes in a case; no case in corpus/ is written");
-    println!("// by running the engine (docs/cases.md).");
+    let mut out =
+        format!("// DRAFT computed by chiaro from {}: not a hand calculation.\n", args.case.display());
+    out.push_str("// Check every value by hand before it goes in a case; no case in corpus/ is written\n");
+    out.push_str("// by running the engine (docs/cases.md).\n");
     let defaults = schema::defaults_used(&case, &text);
     if !defaults.is_empty() {
-        println!("// Defaults used (fields the case leaves out whose default changes the result):");
+        out.push_str("// Defaults used (fields the case leaves out whose default changes the result):\n");
         for line in &defaults {
-            println!("//   {line}");
+            let _ = writeln!(out, "//   {line}");
         }
     }
-    println!("expect: (");
-    println!("  output: {},", output.replace('\n', "\n  "));
-    println!("  steps: Exact([");
+    let _ = writeln!(out, "expect: (\n  output: {},\n  steps: Exact([", output.replace('\n', "\n  "));
     for step in &steps {
-        println!("    {},", step_line(step));
+        let _ = writeln!(out, "    {},", step_line(step));
     }
-    println!("  ]),");
-    println!("),");
+    out.push_str("  ]),\n),\n");
+    print_text(&out)?;
     Ok(ExitCode::SUCCESS)
 }
