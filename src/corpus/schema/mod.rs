@@ -25,20 +25,28 @@ pub struct Field {
     pub meaning: &'static str,
     /// Its type in words when the type's own would say too much (a scene, `expect`).
     pub shape: Option<&'static str>,
+    /// How many levels of its type are opened in its description.
+    pub depth: usize,
 }
 
 const fn req(name: &'static str, meaning: &'static str) -> Field {
-    Field { name, default: None, physics: false, meaning, shape: None }
+    Field { name, default: None, physics: false, meaning, shape: None, depth: 2 }
 }
 
 const fn opt(name: &'static str, default: &'static str, meaning: &'static str) -> Field {
-    Field { name, default: Some(default), physics: false, meaning, shape: None }
+    Field { name, default: Some(default), physics: false, meaning, shape: None, depth: 2 }
 }
 
 impl Field {
     /// A default that changes the physics.
     const fn physics(mut self) -> Field {
         self.physics = true;
+        self
+    }
+
+    /// Its type opened this many levels (a deep one left for `chiaro schema` of its own).
+    const fn opened(mut self, depth: usize) -> Field {
+        self.depth = depth;
         self
     }
 
@@ -119,7 +127,13 @@ pub const KINDS: &[Kind] = &[
         name: "ColourComplement",
         what: "the complement of a colour in its own model",
         corpus: "colour/",
-        fields: &[SOURCE, TOLERANCE, req("model", "the model of `values` and of the output"), MODEL_VALUES, EXPECT],
+        fields: &[
+            SOURCE,
+            TOLERANCE,
+            req("model", "the model of `values` and of the output"),
+            MODEL_VALUES,
+            EXPECT,
+        ],
         output: "the complement, in the model's letter order",
         steps: &["Colour"],
     },
@@ -238,8 +252,7 @@ pub const KINDS: &[Kind] = &[
         fields: &[
             SOURCE,
             TOLERANCE,
-            req("objects", "the objects: a name, a rest pivot and a motion (none: at rest)")
-                .shaped("[(name: text, pivot: (number, number, number), motion: Geometric(..) | Kinematic(..) | Physical(..) | Procedural(..) or None), ..]"),
+            req("objects", "the objects: a name, a rest pivot and a motion (none: at rest)").opened(1),
             req("times", "the times, seconds, in any order"),
             EXPECT,
         ],
@@ -254,7 +267,8 @@ pub const KINDS: &[Kind] = &[
             SOURCE,
             TOLERANCE,
             req("motion", "the physical motion: mass, start, forces, integrator and step"),
-            opt("pivot", "(0, 0, 0)", "the rest pivot (the start when the motion gives no position)").physics(),
+            opt("pivot", "(0, 0, 0)", "the rest pivot (the start when the motion gives no position)")
+                .physics(),
             req("axis", "0, 1 or 2 for x, y, z"),
             req("until", "how long to run, seconds"),
             EXPECT,
@@ -266,7 +280,12 @@ pub const KINDS: &[Kind] = &[
         name: "VertexNormal",
         what: "the normal at a vertex shared by polygons",
         corpus: "shade/vertex-normal/",
-        fields: &[SOURCE, TOLERANCE, req("normals", "the normals of the polygons sharing the vertex"), EXPECT],
+        fields: &[
+            SOURCE,
+            TOLERANCE,
+            req("normals", "the normals of the polygons sharing the vertex"),
+            EXPECT,
+        ],
         output: "N_V, the unit average of the unit normals",
         steps: &["Light", "Shade"],
     },
@@ -368,7 +387,14 @@ pub const KINDS: &[Kind] = &[
         name: "AutoShading",
         what: "`--shading auto`: the method chosen for each polygon",
         corpus: "shade/auto/",
-        fields: &[SOURCE, TOLERANCE, req("within", "E: how far from Phong Gouraud may be"), CULL, SCENE, EXPECT],
+        fields: &[
+            SOURCE,
+            TOLERANCE,
+            req("within", "E: how far from Phong Gouraud may be"),
+            CULL,
+            SCENE,
+            EXPECT,
+        ],
         output: "(polygon id, method) for each polygon, in scene order",
         steps: &["Scene", "Shade"],
     },

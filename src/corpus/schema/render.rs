@@ -9,8 +9,8 @@ use crate::corpus::Case;
 use crate::scene::SceneSpec;
 use crate::trace::Step;
 
-/// How deep a field's type is opened: a point's fields, a light's fields.
-const DEPTH: usize = 2;
+/// How deep an output's type is opened: a frame's poses' fields.
+const OUTPUT_DEPTH: usize = 3;
 
 /// The whole reference: the kinds in a table, each kind, the scene, every step.
 pub fn reference() -> String {
@@ -42,11 +42,11 @@ pub fn render_kind(k: &Kind) -> String {
 fn kind_text(k: &Kind) -> String {
     let mut out = format!("### `{}`: {}\n\n", k.name, k.what);
     let _ = writeln!(out, "Template: `chiaro new {}`; examples: `corpus/{}`.\n", k.name, k.corpus);
-    fields(&mut out, k.fields, |f| describe::<Case>(&[k.name, f], DEPTH));
+    fields(&mut out, k.fields, |f| describe::<Case>(&[k.name, f.name], f.depth));
     let path = [k.name, "expect", "output"];
     let output = match shape_of::<Case>(&path) {
-        Shape::Optional(inner) => describe_shape::<Case>(&inner, &path, DEPTH + 1),
-        other => describe_shape::<Case>(&other, &path, DEPTH + 1),
+        Shape::Optional(inner) => describe_shape::<Case>(&inner, &path, OUTPUT_DEPTH),
+        other => describe_shape::<Case>(&other, &path, OUTPUT_DEPTH),
     };
     let _ = writeln!(out, "\nOutput: {}: `{output}`.", k.output);
     let steps: Vec<String> = k.steps.iter().map(|s| format!("`{s}`")).collect();
@@ -58,9 +58,9 @@ fn kind_text(k: &Kind) -> String {
     out
 }
 
-fn fields(out: &mut String, fields: &[Field], shape: impl Fn(&str) -> String) {
+fn fields(out: &mut String, fields: &[Field], shape: impl Fn(&Field) -> String) {
     for f in fields {
-        let ty = f.shape.map_or_else(|| shape(f.name), str::to_owned);
+        let ty = f.shape.map_or_else(|| shape(f), str::to_owned);
         let default = match f.default {
             None => "required".to_owned(),
             Some(d) => format!("default {d}"),
@@ -78,14 +78,14 @@ fn capitalised(s: &str) -> String {
 pub fn render_scene() -> String {
     let mut out =
         String::from("### A scene\n\nThe `scene` of a hidden-surface or shading case, and a scene file.\n\n");
-    fields(&mut out, SCENE_FIELDS, |f| match f {
+    fields(&mut out, SCENE_FIELDS, |f| match f.name {
         "polygons" => "[a polygon, ..]".to_owned(),
-        _ => describe::<SceneSpec>(&[f], DEPTH),
+        name => describe::<SceneSpec>(&[name], f.depth),
     });
     out.push_str("\nA polygon:\n\n");
-    fields(&mut out, POLYGON_FIELDS, |f| describe::<SceneSpec>(&["polygons", f], DEPTH));
+    fields(&mut out, POLYGON_FIELDS, |f| describe::<SceneSpec>(&["polygons", f.name], f.depth));
     out.push_str("\nA material (a polygon's, an `Illuminate` case's):\n\n");
-    fields(&mut out, MATERIAL_FIELDS, |f| describe::<SceneSpec>(&["polygons", "material", f], DEPTH));
+    fields(&mut out, MATERIAL_FIELDS, |f| describe::<SceneSpec>(&["polygons", "material", f.name], f.depth));
     out
 }
 
