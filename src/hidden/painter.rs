@@ -284,9 +284,15 @@ pub fn depth_sort_of<T: Tracer>(
         stats: PainterStats::default(),
         t,
     };
-    // Step 1: sort by decreasing depth.
+    // Step 1: sort by decreasing depth. A polygon edge-on to the screen (no depth plane) is
+    // left out, as every method leaves it out: seen as a line it covers no pixel and obscures
+    // nothing, while its plane, parallel to the view, has no viewer's side to order by (kept,
+    // it could close a false cycle that no split resolves: the fuzzer's seed 82718).
     for &i in drawn {
         let p = &scene.polygons[i];
+        if DepthPlane::from_vertices(&p.vertices).is_none() {
+            continue;
+        }
         let e = s.entry(i, p.id.clone(), p.vertices.clone(), Vec::new());
         s.insert(e);
     }
