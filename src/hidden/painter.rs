@@ -182,6 +182,8 @@ pub struct PainterStats {
     pub swaps: usize,
     pub splits: usize,
     pub slivers_dropped: usize,
+    /// Pairs no test, swap or split could order (no plane of either cuts the other): one was
+    /// painted as it was, so the picture may be wrong there; `chiaro render` refuses it.
     pub unresolved: usize,
     pub split_bound_reached: bool,
     /// Pieces painted (polygons plus the extra pieces of splits, minus slivers).

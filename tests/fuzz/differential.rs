@@ -6,8 +6,9 @@
 //!
 //! The one permitted difference is a tie up to rounding: where the centre's point on the
 //! polygon shown lies within the painter's side tolerance of the other polygon's plane (the
-//! two meet there), either may show. The painter may also refuse, at its split bound (the
-//! command line then exits 2); a refusal is counted, not a failure.
+//! two meet there), either may show. The painter may also refuse, at its split bound or with a
+//! pair of pieces it could not order (the command line then exits 2); a refusal is counted, not
+//! a failure.
 //!
 //! A self-intersecting polygon must be refused, and only then: each scene's polygons are also
 //! checked against every pair of their edges (O(n²), the sweep's independent reference).
@@ -142,7 +143,8 @@ fn check(spec: &SceneSpec, refusals: &Cell<u64>) -> Result<(), TestCaseError> {
     compare("Warnock", &warnock(&scene, &mut NoTrace).ids)?;
     compare("auto", &ids(&auto::render(&scene, &options, &mut OwnColour, &mut NoTrace).0))?;
     let pf = painter(&scene, &mut NoTrace);
-    if pf.stats.split_bound_reached {
+    // At its split bound, or with a pair it could not order, the command line refuses it.
+    if pf.stats.split_bound_reached || pf.stats.unresolved > 0 {
         refusals.set(refusals.get() + 1);
     } else {
         compare("the painter", &pf.ids)?;

@@ -330,8 +330,20 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
 }
 
 /// The answer, unless the method reached a limit that makes its picture wrong: the painter's
-/// split bound.
+/// split bound, or a pair it could not order (no plane of either cuts the other, so it painted
+/// one as it was: the picture may be wrong there, and nothing tells where).
 pub fn checked(answer: Answer) -> Result<Answer> {
+    if let Report::Painter(p) = &answer.report
+        && p.unresolved > 0
+        && !p.split_bound_reached
+    {
+        bail!(
+            "--method painter: the depth sort met {} pair(s) of pieces it could not order (every test \
+             failed, and no plane of either cuts the other), so its picture may be wrong; use --method \
+             zbuffer or warnock",
+            p.unresolved
+        );
+    }
     if let Report::Painter(p) = &answer.report
         && p.split_bound_reached
     {
@@ -422,4 +434,31 @@ pub fn render_frame<T: Tracer>(
         ..Request::new(method).ids_only()
     };
     checked(render::render(scene, &request, t))
+}
+
+#[cfg(test)]
+mod tests {
+    use chiaro::hidden::painter::PainterStats;
+    use chiaro::render::{Answer, Counts, Report};
+
+    fn painted(stats: PainterStats) -> Answer {
+        let counts = Counts { polygons: 2, ..Counts::default() };
+        let report = Report::Painter(stats);
+        Answer { width: 1, height: 1, ids: None, depth: None, colour: None, image: None, counts, report }
+    }
+
+    /// A pair the depth sort could not order is a picture nobody can vouch for: refused, like
+    /// the split bound (the edge-on cycle of the fuzzer's seed 82718 was one, painted wrong).
+    #[test]
+    fn the_painter_is_refused_where_it_could_not_order_a_pair_or_reached_its_bound() {
+        let unresolved = super::checked(painted(PainterStats { unresolved: 1, ..PainterStats::default() }));
+        let message = unresolved.unwrap_err().to_string();
+        assert!(
+            message
+                .starts_with("--method painter: the depth sort met 1 pair(s) of pieces it could not order")
+        );
+        let bound = PainterStats { unresolved: 3, split_bound_reached: true, ..PainterStats::default() };
+        assert!(super::checked(painted(bound)).unwrap_err().to_string().contains("reached its bound"));
+        assert!(super::checked(painted(PainterStats::default())).is_ok());
+    }
 }
