@@ -1,11 +1,14 @@
 //! `chiaro new KIND [-o FILE]`: a case template to fill in by hand; `chiaro show CASE`: the
-//! computed output and steps in the case's own `expect` syntax, headed as a draft to check.
+//! computed output and steps in the case's own `expect` syntax, headed as a draft to check;
+//! `chiaro schema [KIND]`: the reference of every kind (or one, or `Scene`).
 
+use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Result, bail};
-use chiaro::corpus::load_case;
+use chiaro::corpus::{load_case_text, refusal, schema};
 use chiaro::trace::step_line;
 
 use crate::output::{Format, Plan};
@@ -13,16 +16,39 @@ use crate::output::{Format, Plan};
 /// A case file.
 const RON: Format = Format { name: "RON", extensions: &["ron"] };
 
-/// The kinds with a template, and the template (tools/templates/KIND.ron).
+/// The template of every case kind (tools/templates/KIND.ron), in the order of `chiaro schema`.
 const TEMPLATES: &[(&str, &str)] = &[
-    ("Painter", include_str!("../templates/Painter.ron")),
+    ("Illuminate", include_str!("../templates/Illuminate.ron")),
     ("ColourConvert", include_str!("../templates/ColourConvert.ron")),
+    ("ColourComplement", include_str!("../templates/ColourComplement.ron")),
+    ("ColourMix", include_str!("../templates/ColourMix.ron")),
+    ("ColourName", include_str!("../templates/ColourName.ron")),
+    ("CieChromaticity", include_str!("../templates/CieChromaticity.ron")),
+    ("CieSpectral", include_str!("../templates/CieSpectral.ron")),
+    ("CieDominant", include_str!("../templates/CieDominant.ron")),
+    ("CieLight", include_str!("../templates/CieLight.ron")),
+    ("CieComplement", include_str!("../templates/CieComplement.ron")),
+    ("CieGamut", include_str!("../templates/CieGamut.ron")),
+    ("CieMix", include_str!("../templates/CieMix.ron")),
+    ("CieRgbSystem", include_str!("../templates/CieRgbSystem.ron")),
+    ("Motion", include_str!("../templates/Motion.ron")),
+    ("MotionPeriod", include_str!("../templates/MotionPeriod.ron")),
+    ("VertexNormal", include_str!("../templates/VertexNormal.ron")),
+    ("GouraudSpan", include_str!("../templates/GouraudSpan.ron")),
+    ("PhongEdge", include_str!("../templates/PhongEdge.ron")),
+    ("Halftone", include_str!("../templates/Halftone.ron")),
+    ("ZBuffer", include_str!("../templates/ZBuffer.ron")),
+    ("BackFace", include_str!("../templates/BackFace.ron")),
+    ("Painter", include_str!("../templates/Painter.ron")),
+    ("Warnock", include_str!("../templates/Warnock.ron")),
+    ("Auto", include_str!("../templates/Auto.ron")),
+    ("AutoShading", include_str!("../templates/AutoShading.ron")),
 ];
 
 /// Arguments of `chiaro new`.
 #[derive(clap::Args)]
 pub struct NewArgs {
-    /// The case kind, as written in a case file (Painter, ColourConvert).
+    /// The case kind, as written in a case file (Painter, ColourConvert, ..: `chiaro schema` lists them).
     pub kind: String,
     /// Write the template here (it must not exist yet) instead of printing it.
     #[arg(short = 'o', long = "output")]
@@ -36,6 +62,38 @@ pub struct ShowArgs {
     pub case: PathBuf,
 }
 
+/// Arguments of `chiaro schema`.
+#[derive(clap::Args)]
+pub struct SchemaArgs {
+    /// A case kind (or `Scene`); none: the whole reference, as docs/cases.md has it.
+    pub kind: Option<String>,
+}
+
+/// Prints the reference of a kind, of a scene, or of everything.
+pub fn schema(args: SchemaArgs) -> Result<ExitCode> {
+    let text = match args.kind.as_deref() {
+        None => schema::reference(),
+        Some(k) if k.eq_ignore_ascii_case("scene") => schema::render_scene(),
+        Some(k) => match schema::kind(k) {
+            Some(kind) => schema::render_kind(kind),
+            None => {
+                let known: Vec<&str> = schema::KINDS.iter().map(|k| k.name).collect();
+                bail!("no case kind {k:?}: the kinds are {}, and Scene", known.join(", "));
+            }
+        },
+    };
+    print_text(&text)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Prints text on stdout; a reader that closed it (`| head`) is no error.
+fn print_text(text: &str) -> Result<()> {
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
+        _ => Ok(()),
+    }
+}
+
 /// The template of a case kind.
 pub fn template(kind: &str) -> Option<&'static str> {
     TEMPLATES.iter().find(|(k, _)| k.eq_ignore_ascii_case(kind)).map(|(_, t)| *t)
@@ -45,10 +103,10 @@ pub fn template(kind: &str) -> Option<&'static str> {
 pub fn new(args: NewArgs) -> Result<ExitCode> {
     let Some(text) = template(&args.kind) else {
         let known: Vec<&str> = TEMPLATES.iter().map(|(k, _)| *k).collect();
-        bail!("no template for {:?}: the kinds with one are {}", args.kind, known.join(", "));
+        bail!("no template for {:?}: the kinds are {}", args.kind, known.join(", "));
     };
     match args.output {
-        None => print!("{text}"),
+        None => print_text(text)?,
         Some(path) => {
             if path.exists() {
                 bail!("{}: exists already; give a new file", path.display());
@@ -64,19 +122,25 @@ pub fn new(args: NewArgs) -> Result<ExitCode> {
 
 /// Prints what the engine computes for a case, as a draft for its `expect`.
 pub fn show(args: ShowArgs) -> Result<ExitCode> {
-    let case = load_case(&args.case)?;
+    let (case, text) = load_case_text(&args.case)?;
     let (output, steps) =
-        case.draft().map_err(|e| anyhow::anyhow!("{}: the input is refused: {e}", args.case.display()))?;
-    println!("// DRAFT computed by chiaro from {}: not a hand calculation.", args.case.display());
-    println!("// Check every value by hand before it goes in a case; no case in corpus/ is written");
-    println!("// by running the engine (docs/cases.md).");
-    println!("expect: (");
-    println!("  output: {},", output.replace('\n', "\n  "));
-    println!("  steps: Exact([");
-    for step in &steps {
-        println!("    {},", step_line(step));
+        case.draft().map_err(|e| refusal(&args.case, &case, &text, format!("the input is refused: {e}")))?;
+    let mut out =
+        format!("// DRAFT computed by chiaro from {}: not a hand calculation.\n", args.case.display());
+    out.push_str("// Check every value by hand before it goes in a case; no case in corpus/ is written\n");
+    out.push_str("// by running the engine (docs/cases.md).\n");
+    let defaults = schema::defaults_used(&case, &text);
+    if !defaults.is_empty() {
+        out.push_str("// Defaults used (fields the case leaves out whose default changes the result):\n");
+        for line in &defaults {
+            let _ = writeln!(out, "//   {line}");
+        }
     }
-    println!("  ]),");
-    println!("),");
+    let _ = writeln!(out, "expect: (\n  output: {},\n  steps: Exact([", output.replace('\n', "\n  "));
+    for step in &steps {
+        let _ = writeln!(out, "    {},", step_line(step));
+    }
+    out.push_str("  ]),\n),\n");
+    print_text(&out)?;
     Ok(ExitCode::SUCCESS)
 }
