@@ -188,6 +188,20 @@ fn load(kind: &str, bytes: &[u8]) -> Option<String> {
     })
 }
 
+/// Loads `input` by the `kind` loader; if it panics, shrinks the input, writes it out as
+/// `name.ron` with a first line naming the fuzzer and the input, and fails.
+fn load_or_report(kind: &str, input: Vec<u8>, name: &str) {
+    if let Some(message) = load(kind, &input) {
+        let small = shrink(input, |i| load(kind, i).is_some());
+        let text = format!(
+            "// mutational fuzzer (tests/fuzz/mutation.rs), {name}: the {kind} loader panicked: {message}\n{}",
+            String::from_utf8_lossy(&small)
+        );
+        let path = write_failure(&format!("{name}.ron"), &text);
+        panic!("the {kind} loader panicked ({message}); the shrunk input is in {}", path.display());
+    }
+}
+
 #[test]
 fn no_ron_loader_panics_on_mutated_files() {
     let budget = Budget::from_env(300);
@@ -211,16 +225,7 @@ fn no_ron_loader_panics_on_mutated_files() {
         for _ in 0..1 + rng.below(3) {
             input = mutate(&mut rng, &input, b.as_bytes());
         }
-        if let Some(message) = load(kind, &input) {
-            let small = shrink(input, |i| load(kind, i).is_some());
-            let text = format!(
-                "// mutational fuzzer (tests/fuzz/mutation.rs), seed {}, input {inputs}: the {kind} loader panicked: {message}\n{}",
-                budget.seed,
-                String::from_utf8_lossy(&small)
-            );
-            let path = write_failure(&format!("{kind}-seed{}-{inputs}.ron", budget.seed), &text);
-            panic!("the {kind} loader panicked ({message}); the shrunk input is in {}", path.display());
-        }
+        load_or_report(kind, input, &format!("{kind}-seed{}-{inputs}", budget.seed));
         inputs += 1;
     }
     report("mutational fuzzer, RON loaders", &budget, inputs, started);
@@ -260,16 +265,7 @@ fn the_plain_reader_answers_as_ron_does_on_mutated_files() {
         for _ in 0..rng.below(3) {
             input = mutate(&mut rng, &input, b.as_bytes());
         }
-        if let Some(message) = load("scene", &input) {
-            let small = shrink(input, |i| load("scene", i).is_some());
-            let text = format!(
-                "// mutational fuzzer (tests/fuzz/mutation.rs), plain scenes, seed {}, input {inputs}: {message}\n{}",
-                budget.seed,
-                String::from_utf8_lossy(&small)
-            );
-            let path = write_failure(&format!("plain-seed{}-{inputs}.ron", budget.seed), &text);
-            panic!("the plain scene reader failed ({message}); the shrunk input is in {}", path.display());
-        }
+        load_or_report("scene", input, &format!("plain-seed{}-{inputs}", budget.seed));
         inputs += 1;
     }
     report("mutational fuzzer, plain scene reader", &budget, inputs, started);
