@@ -13,7 +13,8 @@
 //!    the side tolerance, do not overlap: the two pieces of a cut share their cut vertices only
 //!    up to rounding), (d) P on the far side of Q's
 //!    plane, (e) Q on the viewer's side of P's plane, (f) the projections do not overlap (exact,
-//!    [`projections_overlap`]).
+//!    [`projections_overlap`]) and no pixel centre is painted by both (touching outlines can
+//!    share one on their boundary).
 //!    - a) every Q passes: **paint** P (`Paint`).
 //!    - b) every test fails for some Q: can Q go before P? (d) and (e) with the roles swapped
 //!      (notes (10)–(11), `Reversed`). If so, **swap**: Q moves ahead of P and is marked
@@ -72,7 +73,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::geom::{Plane, Side, newell_normal, projections_overlap, side_tolerance, split_by_plane_within};
 use crate::hidden::zbuffer::{Fragment, Shader};
-use crate::raster::{DepthPlane, Outline, for_each_span};
+use crate::raster::{DepthPlane, Outline, for_each_span, for_each_span_in};
 use crate::scene::{DepthConvention, Scene};
 use crate::trace::{NoTrace, PainterStep, PainterTest, PieceStep, Step, Tracer};
 
@@ -439,7 +440,9 @@ impl<T: Tracer> Sorter<'_, T> {
             (PainterTest::C, &|| at_most(eq.hi.x, ep.lo.x) || at_most(ep.hi.x, eq.lo.x)),
             (PainterTest::D, &|| self.behind(ep, eq, ep.source >= eq.source)),
             (PainterTest::E, &|| self.in_front(eq, ep, ep.source >= eq.source)),
-            (PainterTest::F, &|| !projections_overlap(&ep.vertices, &eq.vertices)),
+            (PainterTest::F, &|| {
+                !projections_overlap(&ep.vertices, &eq.vertices) && !self.share_a_pixel(ep, eq)
+            }),
         ];
         let mut outcome = Vec::with_capacity(6);
         let mut passed = false;
@@ -455,6 +458,42 @@ impl<T: Tracer> Sorter<'_, T> {
             self.trace_test(p, q, test, ok, false);
         }
         passed
+    }
+
+    /// Whether some pixel centre is painted by both entries (each paints its source polygon's
+    /// pixels, the rasteriser's coverage, on its side of its cuts). Projections that do not
+    /// overlap can still share a pixel: where they touch, the top-left rule can give a centre on
+    /// the boundary to both (a vertex of one on an edge of the other: the fuzzer's seed 288450),
+    /// and the 1/256-pixel snap can move an edge over a centre. So test (f) passes only when
+    /// no pixel is shared, and then the order of the two cannot show.
+    fn share_a_pixel(&self, a: &Entry, b: &Entry) -> bool {
+        let (w, h) = (self.scene.viewport.width, self.scene.viewport.height);
+        // The pieces' boxes, widened by a pixel for the snap, bound the rows both can paint.
+        let top = (a.lo.y.max(b.lo.y).floor() - 1.0).clamp(0.0, f64::from(h)) as u32;
+        let bottom = (a.hi.y.min(b.hi.y).ceil() + 1.0).clamp(0.0, f64::from(h)) as u32;
+        if top >= bottom {
+            return false;
+        }
+        let mut first = Vec::new();
+        let outline = Outline::new(&self.scene.polygons[a.source].vertices);
+        for_each_span_in(&outline, w, top..bottom, &mut NoTrace, |s| first.push((s.y, s.x_first, s.x_last)));
+        if first.is_empty() {
+            return false;
+        }
+        let keeps = |e: &Entry, x: u32, y: u32| {
+            let (xc, yc) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
+            e.cuts.iter().all(|c| c.keeps(xc, yc))
+        };
+        let mut shared = false;
+        let outline = Outline::new(&self.scene.polygons[b.source].vertices);
+        for_each_span_in(&outline, w, top..bottom, &mut NoTrace, |s| {
+            let from = first.partition_point(|f| f.0 < s.y);
+            for &(y, x0, x1) in first[from..].iter().take_while(|f| f.0 == s.y) {
+                shared = shared
+                    || (x0.max(s.x_first)..=x1.min(s.x_last)).any(|x| keeps(a, x, y) && keeps(b, x, y));
+            }
+        });
+        shared
     }
 
     /// The sign of the viewer's side of a plane (0 for a plane edge-on to the screen).
