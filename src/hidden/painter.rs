@@ -436,8 +436,14 @@ impl<T: Tracer> Sorter<'_, T> {
 
         let results: [(PainterTest, &dyn Fn() -> bool); 6] = [
             (PainterTest::A, &|| eq.kmax < ep.kmin),
-            (PainterTest::B, &|| at_most(eq.hi.y, ep.lo.y) || at_most(ep.hi.y, eq.lo.y)),
-            (PainterTest::C, &|| at_most(eq.hi.x, ep.lo.x) || at_most(ep.hi.x, eq.lo.x)),
+            (PainterTest::B, &|| {
+                (at_most(eq.hi.y, ep.lo.y) || at_most(ep.hi.y, eq.lo.y))
+                    && self.no_shared_pixel_if_close(ep, eq, (ep.lo.y - eq.hi.y).max(eq.lo.y - ep.hi.y))
+            }),
+            (PainterTest::C, &|| {
+                (at_most(eq.hi.x, ep.lo.x) || at_most(ep.hi.x, eq.lo.x))
+                    && self.no_shared_pixel_if_close(ep, eq, (ep.lo.x - eq.hi.x).max(eq.lo.x - ep.hi.x))
+            }),
             (PainterTest::D, &|| self.behind(ep, eq, ep.source >= eq.source)),
             (PainterTest::E, &|| self.in_front(eq, ep, ep.source >= eq.source)),
             (PainterTest::F, &|| {
@@ -494,6 +500,16 @@ impl<T: Tracer> Sorter<'_, T> {
             }
         });
         shared
+    }
+
+    /// For extents apart by `gap` (negative: overlapping within the tolerance): whether no
+    /// pixel is shared, asked only when the gap is too small to settle it. Extents that touch
+    /// (the pieces of a cut, a polygon ending on the row another starts on) can both paint the
+    /// centres on the line where they meet (the fuzzer's seed 433555: a cut piece ending at
+    /// y = 3.5000000025, another polygon's top edge at y = 3.5, on row 3's centre line); a gap
+    /// wider than the snap of both outlines (1/256 pixel each) leaves no centre to share.
+    fn no_shared_pixel_if_close(&self, a: &Entry, b: &Entry, gap: f64) -> bool {
+        gap > 2.0 / f64::from(1u32 << crate::raster::SUBPIXEL_BITS) || !self.share_a_pixel(a, b)
     }
 
     /// The sign of the viewer's side of a plane (0 for a plane edge-on to the screen).
