@@ -26,7 +26,6 @@
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
-use std::hash::{Hash, Hasher};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -100,53 +99,120 @@ pub struct Frames {
 /// A key frame at least every this many frames, so that showing any frame paints few parts.
 const KEY_EVERY: usize = 24;
 
-/// Two independent 64-bit hashes of a picture: equal pictures are found without keeping them.
+/// A 128-bit fingerprint of a picture: equal pictures are found without keeping them. Four
+/// lanes of multiply–rotate over its 64-bit words, each lane twice with other constants, so
+/// that the multiplications overlap (SipHash, twice, was a third of a frame's time on a
+/// 1600 × 1000 picture; one chained lane still a tenth).
 fn fingerprint(data: &[u8]) -> (u64, u64) {
-    let mut a = std::collections::hash_map::DefaultHasher::new();
-    data.hash(&mut a);
-    let mut b = std::collections::hash_map::DefaultHasher::new();
-    (0x9e37_79b9_7f4a_7c15u64, data).hash(&mut b);
-    (a.finish(), b.finish())
+    const K: [u64; 2] = [0x9e37_79b9_7f4a_7c15, 0xc2b2_ae3d_27d4_eb4f];
+    let mut a = [0x243f_6a88_85a3_08d3u64, 0x1319_8a2e_0370_7344, 0xa409_3822_299f_31d0, 0x082e_fa98_ec4e_6c89];
+    let mut b = [0x4528_21e6_38d0_1377u64, 0xbe54_66cf_34e9_0c6c, 0xc0ac_29b7_c97c_50dd, 0x3f84_d5b5_b547_0917];
+    let mut blocks = data.chunks_exact(32);
+    for block in &mut blocks {
+        for lane in 0..4 {
+            let w = u64::from_le_bytes(block[lane * 8..lane * 8 + 8].try_into().expect("8 bytes"));
+            a[lane] = (a[lane] ^ w).wrapping_mul(K[0]).rotate_left(31);
+            b[lane] = (b[lane] ^ w.rotate_left(17)).wrapping_mul(K[1]).rotate_left(27);
+        }
+    }
+    for (k, &byte) in blocks.remainder().iter().enumerate() {
+        a[k % 4] = (a[k % 4] ^ u64::from(byte)).wrapping_mul(K[0]);
+        b[k % 4] = (b[k % 4] ^ u64::from(byte)).wrapping_mul(K[1]);
+    }
+    let fold = |lanes: [u64; 4], k: u64| lanes.iter().fold(data.len() as u64, |h, &l| (h ^ l).wrapping_mul(k).rotate_left(29));
+    (fold(a, K[1]), fold(b, K[0]))
+}
+
+/// A picture drawn for a page: its pixels (RGBA), size and fingerprint.
+struct Drawn {
+    data: Vec<u8>,
+    width: u32,
+    height: u32,
+    print: (u64, u64),
+}
+
+/// The threads that draw and encode frames: the machine's, at most 8. The page is the same
+/// whatever the count (each picture is drawn and encoded alone; the order is kept).
+fn threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get()).min(8)
+}
+
+/// `work(i)` for every `i` in `items`, on up to `threads` threads, the answers in order.
+fn in_parallel<T: Sync, R: Send>(items: &[T], threads: usize, work: &(impl Fn(&T) -> R + Sync)) -> Vec<R> {
+    if threads <= 1 || items.len() <= 1 {
+        return items.iter().map(work).collect();
+    }
+    let per = items.len().div_ceil(threads);
+    std::thread::scope(|scope| {
+        let handles: Vec<_> =
+            items.chunks(per).map(|chunk| scope.spawn(move || chunk.iter().map(work).collect::<Vec<R>>())).collect();
+        handles.into_iter().flat_map(|h| h.join().expect("a frame thread panicked")).collect()
+    })
 }
 
 /// Draws the frames of `steps` with `draw(i)` (the figure after step i), storing each
 /// distinct picture once, as a change from the one stored before it where that is smaller.
-pub fn frames(steps: &[Step], mut draw: impl FnMut(usize) -> Result<crate::draw::Canvas>) -> Result<Frames> {
+/// Pictures are drawn, and their parts encoded, a batch at a time on every core.
+pub fn frames(steps: &[Step], draw: impl Fn(usize) -> Result<crate::draw::Canvas> + Sync) -> Result<Frames> {
+    frames_on(steps, draw, threads())
+}
+
+/// [`frames`] on `threads` threads.
+pub fn frames_on(
+    steps: &[Step],
+    draw: impl Fn(usize) -> Result<crate::draw::Canvas> + Sync,
+    threads: usize,
+) -> Result<Frames> {
     let (drawn, milestones) = chosen_steps(steps);
     let mut f = Frames { drawn: drawn.clone(), milestones, ..Frames::default() };
     let mut seen: HashMap<(u64, u64), usize> = HashMap::new();
     let mut frame_at = Vec::with_capacity(drawn.len());
-    let mut last: Option<Vec<u8>> = None; // the pixels of the last frame stored
-    for &i in &drawn {
-        let canvas = draw(i)?;
-        let data = canvas.data();
-        let print = fingerprint(data);
-        if let Some(&k) = seen.get(&print) {
-            frame_at.push(k);
-            continue;
-        }
-        let (w, h) = (canvas.width(), canvas.height());
-        let bands = match &last {
-            Some(prev) if !f.frames.len().is_multiple_of(KEY_EVERY) && (w, h) == (f.width, f.height) => {
-                changed_bands(prev, data, w)
+    let mut last: Option<Drawn> = None; // the last picture stored, from an earlier batch
+    let paint = |i: &usize| -> Result<Drawn> {
+        let canvas = draw(*i)?;
+        let print = fingerprint(canvas.data());
+        Ok(Drawn { width: canvas.width(), height: canvas.height(), print, data: canvas.into_data() })
+    };
+    // A batch of a few pictures per thread (a picture is 6 MB).
+    for batch in drawn.chunks(4 * threads.max(1)) {
+        let mut pictures = in_parallel(batch, threads, &paint).into_iter().collect::<Result<Vec<_>>>()?;
+        // What to store of each new picture, decided in order against the last one stored.
+        let mut jobs: Vec<(usize, Vec<(u32, u32, u32, u32)>)> = Vec::new(); // picture, rectangles
+        let mut newest: Option<usize> = None; // the last stored of this batch
+        for (k, p) in pictures.iter().enumerate() {
+            if let Some(&stored) = seen.get(&p.print) {
+                frame_at.push(stored);
+                continue;
             }
-            _ => Vec::new(),
+            let prev = newest.map(|j| &pictures[j]).or(last.as_ref());
+            let (w, h) = (p.width, p.height);
+            let bands = match prev {
+                Some(prev) if !f.frames.len().is_multiple_of(KEY_EVERY) && (w, h) == (prev.width, prev.height) => {
+                    changed_bands(&prev.data, &p.data, w)
+                }
+                _ => Vec::new(),
+            };
+            let area: u64 = bands.iter().map(|&(_, _, bw, bh)| u64::from(bw) * u64::from(bh)).sum();
+            let key = bands.is_empty() || area * 10 > u64::from(w) * u64::from(h) * 6;
+            (f.width, f.height) = (w, h);
+            seen.insert(p.print, f.frames.len());
+            frame_at.push(f.frames.len());
+            f.frames.push(Frame { key, parts: Vec::new() });
+            jobs.push((k, if key { vec![(0, 0, w, h)] } else { bands }));
+            newest = Some(k);
+        }
+        let encode = |(k, rects): &(usize, Vec<(u32, u32, u32, u32)>)| -> Result<Vec<(u32, u32, Vec<u8>)>> {
+            let p = &pictures[*k];
+            rects.iter().map(|&(x, y, w, h)| Ok((x, y, compact_png(&p.data, p.width, (x, y, w, h))?))).collect()
         };
-        let area: u64 = bands.iter().map(|&(_, _, bw, bh)| u64::from(bw) * u64::from(bh)).sum();
-        let frame = if bands.is_empty() || area * 10 > u64::from(w) * u64::from(h) * 6 {
-            Frame { key: true, parts: vec![(0, 0, compact_png(data, w, (0, 0, w, h))?)] }
-        } else {
-            let parts = bands
-                .iter()
-                .map(|&(x, y, bw, bh)| Ok((x, y, compact_png(data, w, (x, y, bw, bh))?)))
-                .collect::<Result<_>>()?;
-            Frame { key: false, parts }
-        };
-        (f.width, f.height) = (w, h);
-        seen.insert(print, f.frames.len());
-        frame_at.push(f.frames.len());
-        f.frames.push(frame);
-        last = Some(data.to_vec());
+        let encoded = in_parallel(&jobs, threads, &encode);
+        let first = f.frames.len() - jobs.len();
+        for (frame, parts) in f.frames[first..].iter_mut().zip(encoded) {
+            frame.parts = parts?;
+        }
+        if let Some(j) = newest {
+            last = Some(pictures.swap_remove(j));
+        }
     }
     // Every step shows the frame of the last drawn step at or before it (step 0 is drawn).
     let mut next = 0;
@@ -162,72 +228,111 @@ pub fn frames(steps: &[Step], mut draw: impl FnMut(usize) -> Result<crate::draw:
 }
 
 /// The rectangles (x, y, width, height) where `new` differs from `old` (RGBA, `width` pixels a
-/// row): runs of changed rows (joined across gaps of a few rows), each as wide as its changes.
+/// row): runs of changed rows (joined across gaps of a few rows), each cut across into the
+/// runs of changed columns (joined across gaps narrower than [`COLUMN_GAP`]), so that a change
+/// in the story and one in the picture beside it are stored as two small parts, not one wide.
 fn changed_bands(old: &[u8], new: &[u8], width: u32) -> Vec<(u32, u32, u32, u32)> {
-    const GAP: u32 = 8;
+    const GAP: usize = 8;
     let stride = width as usize * 4;
-    let mut bands: Vec<(u32, u32, u32, u32)> = Vec::new(); // x0, y0, x1, y1, inclusive
-    for (y, (a, b)) in old.chunks_exact(stride).zip(new.chunks_exact(stride)).enumerate() {
+    let rows: Vec<(&[u8], &[u8])> = old.chunks_exact(stride).zip(new.chunks_exact(stride)).collect();
+    let mut runs: Vec<(usize, usize)> = Vec::new(); // first and last row, inclusive
+    for (y, (a, b)) in rows.iter().enumerate() {
         if a == b {
             continue;
         }
-        let differs = |(p, q): (&[u8], &[u8])| p != q;
-        let first = a.chunks_exact(4).zip(b.chunks_exact(4)).position(differs).unwrap_or(0) as u32;
-        let last = a.chunks_exact(4).zip(b.chunks_exact(4)).rposition(differs).unwrap_or(0) as u32;
-        let y = y as u32;
-        match bands.last_mut() {
-            Some(band) if y <= band.3 + GAP => {
-                band.0 = band.0.min(first);
-                band.2 = band.2.max(last);
-                band.3 = y;
-            }
-            _ => bands.push((first, y, last, y)),
+        match runs.last_mut() {
+            Some(run) if y <= run.1 + GAP => run.1 = y,
+            _ => runs.push((y, y)),
         }
     }
-    bands.into_iter().map(|(x0, y0, x1, y1)| (x0, y0, x1 - x0 + 1, y1 - y0 + 1)).collect()
+    let mut out = Vec::new();
+    let mut changed = vec![false; width as usize];
+    for (y0, y1) in runs {
+        changed.fill(false);
+        for (a, b) in &rows[y0..=y1] {
+            for (x, (p, q)) in a.chunks_exact(4).zip(b.chunks_exact(4)).enumerate() {
+                changed[x] |= p != q;
+            }
+        }
+        let mut x = 0;
+        while x < changed.len() {
+            if !changed[x] {
+                x += 1;
+                continue;
+            }
+            let x0 = x;
+            let mut x1 = x;
+            while x < changed.len() && x <= x1 + COLUMN_GAP {
+                if changed[x] {
+                    x1 = x;
+                }
+                x += 1;
+            }
+            out.push((x0 as u32, y0 as u32, (x1 - x0 + 1) as u32, (y1 - y0 + 1) as u32));
+            x = x1 + 1;
+        }
+    }
+    out
 }
+
+/// Changed columns this close are stored in one part (a part's PNG costs some 100 bytes).
+const COLUMN_GAP: usize = 48;
 
 /// The rectangle `(x, y, w, h)` of an RGBA picture `width` pixels wide as a small PNG of the
 /// same pixels: indexed colour when it has at most 256 colours (flat fills and grey text),
 /// else 8-bit RGB. (A figure's canvas is opaque, so its premultiplied pixels are the plain ones.)
 pub fn compact_png(rgba: &[u8], width: u32, (x, y, w, h): (u32, u32, u32, u32)) -> Result<Vec<u8>> {
     let stride = width as usize * 4;
-    let rows = || {
-        rgba.chunks_exact(stride).skip(y as usize).take(h as usize).flat_map(move |row| {
-            row[x as usize * 4..(x + w) as usize * 4].chunks_exact(4).map(|p| [p[0], p[1], p[2]])
-        })
-    };
+    // The rectangle's rows, each its pixels' RGBA (plain loops: an iterator of iterators was a
+    // tenth of a page's time).
+    let rows = rgba.chunks_exact(stride).skip(y as usize).take(h as usize).map(|row| &row[x as usize * 4..(x + w) as usize * 4]);
     let mut index: HashMap<[u8; 3], u8> = HashMap::new();
     let mut palette: Vec<u8> = Vec::new();
     let mut indices = Vec::with_capacity((w * h) as usize);
     let mut run: Option<([u8; 3], u8)> = None; // the colour before: most pixels repeat it
-    for c in rows() {
-        let k = match (run, index.get(&c)) {
-            (Some((rc, rk)), _) if rc == c => rk,
-            (_, Some(&k)) => k,
-            (_, None) if index.len() < 256 => {
-                let k = index.len() as u8;
-                index.insert(c, k);
-                palette.extend_from_slice(&c);
-                k
-            }
-            (_, None) => {
-                palette.clear();
-                break;
-            }
-        };
-        run = Some((c, k));
-        indices.push(k);
+    'rows: for row in rows.clone() {
+        for p in row.chunks_exact(4) {
+            let c = [p[0], p[1], p[2]];
+            let k = match run {
+                Some((rc, rk)) if rc == c => rk,
+                _ => match index.get(&c) {
+                    Some(&k) => k,
+                    None if index.len() < 256 => {
+                        let k = index.len() as u8;
+                        index.insert(c, k);
+                        palette.extend_from_slice(&c);
+                        k
+                    }
+                    None => {
+                        palette.clear();
+                        break 'rows;
+                    }
+                },
+            };
+            run = Some((c, k));
+            indices.push(k);
+        }
     }
     let mut out = Vec::new();
     let mut enc = png::Encoder::new(&mut out, w, h);
     enc.set_depth(png::BitDepth::Eight);
+    // zlib level 3: a page 3 % larger than at the default 6, its deflating a third faster
+    // (fdeflate was twice as large). Indexed pixels are not filtered: a filter predicts a
+    // colour's value, which means nothing for a palette index.
+    enc.set_deflate_compression(png::DeflateCompression::Level(3));
     let data = if palette.is_empty() {
         enc.set_color(png::ColorType::Rgb);
-        rows().flatten().collect()
+        let mut rgb = Vec::with_capacity((w * h * 3) as usize);
+        for row in rows {
+            for p in row.chunks_exact(4) {
+                rgb.extend_from_slice(&p[..3]);
+            }
+        }
+        rgb
     } else {
         enc.set_color(png::ColorType::Indexed);
         enc.set_palette(palette);
+        enc.set_filter(png::Filter::NoFilter);
         indices
     };
     let mut writer = enc.write_header().context("cannot encode a frame")?;

@@ -17,7 +17,14 @@ pub struct Canvas {
     pixmap: Pixmap,
     /// Every piece of text drawn, with its box: what the label test reads back.
     labels: Vec<Label>,
+    /// Every straight stroke at least [`MARKED_WIDTH`] wide (an edge, an axis, an arrow's
+    /// shaft), as its two ends: what the label test checks text against.
+    strokes: Vec<((f32, f32), (f32, f32))>,
 }
+
+/// The narrowest stroke the label test keeps text off: thinner ones (grid rules, dashed guides)
+/// may run under a label's box.
+pub const MARKED_WIDTH: f32 = 2.0;
 
 /// A piece of text drawn on the canvas and the box it takes (a boxed label's white box).
 #[derive(Debug, Clone, PartialEq)]
@@ -48,7 +55,7 @@ impl Canvas {
     pub fn new(width: u32, height: u32) -> Canvas {
         let mut pixmap = Pixmap::new(width.max(1), height.max(1)).expect("a non-empty pixmap");
         pixmap.fill(WHITE.skia());
-        Canvas { pixmap, labels: Vec::new() }
+        Canvas { pixmap, labels: Vec::new(), strokes: Vec::new() }
     }
 
     /// The width in pixels.
@@ -64,6 +71,11 @@ impl Canvas {
     /// The pixels, RGBA row by row (to tell two pictures apart without encoding them).
     pub fn data(&self) -> &[u8] {
         self.pixmap.data()
+    }
+
+    /// The pixels, RGBA row by row, taken out of the canvas.
+    pub fn into_data(self) -> Vec<u8> {
+        self.pixmap.take()
     }
 
     /// The colour of pixel (x, y) (white outside the canvas).
@@ -89,7 +101,19 @@ impl Canvas {
 
     /// An open polyline, solid or dashed.
     pub fn polyline(&mut self, points: &[(f32, f32)], colour: Rgb, width: f32, dash: Option<f32>) {
+        self.mark_strokes(points, false, width);
         self.stroke_path(path(points, false), colour, width, dash);
+    }
+
+    /// Records the segments through `points` (closed if asked) of a stroke `width` wide.
+    fn mark_strokes(&mut self, points: &[(f32, f32)], close: bool, width: f32) {
+        if width < MARKED_WIDTH || points.len() < 2 {
+            return;
+        }
+        self.strokes.extend(points.windows(2).map(|w| (w[0], w[1])));
+        if close && points.len() > 2 {
+            self.strokes.push((points[points.len() - 1], points[0]));
+        }
     }
 
     /// An arrow from `a` to `b`, its head at `b` (`head` pixels long).
@@ -130,6 +154,7 @@ impl Canvas {
 
     /// A polygon's outline.
     pub fn stroke_polygon(&mut self, points: &[(f32, f32)], colour: Rgb, width: f32, dash: Option<f32>) {
+        self.mark_strokes(points, true, width);
         self.stroke_path(path(points, true), colour, width, dash);
     }
 
@@ -248,29 +273,33 @@ impl Canvas {
     }
 
     /// A boxed label beside the point `at`: the first of a ring of places round it (right,
-    /// above, left, below and between, near then farther) whose box stays inside `area` and
-    /// overlaps no text drawn so far; the nearest place when none is free. Returns its box.
+    /// above, left, below and between, near then farther) whose box stays inside `area`,
+    /// overlaps no text drawn so far and lies across no line; the nearest place when none is
+    /// free. Returns its box.
     pub fn label_near(&mut self, s: &str, at: (f32, f32), style: Style, area: &Bounds) -> Bounds {
-        let mut places = Vec::new();
-        for r in [22.0f32, 36.0, 54.0, 76.0] {
-            for k in 0..8 {
-                let a = (k as f32 * 45.0 - 45.0).to_radians();
-                let (dx, dy) = (a.cos(), -a.sin());
-                let align = if dx > 0.3 {
-                    Align::Left
-                } else if dx < -0.3 {
-                    Align::Right
-                } else {
-                    Align::Centre
-                };
-                places.push((at.0 + r * dx, at.1 + r * dy * 0.9, align));
-            }
-        }
-        let taken: Vec<Bounds> = self.labels.iter().map(|l| l.bounds).collect();
+        let places = ring(at);
+        self.label_clear(s, at, &places, style, area)
+    }
+
+    /// A boxed label at the first of `places` whose box stays inside `area`, clear of the
+    /// point `at` it names, of every text drawn so far and of every line at least
+    /// [`MARKED_WIDTH`] wide; the first place when none is. Returns its box.
+    pub fn label_clear(
+        &mut self,
+        s: &str,
+        at: (f32, f32),
+        places: &[(f32, f32, Align)],
+        style: Style,
+        area: &Bounds,
+    ) -> Bounds {
         let mark = Bounds::around(at, 8.0);
         let free = |p: &(f32, f32, Align)| {
             let b = label_bounds(s, p.0, p.1, p.2, style);
-            b.within(area) && !b.overlaps(&mark) && !taken.iter().any(|t| t.overlaps(&b))
+            let inner = b.grow(-2.0);
+            b.within(area)
+                && !b.overlaps(&mark)
+                && !self.labels.iter().any(|t| t.bounds.overlaps(&b))
+                && !self.strokes.iter().any(|l| segment_crosses(l.0, l.1, &inner))
         };
         let p = places.iter().copied().find(free).unwrap_or(places[0]);
         self.label_boxed(s, p.0, p.1, p.2, style)
@@ -306,10 +335,54 @@ impl Canvas {
         out
     }
 
+    /// The labels that lie across a stroke at least [`MARKED_WIDTH`] wide, drawn before or
+    /// after them (an edge under a label's white box, or a line through its letters), one line
+    /// each. Text in a box a stroke only touches (by less than two pixels) does not count.
+    pub fn line_problems(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for l in &self.labels {
+            let b = l.bounds.grow(-2.0);
+            if let Some(s) = self.strokes.iter().find(|s| segment_crosses(s.0, s.1, &b)) {
+                out.push(format!("{:?} {:?} lies across a line from {:?} to {:?}", l.text, l.bounds, s.0, s.1));
+            }
+        }
+        out
+    }
+
     /// The figure as PNG bytes.
     pub fn png(&self) -> Result<Vec<u8>> {
         self.pixmap.encode_png().context("cannot encode the PNG")
     }
+}
+
+/// A ring of places for a label round the point `at`: right, above, left, below and between,
+/// near then farther (anchor and alignment).
+pub fn ring(at: (f32, f32)) -> Vec<(f32, f32, Align)> {
+    let mut places = Vec::new();
+    for r in [22.0f32, 36.0, 54.0, 76.0, 100.0] {
+        for k in 0..8 {
+            let a = (k as f32 * 45.0 - 45.0).to_radians();
+            let (dx, dy) = (a.cos(), -a.sin());
+            let align = if dx > 0.3 {
+                Align::Left
+            } else if dx < -0.3 {
+                Align::Right
+            } else {
+                Align::Centre
+            };
+            places.push((at.0 + r * dx, at.1 + r * dy * 0.9, align));
+        }
+    }
+    places
+}
+
+/// Whether the segment `a`–`b` passes through the inside of box `within`.
+fn segment_crosses(a: (f32, f32), b: (f32, f32), within: &Bounds) -> bool {
+    if within.x1 <= within.x0 || within.y1 <= within.y0 {
+        return false;
+    }
+    crate::draw::view::clip_segment(a, b, (within.x0, within.y0, within.x1, within.y1))
+        .is_some_and(|(p, q)| (p.0 - q.0).abs() + (p.1 - q.1).abs() > 0.5)
 }
 
 /// The white box [`Canvas::label_boxed`] draws under `s` centred vertically on `y`.

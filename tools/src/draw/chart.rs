@@ -145,6 +145,11 @@ pub struct Chart {
 }
 
 impl Chart {
+    /// A chart whose plot area is (left, top, width, height).
+    pub fn new((left, top, width, height): (f32, f32, f32, f32), x: Axis, y: Axis) -> Chart {
+        Chart { left, top, width, height, x, y }
+    }
+
     /// The pixel of the point (x, y); `None` where an axis cannot show it.
     pub fn map(&self, x: f64, y: f64) -> Option<(f32, f32)> {
         let fx = self.x.fraction(x)?;

@@ -39,3 +39,8 @@ pub fn section(source: &str) -> String {
         _ => s.to_string(),
     }
 }
+
+/// A note in muted text `size` pixels high, its baseline at `y`.
+pub fn note(canvas: &mut Canvas, s: &str, (x, y): (f32, f32), align: Align, size: f32) {
+    canvas.text(s, x, y, align, Style::new(size, MUTED));
+}

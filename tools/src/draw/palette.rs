@@ -48,28 +48,38 @@ pub const MUTED: Rgb = Rgb(95, 95, 95);
 /// Grid lines and cell borders.
 pub const RULE: Rgb = Rgb(200, 200, 200);
 
+/// The series colours, in order: Okabe and Ito's seven hues (blue, vermillion, bluish green,
+/// orange, reddish purple, sky blue, yellow), then a mid grey. The one table of them: the
+/// names below are its entries.
+pub const SERIES: [Rgb; 8] = [
+    Rgb(0, 114, 178),
+    Rgb(213, 94, 0),
+    Rgb(0, 158, 115),
+    Rgb(230, 159, 0),
+    Rgb(204, 121, 167),
+    Rgb(86, 180, 233),
+    Rgb(240, 228, 66),
+    Rgb(127, 127, 127),
+];
 /// Okabe–Ito's blue.
-pub const BLUE: Rgb = Rgb(0, 114, 178);
+pub const BLUE: Rgb = SERIES[0];
 /// Okabe–Ito's vermillion.
-pub const VERMILLION: Rgb = Rgb(213, 94, 0);
+pub const VERMILLION: Rgb = SERIES[1];
 /// Okabe–Ito's bluish green.
-pub const GREEN: Rgb = Rgb(0, 158, 115);
+pub const GREEN: Rgb = SERIES[2];
 /// Okabe–Ito's orange.
-pub const ORANGE: Rgb = Rgb(230, 159, 0);
+pub const ORANGE: Rgb = SERIES[3];
 /// Okabe–Ito's reddish purple.
-pub const PURPLE: Rgb = Rgb(204, 121, 167);
+pub const PURPLE: Rgb = SERIES[4];
 /// Okabe–Ito's sky blue.
-pub const SKY: Rgb = Rgb(86, 180, 233);
+pub const SKY: Rgb = SERIES[5];
 /// Okabe–Ito's yellow.
-pub const YELLOW: Rgb = Rgb(240, 228, 66);
+pub const YELLOW: Rgb = SERIES[6];
 /// A mid grey, the eighth series colour.
-pub const GREY: Rgb = Rgb(127, 127, 127);
+pub const GREY: Rgb = SERIES[7];
 
 /// A highlight: replaced cells, the current step, a construction line.
 pub const ACCENT: Rgb = VERMILLION;
-
-/// The series colours, in order: Okabe–Ito's seven hues, then grey.
-pub const SERIES: [Rgb; 8] = [BLUE, VERMILLION, GREEN, ORANGE, PURPLE, SKY, YELLOW, GREY];
 
 /// The `i`-th series colour (cycling).
 pub fn series(i: usize) -> Rgb {

@@ -88,6 +88,23 @@ pub fn best(
         .map(|(_, i)| i)
 }
 
+/// The places for a label beside the segment `a`–`b`, in order of preference: above, below,
+/// right and left of its middle, then of points nearer its ends (anchor and alignment).
+pub fn beside_segment(a: (f32, f32), b: (f32, f32)) -> Vec<(f32, f32, super::Align)> {
+    use super::Align;
+    let mut places = Vec::new();
+    for t in [0.5, 0.35, 0.65, 0.2, 0.8] {
+        let p = (a.0 + (b.0 - a.0) * t, a.1 + (b.1 - a.1) * t);
+        places.extend([
+            (p.0, p.1 - 20.0, Align::Centre),
+            (p.0, p.1 + 20.0, Align::Centre),
+            (p.0 + 14.0, p.1, Align::Left),
+            (p.0 - 14.0, p.1, Align::Right),
+        ]);
+    }
+    places
+}
+
 /// Points every `step` pixels along the part of the segment `a`–`b` inside `within` (the
 /// area labels are placed in), both ends of that part included: a line's marks for a cost (how
 /// much of it a label would hide) or, as small boxes, for `taken`. Clipping first keeps the

@@ -9,9 +9,12 @@
 //! Rejected: sub-pixel glyph positioning (fontdue would need a bitmap per fractional offset,
 //! and the gain is invisible at slide sizes).
 
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::rc::Rc;
 use std::sync::OnceLock;
 
-use fontdue::{Font, FontSettings};
+use fontdue::{Font, FontSettings, Metrics};
 use tiny_skia::Pixmap;
 
 use super::palette::Rgb;
@@ -20,7 +23,7 @@ static REGULAR: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 static BOLD: &[u8] = include_bytes!("../../assets/DejaVuSans-Bold.ttf");
 
 /// The face to draw in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Weight {
     /// DejaVu Sans.
     Regular,
@@ -120,6 +123,23 @@ pub fn cut(s: &str, style: Style, room: f32) -> String {
     out + "…"
 }
 
+/// `s` broken at spaces into lines at most `room` pixels wide in `style` (a word wider than
+/// `room` stands on a line of its own).
+pub fn wrap(s: &str, style: Style, room: f32) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for word in s.split(' ') {
+        let candidate = if line.is_empty() { word.to_string() } else { format!("{line} {word}") };
+        if !line.is_empty() && width(&candidate, style) > room {
+            lines.push(std::mem::replace(&mut line, word.to_string()));
+        } else {
+            line = candidate;
+        }
+    }
+    lines.push(line);
+    lines
+}
+
 /// The height of a capital letter above the baseline, in pixels (to centre text vertically).
 pub fn cap_height(style: Style) -> f32 {
     let m = font(style.weight).metrics('H', style.size);
@@ -141,13 +161,32 @@ pub fn draw(pixmap: &mut Pixmap, s: &str, x: f32, y: f32, align: Align, style: S
         if let Some(p) = prev {
             pen += f.horizontal_kern(p, c, style.size).unwrap_or(0.0);
         }
-        let (m, coverage) = f.rasterize(c, style.size);
+        let (m, coverage) = &*glyph(style.weight, c, style.size);
         let left = pen.round() as i32 + m.xmin;
         let top = baseline - m.ymin - m.height as i32;
-        blend(pixmap, left, top, m.width, m.height, &coverage, style.colour);
+        blend(pixmap, left, top, m.width, m.height, coverage, style.colour);
         pen += m.advance_width;
         prev = Some(c);
     }
+}
+
+/// The most glyphs [`glyph`] keeps per thread (a figure uses a few hundred).
+const GLYPHS_KEPT: usize = 4096;
+
+/// A glyph's metrics and coverage bitmap at `size`, rasterised once per thread: a step-through
+/// page draws the same text on every frame, and rasterising was most of a frame's time.
+fn glyph(weight: Weight, c: char, size: f32) -> Rc<(Metrics, Vec<u8>)> {
+    thread_local! {
+        static CACHE: RefCell<HashMap<(Weight, char, u32), Rc<(Metrics, Vec<u8>)>>> =
+            RefCell::new(HashMap::new());
+    }
+    CACHE.with_borrow_mut(|cache| {
+        if cache.len() >= GLYPHS_KEPT {
+            cache.clear();
+        }
+        let key = (weight, c, size.to_bits());
+        Rc::clone(cache.entry(key).or_insert_with(|| Rc::new(font(weight).rasterize(c, size))))
+    })
 }
 
 /// Blends a coverage bitmap (`w` × `h`, row-major) in `colour` over the pixmap at (`left`, `top`).

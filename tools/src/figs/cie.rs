@@ -345,15 +345,12 @@ pub fn dominance(c: &mut Canvas) {
 pub fn matching(c: &mut Canvas) {
     let rows = chiaro::colour::cie::cmf::table();
     let top = rows.iter().map(|r| r.xyz.max_element()).fold(0.0, f64::max);
-    let chart = Chart {
-        left: 170.0,
-        top: TOP + 60.0,
-        width: 1330.0,
-        height: 640.0,
-        x: Axis::linear(360.0, 830.0, "wavelength λ (nm)")
-            .with_ticks((0..=9).map(|k| 380.0 + 50.0 * k as f64).collect()),
-        y: Axis::linear(0.0, (top * 1.1 * 10.0).ceil() / 10.0, "tristimulus value of unit power"),
-    };
+    let ticks = (0..=9).map(|k| 380.0 + 50.0 * k as f64).collect();
+    let chart = Chart::new(
+        (170.0, TOP + 60.0, 1330.0, 640.0),
+        Axis::linear(360.0, 830.0, "wavelength λ (nm)").with_ticks(ticks),
+        Axis::linear(0.0, (top * 1.1 * 10.0).ceil() / 10.0, "tristimulus value of unit power"),
+    );
     chart.axes(c);
     let names = ["x̄(λ)", "ȳ(λ)", "z̄(λ)"];
     let mut entries = Vec::new();

@@ -10,6 +10,7 @@ use chiaro::trace::NoTrace;
 
 use crate::draw::frame::{LABEL, SMALL, TOP};
 use crate::draw::palette::{INK, MUTED, Rgb, WHITE};
+use crate::draw::place::Bounds;
 use crate::draw::text::{Style, Weight};
 use crate::draw::{Align, Canvas};
 
@@ -37,7 +38,9 @@ fn scale(a: Pt, k: f32) -> Pt {
     (a.0 * k, a.1 * k)
 }
 
-/// A label placed beside a point, away from `from` (the solid's centre), on a white box.
+/// A label placed beside a point, away from `from` (the solid's centre), on a white box; or,
+/// when that box would lie across an edge or another label, the nearest place round the point
+/// that does not.
 fn label_away(c: &mut Canvas, s: &str, at: Pt, from: Pt, gap: f32, style: Style) {
     let (dx, dy) = (at.0 - from.0, at.1 - from.1);
     let len = (dx * dx + dy * dy).sqrt().max(1e-3);
@@ -49,8 +52,20 @@ fn label_away(c: &mut Canvas, s: &str, at: Pt, from: Pt, gap: f32, style: Style)
     } else {
         Align::Centre
     };
-    let p = (at.0 + ux * gap, at.1 + uy * gap * 1.1);
-    c.label_boxed(s, p.0, p.1, align, style);
+    // Away from the centre, farther and farther, then round the point.
+    let mut places: Vec<(f32, f32, Align)> =
+        [1.0, 1.6, 2.2].iter().map(|k| (at.0 + ux * gap * k, at.1 + uy * gap * 1.1 * k, align)).collect();
+    places.extend(crate::draw::canvas::ring(at));
+    let area = Bounds::new(0.0, TOP, c.width() as f32, c.height() as f32 - 60.0);
+    let b = c.label_clear(s, at, &places, style, &area);
+    // A label pushed out to a clear place keeps a thin leader to its point.
+    let near = (at.0.clamp(b.x0, b.x1), at.1.clamp(b.y0, b.y1));
+    let (lx, ly) = (near.0 - at.0, near.1 - at.1);
+    let far = (lx * lx + ly * ly).sqrt();
+    if far > gap + 4.0 {
+        let from = (at.0 + lx / far * 14.0, at.1 + ly / far * 14.0);
+        c.line(from, near, MUTED, 1.5);
+    }
 }
 
 /// Which cube: the additive RGB one, black at the origin, or the subtractive CMY one, white there.
@@ -173,7 +188,10 @@ pub fn cube(c: &mut Canvas, which: Cube) {
         Cube::Rgb => "additive: black at the origin, the greys on the diagonal to white",
         Cube::Cmy => "subtractive: white at the origin; (C, M, Y) = (1, 1, 1) − (R, G, B)",
     };
-    c.label_boxed("greys", grey_at.0 + 18.0, grey_at.1 + 30.0, Align::Left, Style::new(SMALL, INK));
+    let mut places = vec![(grey_at.0 + 18.0, grey_at.1 + 30.0, Align::Left)];
+    places.extend(crate::draw::canvas::ring(grey_at));
+    let area = Bounds::new(0.0, TOP, c.width() as f32, c.height() as f32 - 60.0);
+    c.label_clear("greys", grey_at, &places, Style::new(SMALL, INK), &area);
     c.text(note, c.width() as f32 / 2.0, c.height() as f32 - 40.0, Align::Centre, Style::new(LABEL, MUTED));
 }
 
@@ -296,7 +314,10 @@ pub fn hsv_section(c: &mut Canvas) {
     let tone = (axis_x + width * 0.3, top + height * 0.6);
     c.disc(tone, 10.0, WHITE);
     c.circle(tone, 10.0, INK, 3.0);
-    c.label_boxed("tones: add both", tone.0, tone.1 + 44.0, Align::Centre, bold);
+    // Named left of the axis, clear of both arrows and the edges, with a thin leader to it.
+    let named = (axis_x - 30.0, tone.1);
+    c.line((named.0 + 6.0, named.1), (tone.0 - 12.0, tone.1), INK, 1.5);
+    c.label_boxed("tones: add both", named.0, named.1, Align::Right, bold);
     c.text(
         "a cross-section of the HSV hexcone at H = 0° (red)",
         c.width() as f32 / 2.0,

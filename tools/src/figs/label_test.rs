@@ -43,6 +43,38 @@ fn no_built_in_figure_has_a_label_off_the_canvas_or_over_another() {
     assert!(all.is_empty(), "{}", all.join("\n"));
 }
 
+/// The built-in figures whose text is kept off their lines (the others still put some labels
+/// over a curve or an outline on purpose or by an open defect; see the report of issue 19).
+const CLEAR_OF_LINES: &[&str] = &[
+    "colour-rgb-cube.png",
+    "colour-cmy-cube.png",
+    "colour-hsv-tints-shades-tones.png",
+    "hidden-zbuffer-one-ray.png",
+];
+
+#[test]
+fn no_label_of_these_built_in_figures_lies_across_a_line() {
+    let mut all = Vec::new();
+    let figures = builtin();
+    for file in CLEAR_OF_LINES {
+        let f = figures.iter().find(|f| f.file == *file).expect("a built-in figure");
+        all.extend(f.render().line_problems().into_iter().map(|p| format!("{}: {p}", f.file)));
+    }
+    assert!(all.is_empty(), "{}", all.join("\n"));
+}
+
+#[test]
+fn a_label_across_a_line_is_found() {
+    let mut c = Canvas::new(200, 100);
+    c.line((100.0, 0.0), (100.0, 100.0), crate::draw::palette::INK, 3.0);
+    let style = crate::draw::text::Style::new(20.0, crate::draw::palette::INK);
+    c.label_boxed("across", 100.0, 50.0, crate::draw::Align::Centre, style);
+    c.label_boxed("beside", 20.0, 50.0, crate::draw::Align::Left, style);
+    let found = c.line_problems();
+    assert_eq!(found.len(), 1, "{found:?}");
+    assert!(found[0].starts_with("\"across\""), "{found:?}");
+}
+
 /// Draws `case` whole and at a few of its steps; the problems found.
 fn drawn_problems(what: &str, case: &Case) -> Vec<String> {
     let mut all = Vec::new();

@@ -120,15 +120,12 @@ pub fn lambert_curve() -> Vec<(f64, f64)> {
 /// Diffuse reflection on its own: Lambert's cos θ, and a sphere lit by a point source beside
 /// one lit by a distributed source of the same total intensity.
 pub fn lambert(c: &mut Canvas) {
-    let chart = Chart {
-        left: 130.0,
-        top: TOP + 60.0,
-        width: 560.0,
-        height: 520.0,
-        x: Axis::linear(0.0, 90.0, "angle θ between N and L (degrees)")
-            .with_ticks((0..=6).map(|k| 15.0 * k as f64).collect()),
-        y: Axis::linear(0.0, 1.0, "I / (kd·Ip)"),
-    };
+    let ticks = (0..=6).map(|k| 15.0 * k as f64).collect();
+    let chart = Chart::new(
+        (130.0, TOP + 60.0, 560.0, 520.0),
+        Axis::linear(0.0, 90.0, "angle θ between N and L (degrees)").with_ticks(ticks),
+        Axis::linear(0.0, 1.0, "I / (kd·Ip)"),
+    );
     chart.axes(c);
     chart.line(c, &lambert_curve(), series(0), 5.0, None);
     if let Some(p) = chart.map(60.0, 0.5) {

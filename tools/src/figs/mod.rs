@@ -16,6 +16,7 @@ pub mod light_terms;
 pub mod lit_sphere;
 pub mod motion_case;
 pub mod painter;
+pub mod section;
 pub mod shade;
 pub mod solids;
 pub mod warn_geometry;
@@ -23,6 +24,7 @@ pub mod warnock;
 pub mod warnock_relations;
 pub mod yiq;
 pub mod zbuffer;
+pub mod zbuffer_ray;
 
 #[cfg(test)]
 mod label_test;
@@ -206,6 +208,13 @@ pub fn builtin() -> Vec<Figure> {
             section: "Halftone Shading (2×2 and 3×3 pixel patterns; compared with ordered dither and error diffusion)",
             caption: "The same 96×6 grey ramp through the notes' 2×2 and 3×3 pixel patterns (the image grows 2× and 3×), Bayer's ordered dither of 2×2, 4×4 and 8×8, and Floyd–Steinberg error diffusion, drawn at the same width (a pixel on is white, off a black printed dot); the eye's average, modelled by a Gaussian blur, is compared with the input's at the right.",
             draw: halftone::ramp,
+        },
+        Figure {
+            file: "hidden-zbuffer-one-ray.png",
+            title: "The z-buffer along one projection ray",
+            section: "Depth Buffer (Z-Buffer), Example (surfaces S1, S2, S3 along the projection from (x, y))",
+            caption: "Three surfaces over one pixel, run through the z-buffer in the order S3, S1, S2. Seen from the side along the pixel's row, its projection ray meets S1 first, then S2, then S3; the depth test stores S3 into the empty buffer, replaces it by the nearer S1, and leaves S1 when S2 proves to lie behind it. S1 has the smallest depth at that position, so it is the visible surface: the frame buffer and the depth buffer after all three surfaces show it.",
+            draw: zbuffer_ray::draw,
         },
         Figure {
             file: "hidden-warnock-four-relations.png",
@@ -460,7 +469,7 @@ pub fn draw_trace(case: &Case, steps: &[Step], step: Option<usize>, level: Optio
             let scene =
                 chiaro::scene::Scene::from_spec(&w.scene).map_err(|e| anyhow::anyhow!("scene: {e}"))?;
             frame::title(&mut c, &warnock::title(step), &frame::section(&w.source));
-            warnock::draw(&mut c, &scene, shown, level)?
+            warnock::draw(&mut c, &scene, shown, level, step.is_some())?
         }
         Case::GouraudSpan(g) => shade::draw_gouraud_span(&mut c, g, shown, step)?,
         Case::PhongEdge(p) => shade::draw_phong_edge(&mut c, p, shown, step)?,

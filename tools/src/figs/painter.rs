@@ -26,7 +26,7 @@ use crate::draw::palette::{ACCENT, INK, MUTED, RULE, WHITE};
 use crate::draw::place::{self, Bounds};
 use crate::draw::text::Style;
 use crate::draw::{Align, Canvas};
-use crate::figs::num;
+use crate::figs::{num, section};
 use crate::figs::zbuffer::polygon_colour;
 
 /// A segment on the screen: its two ends.
@@ -164,8 +164,11 @@ pub fn story(steps: &[Step], tests: bool) -> Story {
     s
 }
 
-/// The most lines of the story that fit beside the picture.
-const LINES: usize = 32;
+/// The most lines of the story that fit beside the picture, above the side view.
+const LINES: usize = 17;
+
+/// Where the side view goes: under the story (x, y, width, height of its plot).
+const SECTION: (f32, f32, f32, f32) = (1010.0, 700.0, 550.0, 215.0);
 
 /// The picture's grid: the viewport's pixels as cells, as large as fit left of the story.
 pub fn grid(w: u32, h: u32) -> Grid {
@@ -228,16 +231,7 @@ fn line_label_at(
     taken: &[Bounds],
     outlines: &[(f32, f32)],
 ) -> Option<(f32, f32, Align)> {
-    let mut places = Vec::new();
-    for t in [0.5, 0.35, 0.65, 0.2, 0.8] {
-        let p = (pa.0 + (pb.0 - pa.0) * t, pa.1 + (pb.1 - pa.1) * t);
-        places.extend([
-            (p.0, p.1 - 20.0, Align::Centre),
-            (p.0, p.1 + 20.0, Align::Centre),
-            (p.0 + 14.0, p.1, Align::Left),
-            (p.0 - 14.0, p.1, Align::Right),
-        ]);
-    }
+    let places = place::beside_segment(pa, pb);
     let boxes: Vec<Bounds> = places.iter().map(|p| label_bounds(text, p.0, p.1, p.2, style)).collect();
     let area = g.bounds();
     let hidden = |b: &Bounds| {
@@ -409,6 +403,13 @@ fn split_lines(s: &Story) -> Vec<(Segment, Vec<&str>)> {
     drawn
 }
 
+/// A small arrow at the right of `g`'s row `row`: the row the side view cuts along.
+pub fn row_marker(c: &mut Canvas, g: &Grid, row: u32) {
+    let (_, cy) = g.centre(0, row as usize);
+    let x = (g.x + g.width() as i32) as f32 + 4.0;
+    c.fill_polygon(&[(x, cy), (x + 14.0, cy - 8.0), (x + 14.0, cy + 8.0)], INK);
+}
+
 /// Draws the picture and the story of `case`'s trace `steps`.
 pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usize>) -> Result<()> {
     let Sorted { scene, s, order, painted, owner } = sorted(case, steps)?;
@@ -435,6 +436,26 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
             c.stroke_polygon(&pts, MUTED, 1.5, Some(8.0));
         }
     }
+    // While stepping, the pair being tested: P's outline solid, Q's dashed, both in the accent.
+    let pair = match steps.last() {
+        Some(Step::Painter(PainterStep::Test { p, q, .. } | PainterStep::Reversed { p, q, .. })) if step.is_some() => {
+            Some((p.clone(), q.clone()))
+        }
+        _ => None,
+    };
+    if let Some((p, q)) = &pair {
+        for (name, dash) in [(p, None), (q, Some(12.0))] {
+            let outline = order
+                .iter()
+                .find(|piece| piece.name == *name)
+                .map(|piece| &piece.vertices)
+                .or_else(|| scene.polygons.iter().find(|poly| poly.id == *name).map(|poly| &poly.vertices));
+            if let Some(vs) = outline {
+                let pts: Vec<(f32, f32)> = vs.iter().map(|v| at(&g, v.x, v.y)).collect();
+                c.stroke_polygon(&pts, ACCENT, 5.0, dash);
+            }
+        }
+    }
     // The splitting lines, across the polygon cut, and their labels.
     let drawn = split_lines(&s);
     let lay = layout(&g, &order[..], &owner, painted, &drawn);
@@ -458,7 +479,7 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
         c.text_mid(&piece.name, nx, ny, Align::Centre, NAME);
     }
 
-    // The story.
+    // The story (its start: a step-through page lists every step beside the figure).
     let (sx, mut sy) = (930.0, TOP + 40.0);
     c.text("the sort, step by step", sx, sy, Align::Left, Style::new(SMALL, INK).bold());
     sy += 10.0;
@@ -470,14 +491,14 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
     }
     if s.lines.len() > shown {
         sy += 26.0;
-        c.text(
-            &format!("… {} more", s.lines.len() - shown),
-            sx,
-            sy,
-            Align::Left,
-            Style::new(SMALL - 5.0, MUTED),
-        );
+        let more = format!("… {} more", s.lines.len() - shown);
+        c.text(&more, sx, sy, Align::Left, Style::new(SMALL - 5.0, MUTED));
     }
+
+    // The side view: the planes that tests (d) and (e) compare, along the busiest row.
+    let row = section::busiest_row(&scene);
+    section::draw(c, &scene, row, SECTION, &section::Extras::default());
+    row_marker(c, &g, row);
 
     // The legend, under the picture.
     let mut entries: Vec<Entry> = scene
@@ -495,6 +516,10 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
     }
     if painted < order.len() {
         keys.push(Entry::new(MUTED, Swatch::Dashed, "a piece not painted yet"));
+    }
+    if let Some((p, q)) = &pair {
+        keys.push(Entry::new(ACCENT, Swatch::Line, format!("being tested: P = {p}")));
+        keys.push(Entry::new(ACCENT, Swatch::Dashed, format!("and Q = {q}")));
     }
     let size = SMALL - 8.0;
     let top = g.y as f32 + g.height() as f32 + 46.0;

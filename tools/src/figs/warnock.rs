@@ -15,7 +15,7 @@ use chiaro::trace::{Decision, Relation, Step, WarnockStep};
 
 use crate::draw::canvas::{label_bounds, text_mid_bounds};
 use crate::draw::cells::{Cell, Grid};
-use crate::draw::frame::{SMALL, TOP};
+use crate::draw::frame::{self, SMALL, TOP};
 use crate::draw::legend::{self, Entry, Swatch};
 use crate::draw::palette::{ACCENT, BLUE, GREEN, GREY, INK, MUTED, PURPLE, Rgb, WHITE, fill};
 use crate::draw::place::Bounds;
@@ -172,7 +172,7 @@ pub const TITLE: &str = "Warnock's area subdivision";
 
 /// Draws the subdivision of `scene` from its trace `steps` (below the title, which the caller
 /// draws); `level` picks the level labelled.
-pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>) -> Result<()> {
+pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, stepping: bool) -> Result<()> {
     let all = areas(steps);
     if all.is_empty() {
         bail!("the trace has no Warnock areas to draw");
@@ -277,7 +277,22 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>) -
         }
     }
 
-    let entries = legend_entries(scene, &all, level);
+    // While stepping, the area being classified now (the last one the trace entered), framed
+    // thick in ink inside its boundary.
+    let current = steps.iter().rev().find_map(|s| match s {
+        Step::Warnock(WarnockStep::Area { x, y, width, height, .. }) if stepping => Some((*x, *y, *width, *height)),
+        _ => None,
+    });
+    if let Some((ax, ay, aw, ah)) = current {
+        let (x, y, s) = g.rect(ax as usize, ay as usize);
+        let (aw, ah) = ((aw.min(w - ax) * s) as f32, (ah.min(h - ay) * s) as f32);
+        c.stroke_rect(x as f32 + 7.0, y as f32 + 7.0, aw - 14.0, ah - 14.0, INK, 4.0);
+    }
+
+    let mut entries = legend_entries(scene, &all, level);
+    if current.is_some() {
+        entries.push(Entry::new(INK, Swatch::Line, "the area being classified now"));
+    }
     let size = SMALL - 7.0;
     let (_, lh) = legend::measure(&entries, size);
     // The list of the chosen level's areas, as many as fit above the legend (two lines each).
@@ -336,13 +351,8 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>) -
     );
 
     legend::draw(c, &entries, lx, (985.0 - lh).max(ly + 50.0), size);
-    c.text(
-        "the letter in a pixel: the polygon it shows (none: the background)",
-        480.0,
-        g.y as f32 + g.height() as f32 + 34.0,
-        Align::Centre,
-        Style::new(SMALL - 6.0, MUTED),
-    );
+    let below = (480.0, g.y as f32 + g.height() as f32 + 34.0);
+    frame::note(c, "the letter in a pixel: the polygon it shows (none: the background)", below, Align::Centre, SMALL - 6.0);
     Ok(())
 }
 
@@ -386,7 +396,7 @@ pub fn builtin(c: &mut Canvas) {
         Scene::from_ron(SCENE, std::path::Path::new("warnock figure")).expect("the built-in scene is valid");
     let mut rec = chiaro::trace::Recorder::new();
     chiaro::hidden::warnock::warnock(&scene, &mut rec);
-    draw(c, &scene, rec.steps(), None).expect("the built-in scene draws");
+    draw(c, &scene, rec.steps(), None, false).expect("the built-in scene draws");
 }
 
 #[cfg(test)]
@@ -431,7 +441,7 @@ mod tests {
     fn each_leafs_pixels_have_its_decisions_colour() {
         let (scene, steps) = traced();
         let mut c = Canvas::new(1600, 1000);
-        draw(&mut c, &scene, &steps, None).unwrap();
+        draw(&mut c, &scene, &steps, None, false).unwrap();
         let leaves: Vec<Area> = areas(&steps).into_iter().filter(Area::is_leaf).collect();
         // Every decision but subdivision occurs in the built-in scene.
         for d in [Decision::AllDisjoint, Decision::OneInside, Decision::OneSurrounding, Decision::PixelCentre]
@@ -465,7 +475,7 @@ mod tests {
             [(scene, steps, "built-in"), (four_scene, four.trace().unwrap(), "four relations")]
         {
             let mut c = Canvas::new(1600, 1000);
-            draw(&mut c, &scene, &steps, None).unwrap();
+            draw(&mut c, &scene, &steps, None, false).unwrap();
             let (w, h) = (scene.viewport.width, scene.viewport.height);
             let g = grid(w, h);
             let letter = Style::new((g.cell as f32 * 0.3).clamp(12.0, 30.0), INK).bold();
@@ -502,8 +512,8 @@ mod tests {
         let scene = Scene::from_spec(&wc.scene).unwrap();
         let steps = case.trace().unwrap();
         let mut c = Canvas::new(1600, 1000);
-        assert!(draw(&mut c, &scene, &steps, Some(1)).is_ok());
-        let err = draw(&mut c, &scene, &steps, Some(5)).unwrap_err().to_string();
+        assert!(draw(&mut c, &scene, &steps, Some(1), false).is_ok());
+        let err = draw(&mut c, &scene, &steps, Some(5), false).unwrap_err().to_string();
         assert!(err.contains("--level 5") && err.contains("level 1"), "{err}");
         // The pixel (0, 0) is decided by its centre: T, pixel-centre colour.
         let g = grid(2, 2);

@@ -16,6 +16,7 @@ use crate::draw::legend::{self, Entry, Swatch};
 use crate::draw::palette::{ACCENT, INK, RULE, Rgb, WHITE, series};
 use crate::draw::text::Style;
 use crate::draw::{Align, Canvas};
+use crate::figs::section;
 
 /// The buffer at one stage.
 #[derive(Debug, Clone)]
@@ -102,7 +103,8 @@ pub fn layout(w: u32, h: u32, count: usize) -> Vec<Grid> {
     let count = count.clamp(1, MOST);
     let gap = 60.0f32;
     let avail_w = (1520.0 - gap * (count as f32 - 1.0)) / count as f32;
-    let cell = (avail_w / w as f32).min(560.0 / h as f32).min(120.0).floor().max(4.0) as u32;
+    // At most 340 pixels tall, leaving the bottom for the legend and the side view.
+    let cell = (avail_w / w as f32).min(340.0 / h as f32).min(120.0).floor().max(4.0) as u32;
     let total = count as f32 * (cell * w) as f32 + gap * (count as f32 - 1.0);
     let left = (1600.0 - total) / 2.0;
     (0..count)
@@ -174,7 +176,37 @@ pub fn draw(c: &mut Canvas, case: &ZBufferCase, steps: &[Step], step: Option<usi
         size -= 2.0;
     }
     let (lw, _) = legend::measure(&entries, size);
-    legend::draw(c, &entries, (1600.0 - lw) / 2.0, below, size);
+    legend::draw(c, &entries, 40.0, below, size);
+
+    // The current pixel (while stepping), framed in ink on the last grid; the side view along
+    // its row with its ray, else along the busiest row.
+    let last = grids.last().expect("a grid");
+    let testing = match steps.last() {
+        Some(Step::Z(ZStep::DepthTest { x, y, polygon, z, verdict, .. })) if step.is_some() && *x < w && *y < h => {
+            Some((*x, *y, *polygon, *z, *verdict))
+        }
+        _ => None,
+    };
+    let scene = chiaro::scene::Scene::from_spec(&case.scene).map_err(|e| anyhow::anyhow!("scene: {e}"))?;
+    let (row, extras) = match testing {
+        Some((x, y, polygon, z, verdict)) => {
+            let (cx, cy, side) = last.rect(x as usize, y as usize);
+            c.stroke_rect(cx as f32 + 1.5, cy as f32 + 1.5, side as f32 - 3.0, side as f32 - 3.0, INK, 3.0);
+            let id = ids.get(polygon).map_or("?", String::as_str);
+            let said = match verdict {
+                DepthVerdict::Replaced => "stored",
+                DepthVerdict::Behind => "behind: kept",
+                DepthVerdict::Tie => "a tie: kept",
+            };
+            let mark = section::Mark { x: f64::from(x) + 0.5, z, label: format!("{id}: z = {}, {said}", depth_label(z)) };
+            (y, section::Extras { ray: Some(f64::from(x) + 0.5), marks: vec![mark] })
+        }
+        None => (section::busiest_row(&scene), section::Extras::default()),
+    };
+    let left = 40.0 + lw + 140.0;
+    let top = below + 40.0;
+    section::draw(c, &scene, row, (left, top, 1560.0 - left, (925.0 - top).max(120.0)), &extras);
+    crate::figs::painter::row_marker(c, last, row);
     let convention = match case.scene.depth {
         chiaro::scene::DepthConvention::NearIsLarge => "a nearer point has a larger z",
         chiaro::scene::DepthConvention::NearIsSmall => "a nearer point has a smaller z",

@@ -40,6 +40,20 @@ fn each_step_shows_the_frame_of_the_state_after_it_and_equal_pictures_are_stored
     }
 }
 
+#[test]
+fn the_frames_are_the_same_on_one_thread_and_on_several() {
+    let case = case("hidden/painter/swap.ron");
+    let steps = case.trace().unwrap();
+    let draw = |i| figs::draw_trace(&case, &steps, Some(i), None);
+    let one = frames_on(&steps, draw, 1).unwrap();
+    // Three threads over batches of twelve: pictures split unevenly across threads and batches.
+    let three = frames_on(&steps, draw, 3).unwrap();
+    assert_eq!(one.frames, three.frames);
+    assert_eq!(one.of_step, three.of_step);
+    assert_eq!((one.width, one.height, one.drawn.clone()), (three.width, three.height, three.drawn.clone()));
+    assert!(one.frames.len() > 1);
+}
+
 /// A z-buffer trace of `polygons` polygons of `tests` depth tests each.
 fn long_z_trace(polygons: usize, tests: u32) -> Vec<Step> {
     let mut steps =

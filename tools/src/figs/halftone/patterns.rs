@@ -250,13 +250,9 @@ pub fn pattern_table(c: &mut Canvas, cell: CellSize, steps: &[Step], step: Optio
     let (lw, _) = legend::measure(&entries, SMALL - 4.0);
     legend::draw(c, &entries, pcx - lw / 2.0, y + 10.0, SMALL - 4.0);
     let last = layout.swatches.last().expect("a level at least");
-    c.text(
-        "Under each pattern: a flat area of its level, the pattern tiled, as the eye averages it from a distance.",
-        40.0,
-        last.y as f32 + last.height() as f32 + 48.0,
-        Align::Left,
-        Style::new(SMALL - 4.0, MUTED),
-    );
+    let below = (40.0, last.y as f32 + last.height() as f32 + 48.0);
+    let tiled = "Under each pattern: a flat area of its level, the pattern tiled, as the eye averages it from a distance.";
+    frame::note(c, tiled, below, Align::Left, SMALL - 4.0);
     for (row, k) in unavoidable.iter().enumerate() {
         let note = if checkerboard(cell, *k) {
             format!(
