@@ -9,10 +9,12 @@
 //! the font is the reader's own.
 //!
 //! Frames are kept small: a picture is stored once however many steps show it, and a picture
-//! is stored as the bands of rows where it differs from the one stored before it (a key frame,
-//! whole, every [`KEY_EVERY`] pictures or where most of it changed), each band an indexed PNG
+//! is stored as the rectangles where it differs from the one stored before it (a key frame,
+//! whole, every [`KEY_EVERY`] pictures or where most of it changed), each an indexed PNG
 //! where it has at most 256 colours. The painter's cyclic case, 171 steps of 1600 × 1000
-//! pictures, is 1.2 MB so (19 MB as a whole PNG per distinct picture). A trace of more than
+//! pictures (its pair under test outlined at every test), is 2.2 MB so. Pictures are drawn and
+//! encoded a batch at a time on every core; glyphs are rasterised once per thread
+//! (`draw::text`). A trace of more than
 //! [`MOST_DRAWN`] steps is drawn only at its milestones (a polygon finished, a paint, a swap or
 //! split, an area decided, a row of cells, a span), thinned evenly if even those are too many,
 //! and the page says so; every step stays in the list, showing the last picture drawn at or
@@ -105,8 +107,10 @@ const KEY_EVERY: usize = 24;
 /// 1600 × 1000 picture; one chained lane still a tenth).
 fn fingerprint(data: &[u8]) -> (u64, u64) {
     const K: [u64; 2] = [0x9e37_79b9_7f4a_7c15, 0xc2b2_ae3d_27d4_eb4f];
-    let mut a = [0x243f_6a88_85a3_08d3u64, 0x1319_8a2e_0370_7344, 0xa409_3822_299f_31d0, 0x082e_fa98_ec4e_6c89];
-    let mut b = [0x4528_21e6_38d0_1377u64, 0xbe54_66cf_34e9_0c6c, 0xc0ac_29b7_c97c_50dd, 0x3f84_d5b5_b547_0917];
+    let mut a =
+        [0x243f_6a88_85a3_08d3u64, 0x1319_8a2e_0370_7344, 0xa409_3822_299f_31d0, 0x082e_fa98_ec4e_6c89];
+    let mut b =
+        [0x4528_21e6_38d0_1377u64, 0xbe54_66cf_34e9_0c6c, 0xc0ac_29b7_c97c_50dd, 0x3f84_d5b5_b547_0917];
     let mut blocks = data.chunks_exact(32);
     for block in &mut blocks {
         for lane in 0..4 {
@@ -119,7 +123,9 @@ fn fingerprint(data: &[u8]) -> (u64, u64) {
         a[k % 4] = (a[k % 4] ^ u64::from(byte)).wrapping_mul(K[0]);
         b[k % 4] = (b[k % 4] ^ u64::from(byte)).wrapping_mul(K[1]);
     }
-    let fold = |lanes: [u64; 4], k: u64| lanes.iter().fold(data.len() as u64, |h, &l| (h ^ l).wrapping_mul(k).rotate_left(29));
+    let fold = |lanes: [u64; 4], k: u64| {
+        lanes.iter().fold(data.len() as u64, |h, &l| (h ^ l).wrapping_mul(k).rotate_left(29))
+    };
     (fold(a, K[1]), fold(b, K[0]))
 }
 
@@ -144,8 +150,10 @@ fn in_parallel<T: Sync, R: Send>(items: &[T], threads: usize, work: &(impl Fn(&T
     }
     let per = items.len().div_ceil(threads);
     std::thread::scope(|scope| {
-        let handles: Vec<_> =
-            items.chunks(per).map(|chunk| scope.spawn(move || chunk.iter().map(work).collect::<Vec<R>>())).collect();
+        let handles: Vec<_> = items
+            .chunks(per)
+            .map(|chunk| scope.spawn(move || chunk.iter().map(work).collect::<Vec<R>>()))
+            .collect();
         handles.into_iter().flat_map(|h| h.join().expect("a frame thread panicked")).collect()
     })
 }
@@ -187,7 +195,9 @@ pub fn frames_on(
             let prev = newest.map(|j| &pictures[j]).or(last.as_ref());
             let (w, h) = (p.width, p.height);
             let bands = match prev {
-                Some(prev) if !f.frames.len().is_multiple_of(KEY_EVERY) && (w, h) == (prev.width, prev.height) => {
+                Some(prev)
+                    if !f.frames.len().is_multiple_of(KEY_EVERY) && (w, h) == (prev.width, prev.height) =>
+                {
                     changed_bands(&prev.data, &p.data, w)
                 }
                 _ => Vec::new(),
@@ -203,7 +213,10 @@ pub fn frames_on(
         }
         let encode = |(k, rects): &(usize, Vec<(u32, u32, u32, u32)>)| -> Result<Vec<(u32, u32, Vec<u8>)>> {
             let p = &pictures[*k];
-            rects.iter().map(|&(x, y, w, h)| Ok((x, y, compact_png(&p.data, p.width, (x, y, w, h))?))).collect()
+            rects
+                .iter()
+                .map(|&(x, y, w, h)| Ok((x, y, compact_png(&p.data, p.width, (x, y, w, h))?)))
+                .collect()
         };
         let encoded = in_parallel(&jobs, threads, &encode);
         let first = f.frames.len() - jobs.len();
@@ -285,7 +298,11 @@ pub fn compact_png(rgba: &[u8], width: u32, (x, y, w, h): (u32, u32, u32, u32)) 
     let stride = width as usize * 4;
     // The rectangle's rows, each its pixels' RGBA (plain loops: an iterator of iterators was a
     // tenth of a page's time).
-    let rows = rgba.chunks_exact(stride).skip(y as usize).take(h as usize).map(|row| &row[x as usize * 4..(x + w) as usize * 4]);
+    let rows = rgba
+        .chunks_exact(stride)
+        .skip(y as usize)
+        .take(h as usize)
+        .map(|row| &row[x as usize * 4..(x + w) as usize * 4]);
     let mut index: HashMap<[u8; 3], u8> = HashMap::new();
     let mut palette: Vec<u8> = Vec::new();
     let mut indices = Vec::with_capacity((w * h) as usize);

@@ -343,7 +343,10 @@ impl Canvas {
         for l in &self.labels {
             let b = l.bounds.grow(-2.0);
             if let Some(s) = self.strokes.iter().find(|s| segment_crosses(s.0, s.1, &b)) {
-                out.push(format!("{:?} {:?} lies across a line from {:?} to {:?}", l.text, l.bounds, s.0, s.1));
+                out.push(format!(
+                    "{:?} {:?} lies across a line from {:?} to {:?}",
+                    l.text, l.bounds, s.0, s.1
+                ));
             }
         }
         out
@@ -363,14 +366,7 @@ pub fn ring(at: (f32, f32)) -> Vec<(f32, f32, Align)> {
         for k in 0..8 {
             let a = (k as f32 * 45.0 - 45.0).to_radians();
             let (dx, dy) = (a.cos(), -a.sin());
-            let align = if dx > 0.3 {
-                Align::Left
-            } else if dx < -0.3 {
-                Align::Right
-            } else {
-                Align::Centre
-            };
-            places.push((at.0 + r * dx, at.1 + r * dy * 0.9, align));
+            places.push((at.0 + r * dx, at.1 + r * dy * 0.9, Align::away(dx, 0.3)));
         }
     }
     places

@@ -55,6 +55,21 @@ pub enum Align {
     Right,
 }
 
+impl Align {
+    /// The alignment of a label set off from its point by `dx` across: its start towards the
+    /// point (left-aligned to the right of it, right-aligned to the left), centred within
+    /// `dead` of it.
+    pub fn away(dx: f32, dead: f32) -> Align {
+        if dx > dead {
+            Align::Left
+        } else if dx < -dead {
+            Align::Right
+        } else {
+            Align::Centre
+        }
+    }
+}
+
 /// A text style: size in pixels, weight, colour.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Style {

@@ -45,13 +45,7 @@ fn label_away(c: &mut Canvas, s: &str, at: Pt, from: Pt, gap: f32, style: Style)
     let (dx, dy) = (at.0 - from.0, at.1 - from.1);
     let len = (dx * dx + dy * dy).sqrt().max(1e-3);
     let (ux, uy) = (dx / len, dy / len);
-    let align = if ux > 0.35 {
-        Align::Left
-    } else if ux < -0.35 {
-        Align::Right
-    } else {
-        Align::Centre
-    };
+    let align = Align::away(ux, 0.35);
     // Away from the centre, farther and farther, then round the point.
     let mut places: Vec<(f32, f32, Align)> =
         [1.0, 1.6, 2.2].iter().map(|k| (at.0 + ux * gap * k, at.1 + uy * gap * 1.1 * k, align)).collect();

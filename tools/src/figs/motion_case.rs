@@ -9,9 +9,9 @@ use chiaro::motion::Motion;
 use chiaro::motion::rig::Rig;
 use chiaro::trace::{MotionStep, NoTrace, Recorder, Step};
 
+use crate::draw::chart::{Axis, Chart};
 use crate::draw::frame::{self, SMALL, TOP};
 use crate::draw::legend::{self, Entry, Swatch};
-use crate::draw::chart::{Axis, Chart};
 use crate::draw::palette::{INK, MUTED, RULE, dash, series};
 use crate::draw::place::Bounds;
 use crate::draw::text::Style;
@@ -60,7 +60,9 @@ pub fn draw(c: &mut Canvas, case: &MotionCase) -> Result<()> {
         for (i, p) in rig.frame(t, &mut rec).poses.iter().enumerate() {
             marks[i].push((t, p.position.x, p.position.y));
             let v = rec.steps().iter().find_map(|s| match s {
-                Step::Motion(MotionStep::Kinematic { object, velocity, .. }) if *object == case.objects[i].name => {
+                Step::Motion(MotionStep::Kinematic { object, velocity, .. })
+                    if *object == case.objects[i].name =>
+                {
                     Some((velocity[0], velocity[1]))
                 }
                 _ => None,
@@ -113,7 +115,12 @@ pub fn draw(c: &mut Canvas, case: &MotionCase) -> Result<()> {
         }
     }
     for (tip, v) in &arrows {
-        c.label_near(&format!("v = ({}, {})", num(v.0, 3), num(v.1, 3)), *tip, Style::new(SMALL - 8.0, INK), &area);
+        c.label_near(
+            &format!("v = ({}, {})", num(v.0, 3), num(v.1, 3)),
+            *tip,
+            Style::new(SMALL - 8.0, INK),
+            &area,
+        );
     }
     if !arrows.is_empty() {
         entries.push(Entry::new(INK, Swatch::Line, "→ velocity v at that time"));
@@ -160,7 +167,9 @@ fn energies(case: &MotionCase, until: f64) -> Result<Option<(String, Vec<[f64; 4
         let mut rec = Recorder::new();
         rig.frame(until * k as f64 / (SAMPLES / 2) as f64, &mut rec);
         points.extend(rec.steps().iter().filter_map(|s| match s {
-            Step::Motion(MotionStep::Energy { object, t, kinetic, potential, total, .. }) if *object == o.name => {
+            Step::Motion(MotionStep::Energy { object, t, kinetic, potential, total, .. })
+                if *object == o.name =>
+            {
                 Some([*t, *kinetic, *potential, *total])
             }
             _ => None,

@@ -26,8 +26,8 @@ use crate::draw::palette::{ACCENT, INK, MUTED, RULE, WHITE};
 use crate::draw::place::{self, Bounds};
 use crate::draw::text::Style;
 use crate::draw::{Align, Canvas};
-use crate::figs::{num, section};
 use crate::figs::zbuffer::polygon_colour;
+use crate::figs::{num, section};
 
 /// A segment on the screen: its two ends.
 pub type Segment = ((f64, f64), (f64, f64));
@@ -436,23 +436,25 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
             c.stroke_polygon(&pts, MUTED, 1.5, Some(8.0));
         }
     }
-    // While stepping, the pair being tested: P's outline solid, Q's dashed, both in the accent.
+    // While stepping, the pair being tested: P's outline solid, Q's dashed, both thick in ink
+    // (the accent stays the swaps' and splits').
     let pair = match steps.last() {
-        Some(Step::Painter(PainterStep::Test { p, q, .. } | PainterStep::Reversed { p, q, .. })) if step.is_some() => {
+        Some(Step::Painter(PainterStep::Test { p, q, .. } | PainterStep::Reversed { p, q, .. }))
+            if step.is_some() =>
+        {
             Some((p.clone(), q.clone()))
         }
         _ => None,
     };
     if let Some((p, q)) = &pair {
         for (name, dash) in [(p, None), (q, Some(12.0))] {
-            let outline = order
-                .iter()
-                .find(|piece| piece.name == *name)
-                .map(|piece| &piece.vertices)
-                .or_else(|| scene.polygons.iter().find(|poly| poly.id == *name).map(|poly| &poly.vertices));
+            let outline =
+                order.iter().find(|piece| piece.name == *name).map(|piece| &piece.vertices).or_else(|| {
+                    scene.polygons.iter().find(|poly| poly.id == *name).map(|poly| &poly.vertices)
+                });
             if let Some(vs) = outline {
                 let pts: Vec<(f32, f32)> = vs.iter().map(|v| at(&g, v.x, v.y)).collect();
-                c.stroke_polygon(&pts, ACCENT, 5.0, dash);
+                c.stroke_polygon(&pts, INK, 6.0, dash);
             }
         }
     }
@@ -518,8 +520,8 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
         keys.push(Entry::new(MUTED, Swatch::Dashed, "a piece not painted yet"));
     }
     if let Some((p, q)) = &pair {
-        keys.push(Entry::new(ACCENT, Swatch::Line, format!("being tested: P = {p}")));
-        keys.push(Entry::new(ACCENT, Swatch::Dashed, format!("and Q = {q}")));
+        keys.push(Entry::new(INK, Swatch::Line, format!("being tested: P = {p}")));
+        keys.push(Entry::new(INK, Swatch::Dashed, format!("and Q = {q}")));
     }
     let size = SMALL - 8.0;
     let top = g.y as f32 + g.height() as f32 + 46.0;

@@ -51,11 +51,14 @@ pub fn cut(vertices: &[glam::DVec3], y: f64) -> Vec<Piece> {
 /// the section that shows the most.
 pub fn busiest_row(scene: &Scene) -> u32 {
     let h = scene.viewport.height.max(1);
-    let crossed = |j: u32| scene.polygons.iter().filter(|p| !cut(&p.vertices, f64::from(j) + 0.5).is_empty()).count();
+    let crossed =
+        |j: u32| scene.polygons.iter().filter(|p| !cut(&p.vertices, f64::from(j) + 0.5).is_empty()).count();
     let middle = f64::from(h - 1) / 2.0;
     (0..h)
         .max_by(|&a, &b| {
-            crossed(a).cmp(&crossed(b)).then((f64::from(b) - middle).abs().total_cmp(&(f64::from(a) - middle).abs()))
+            crossed(a)
+                .cmp(&crossed(b))
+                .then((f64::from(b) - middle).abs().total_cmp(&(f64::from(a) - middle).abs()))
         })
         .unwrap_or(0)
 }

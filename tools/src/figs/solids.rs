@@ -242,13 +242,7 @@ fn name_rim(c: &mut Canvas, f: &Frame3, h: f64, hues: [(&str, f64); 6], style: S
     for (name, deg) in hues {
         let p = f.at(1.0, deg, h);
         let dx = p.0 - f.foot.0;
-        let align = if dx > 40.0 {
-            Align::Left
-        } else if dx < -40.0 {
-            Align::Right
-        } else {
-            Align::Centre
-        };
+        let align = Align::away(dx, 40.0);
         let off = if Frame3::depth(deg) > 0.01 { -25.0 } else { 26.0 };
         c.label_boxed(&format!("{name} {deg}°"), p.0 + dx.signum() * 14.0, p.1 + off, align, style);
     }

@@ -280,7 +280,9 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
     // While stepping, the area being classified now (the last one the trace entered), framed
     // thick in ink inside its boundary.
     let current = steps.iter().rev().find_map(|s| match s {
-        Step::Warnock(WarnockStep::Area { x, y, width, height, .. }) if stepping => Some((*x, *y, *width, *height)),
+        Step::Warnock(WarnockStep::Area { x, y, width, height, .. }) if stepping => {
+            Some((*x, *y, *width, *height))
+        }
         _ => None,
     });
     if let Some((ax, ay, aw, ah)) = current {
@@ -352,7 +354,13 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
 
     legend::draw(c, &entries, lx, (985.0 - lh).max(ly + 50.0), size);
     let below = (480.0, g.y as f32 + g.height() as f32 + 34.0);
-    frame::note(c, "the letter in a pixel: the polygon it shows (none: the background)", below, Align::Centre, SMALL - 6.0);
+    frame::note(
+        c,
+        "the letter in a pixel: the polygon it shows (none: the background)",
+        below,
+        Align::Centre,
+        SMALL - 6.0,
+    );
     Ok(())
 }
 

@@ -182,7 +182,9 @@ pub fn draw(c: &mut Canvas, case: &ZBufferCase, steps: &[Step], step: Option<usi
     // its row with its ray, else along the busiest row.
     let last = grids.last().expect("a grid");
     let testing = match steps.last() {
-        Some(Step::Z(ZStep::DepthTest { x, y, polygon, z, verdict, .. })) if step.is_some() && *x < w && *y < h => {
+        Some(Step::Z(ZStep::DepthTest { x, y, polygon, z, verdict, .. }))
+            if step.is_some() && *x < w && *y < h =>
+        {
             Some((*x, *y, *polygon, *z, *verdict))
         }
         _ => None,
@@ -198,7 +200,11 @@ pub fn draw(c: &mut Canvas, case: &ZBufferCase, steps: &[Step], step: Option<usi
                 DepthVerdict::Behind => "behind: kept",
                 DepthVerdict::Tie => "a tie: kept",
             };
-            let mark = section::Mark { x: f64::from(x) + 0.5, z, label: format!("{id}: z = {}, {said}", depth_label(z)) };
+            let mark = section::Mark {
+                x: f64::from(x) + 0.5,
+                z,
+                label: format!("{id}: z = {}, {said}", depth_label(z)),
+            };
             (y, section::Extras { ray: Some(f64::from(x) + 0.5), marks: vec![mark] })
         }
         None => (section::busiest_row(&scene), section::Extras::default()),

@@ -38,7 +38,8 @@ const CASE: &str = "ZBuffer(source: \"notes, Depth Buffer (Z-Buffer), Example (s
 
 /// The built-in case, traced: the case, its scene and its steps.
 pub fn traced() -> Result<(Scene, Vec<Step>)> {
-    let case = parse_case(CASE, std::path::Path::new("the z-buffer ray figure")).context("the built-in case")?;
+    let case =
+        parse_case(CASE, std::path::Path::new("the z-buffer ray figure")).context("the built-in case")?;
     let Case::ZBuffer(z) = &case else { anyhow::bail!("the built-in case is a z-buffer case") };
     let scene = Scene::from_spec(&z.scene).map_err(|e| anyhow::anyhow!("scene: {e}"))?;
     let steps = case.trace().map_err(|e| anyhow::anyhow!("the run failed: {e}"))?;
@@ -73,7 +74,11 @@ fn draw_traced(c: &mut Canvas) -> Result<()> {
     let ray = f64::from(px) + 0.5;
     let marks = tests
         .iter()
-        .map(|&(_, p, z, _)| Mark { x: ray, z, label: format!("{}: z = {}", scene.polygons[p].id, crate::figs::num(z, 3)) })
+        .map(|&(_, p, z, _)| Mark {
+            x: ray,
+            z,
+            label: format!("{}: z = {}", scene.polygons[p].id, crate::figs::num(z, 3)),
+        })
         .collect();
     section::draw(c, &scene, py, (150.0, TOP + 70.0, 620.0, 560.0), &Extras { ray: Some(ray), marks });
 
@@ -142,9 +147,15 @@ mod tests {
         // The hand calculation in the scene's comment: at (2.5, 1.5) S3 is at 6, S1 at 2.125,
         // S2 at 3.6; S3 is stored into ∞, S1 replaces it, S2 lies behind S1.
         let (scene, steps) = traced().unwrap();
-        let got: Vec<(&str, f64, DepthVerdict)> =
-            tests_at_pixel(&steps).iter().map(|&(_, p, z, v)| (scene.polygons[p].id.as_str(), z, v)).collect();
-        let want = [("S3", 6.0, DepthVerdict::Replaced), ("S1", 2.125, DepthVerdict::Replaced), ("S2", 3.6, DepthVerdict::Behind)];
+        let got: Vec<(&str, f64, DepthVerdict)> = tests_at_pixel(&steps)
+            .iter()
+            .map(|&(_, p, z, v)| (scene.polygons[p].id.as_str(), z, v))
+            .collect();
+        let want = [
+            ("S3", 6.0, DepthVerdict::Replaced),
+            ("S1", 2.125, DepthVerdict::Replaced),
+            ("S2", 3.6, DepthVerdict::Behind),
+        ];
         assert_eq!(got.len(), 3);
         for (g, w) in got.iter().zip(want) {
             assert_eq!((g.0, g.2), (w.0, w.2));
