@@ -182,6 +182,8 @@ pub struct PainterStats {
     pub swaps: usize,
     pub splits: usize,
     pub slivers_dropped: usize,
+    /// Pairs no test, swap or split could order (no plane of either cuts the other): one was
+    /// painted as it was, so the picture may be wrong there; `chiaro render` refuses it.
     pub unresolved: usize,
     pub split_bound_reached: bool,
     /// Pieces painted (polygons plus the extra pieces of splits, minus slivers).
@@ -284,9 +286,15 @@ pub fn depth_sort_of<T: Tracer>(
         stats: PainterStats::default(),
         t,
     };
-    // Step 1: sort by decreasing depth.
+    // Step 1: sort by decreasing depth. A polygon edge-on to the screen (no depth plane) is
+    // left out, as every method leaves it out: seen as a line it covers no pixel and obscures
+    // nothing, while its plane, parallel to the view, has no viewer's side to order by (kept,
+    // it could close a false cycle that no split resolves: the fuzzer's seed 82718).
     for &i in drawn {
         let p = &scene.polygons[i];
+        if DepthPlane::from_vertices(&p.vertices).is_none() {
+            continue;
+        }
         let e = s.entry(i, p.id.clone(), p.vertices.clone(), Vec::new());
         s.insert(e);
     }
