@@ -129,6 +129,9 @@ fn fingerprint(data: &[u8]) -> (u64, u64) {
     (fold(a, K[1]), fold(b, K[0]))
 }
 
+/// A rectangle of a picture: x, y, width, height.
+type Rect = (u32, u32, u32, u32);
+
 /// A picture drawn for a page: its pixels (RGBA), size and fingerprint.
 struct Drawn {
     data: Vec<u8>,
@@ -185,7 +188,7 @@ pub fn frames_on(
     for batch in drawn.chunks(4 * threads.max(1)) {
         let mut pictures = in_parallel(batch, threads, &paint).into_iter().collect::<Result<Vec<_>>>()?;
         // What to store of each new picture, decided in order against the last one stored.
-        let mut jobs: Vec<(usize, Vec<(u32, u32, u32, u32)>)> = Vec::new(); // picture, rectangles
+        let mut jobs: Vec<(usize, Vec<Rect>)> = Vec::new(); // picture, rectangles
         let mut newest: Option<usize> = None; // the last stored of this batch
         for (k, p) in pictures.iter().enumerate() {
             if let Some(&stored) = seen.get(&p.print) {
@@ -211,7 +214,7 @@ pub fn frames_on(
             jobs.push((k, if key { vec![(0, 0, w, h)] } else { bands }));
             newest = Some(k);
         }
-        let encode = |(k, rects): &(usize, Vec<(u32, u32, u32, u32)>)| -> Result<Vec<(u32, u32, Vec<u8>)>> {
+        let encode = |(k, rects): &(usize, Vec<Rect>)| -> Result<Vec<(u32, u32, Vec<u8>)>> {
             let p = &pictures[*k];
             rects
                 .iter()

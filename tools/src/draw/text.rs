@@ -185,15 +185,17 @@ pub fn draw(pixmap: &mut Pixmap, s: &str, x: f32, y: f32, align: Align, style: S
     }
 }
 
+/// A glyph's metrics and coverage bitmap.
+type Glyph = (Metrics, Vec<u8>);
+
 /// The most glyphs [`glyph`] keeps per thread (a figure uses a few hundred).
 const GLYPHS_KEPT: usize = 4096;
 
 /// A glyph's metrics and coverage bitmap at `size`, rasterised once per thread: a step-through
 /// page draws the same text on every frame, and rasterising was most of a frame's time.
-fn glyph(weight: Weight, c: char, size: f32) -> Rc<(Metrics, Vec<u8>)> {
+fn glyph(weight: Weight, c: char, size: f32) -> Rc<Glyph> {
     thread_local! {
-        static CACHE: RefCell<HashMap<(Weight, char, u32), Rc<(Metrics, Vec<u8>)>>> =
-            RefCell::new(HashMap::new());
+        static CACHE: RefCell<HashMap<(Weight, char, u32), Rc<Glyph>>> = RefCell::new(HashMap::new());
     }
     CACHE.with_borrow_mut(|cache| {
         if cache.len() >= GLYPHS_KEPT {

@@ -117,8 +117,7 @@ fn draw_traced(c: &mut Canvas) -> Result<()> {
     }
     let nearest = tests
         .iter()
-        .filter(|t| t.3 == DepthVerdict::Replaced)
-        .next_back()
+        .rfind(|t| t.3 == DepthVerdict::Replaced)
         .map_or("none", |t| scene.polygons[t.1].id.as_str());
     y += 50.0;
     for line in [
