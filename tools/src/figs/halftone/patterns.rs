@@ -170,6 +170,13 @@ pub fn pattern_table(c: &mut Canvas, cell: CellSize, steps: &[Step], step: Optio
         title.push_str(", step by step");
     }
     frame::title(c, &title, table_section(cell));
+    // While stepping, the level of the cell being chosen now, framed in ink outside the rest.
+    let current = step.and_then(|_| {
+        steps.iter().rev().find_map(|s| match s {
+            Step::Halftone(HalftoneStep::Cell { level, .. }) => Some(*level),
+            _ => None,
+        })
+    });
     let layout = table_layout(cell);
     let mut flagged = Vec::new();
     let mut unavoidable = Vec::new();
@@ -183,6 +190,9 @@ pub fn pattern_table(c: &mut Canvas, cell: CellSize, steps: &[Step], step: Optio
         outline(c, &g, 0.5, INK, 1.0, None);
         if chosen.get(k) == Some(&true) && frame_chosen {
             outline(c, &g, 7.0, ACCENT, 4.0, None);
+        }
+        if current == Some(k) {
+            outline(c, &g, 10.5, INK, 2.0, None);
         }
         let cx = g.x as f32 + g.width() as f32 / 2.0;
         let below = g.y as f32 + g.height() as f32;
@@ -243,6 +253,9 @@ pub fn pattern_table(c: &mut Canvas, cell: CellSize, steps: &[Step], step: Optio
     ];
     if frame_chosen {
         entries.push(Entry::new(ACCENT, Swatch::Square, "chosen by the case"));
+    }
+    if current.is_some() {
+        entries.push(Entry::new(INK, Swatch::Line, "the level of the cell chosen now"));
     }
     if !flagged.is_empty() {
         entries.push(Entry::new(ACCENT, Swatch::Dashed, "tiles with a stripe"));
