@@ -267,8 +267,9 @@ fn name_at(centre: (f32, f32), r: f32) -> (f32, f32) {
 struct Layout {
     /// The centre of each painted piece's number, in paint order.
     numbers: Vec<(f32, f32)>,
-    /// Each splitting line's label: its text, anchor and alignment.
-    labels: Vec<(String, f32, f32, Align)>,
+    /// Each splitting line's label, one per line: its text, anchor and alignment, or `None`
+    /// where no place is clear (the line is drawn without it).
+    labels: Vec<Option<(String, f32, f32, Align)>>,
 }
 
 /// Lays out the picture's text: the paint-order numbers at the middle of the pixels each
@@ -302,11 +303,11 @@ fn layout(
         let names: Vec<String> = by.iter().map(|b| format!("{b}'s plane")).collect();
         let text = names.join(", ");
         let ends = (at(g, a.0, a.1), at(g, b.0, b.1));
-        let Some((x, y, align)) = line_label_at(g, &text, LINE_LABEL, ends, &taken, &outlines) else {
-            continue;
-        };
-        taken.push(label_bounds(&text, x, y, align, LINE_LABEL));
-        labels.push((text, x, y, align));
+        let place = line_label_at(g, &text, LINE_LABEL, ends, &taken, &outlines);
+        if let Some((x, y, align)) = place {
+            taken.push(label_bounds(&text, x, y, align, LINE_LABEL));
+        }
+        labels.push(place.map(|(x, y, align)| (text, x, y, align)));
     }
     Layout { numbers, labels }
 }
@@ -461,9 +462,11 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
     // The splitting lines, across the polygon cut, and their labels.
     let drawn = split_lines(&s);
     let lay = layout(&g, &order[..], &owner, painted, &drawn);
-    for (((a, b), _), (text, x, y, align)) in drawn.iter().zip(&lay.labels) {
+    for (((a, b), _), label) in drawn.iter().zip(&lay.labels) {
         c.line(at(&g, a.0, a.1), at(&g, b.0, b.1), ACCENT, 5.0);
-        c.label_boxed(text, *x, *y, *align, LINE_LABEL);
+        if let Some((text, x, y, align)) = label {
+            c.label_boxed(text, *x, *y, *align, LINE_LABEL);
+        }
     }
     for ((k, piece), centre) in order.iter().enumerate().zip(lay.numbers) {
         let swapped = s.swapped.contains(&piece.name);
@@ -631,10 +634,15 @@ mod tests {
             let g = grid(scene.viewport.width, scene.viewport.height);
             let lines = split_lines(&sorted.s);
             let lay = layout(&g, &sorted.order, &sorted.owner, sorted.painted, &lines);
-            assert_eq!(lay.labels.len(), lines.len(), "{name}: a label per line");
+            // Every line is drawn; a label where a place is clear (not on a cramped grid).
+            assert_eq!(lay.labels.len(), lines.len(), "{name}: a place or none per line");
             let area = g.bounds();
-            let boxes: Vec<Bounds> =
-                lay.labels.iter().map(|(t, x, y, a)| label_bounds(t, *x, *y, *a, LINE_LABEL)).collect();
+            let boxes: Vec<Bounds> = lay
+                .labels
+                .iter()
+                .flatten()
+                .map(|(t, x, y, a)| label_bounds(t, *x, *y, *a, LINE_LABEL))
+                .collect();
             for (k, b) in boxes.iter().enumerate() {
                 assert!(b.within(&area), "{name}: label {k} leaves the picture");
                 assert!(
