@@ -335,30 +335,18 @@ pub fn compact_png(rgba: &[u8], width: u32, (x, y, w, h): (u32, u32, u32, u32)) 
         }
     }
     let mut out = Vec::new();
-    let mut enc = png::Encoder::new(&mut out, w, h);
-    enc.set_depth(png::BitDepth::Eight);
-    // zlib level 3: a page 3 % larger than at the default 6, its deflating a third faster
-    // (fdeflate was twice as large). Indexed pixels are not filtered: a filter predicts a
-    // colour's value, which means nothing for a palette index.
-    enc.set_deflate_compression(png::DeflateCompression::Level(3));
-    let data = if palette.is_empty() {
-        enc.set_color(png::ColorType::Rgb);
+    if palette.is_empty() {
         let mut rgb = Vec::with_capacity((w * h * 3) as usize);
         for row in rows {
             for p in row.chunks_exact(4) {
                 rgb.extend_from_slice(&p[..3]);
             }
         }
-        rgb
+        crate::output::write_png(&mut out, w, h, crate::output::PngPixels::Rgb, &rgb)
     } else {
-        enc.set_color(png::ColorType::Indexed);
-        enc.set_palette(palette);
-        enc.set_filter(png::Filter::NoFilter);
-        indices
-    };
-    let mut writer = enc.write_header().context("cannot encode a frame")?;
-    writer.write_image_data(&data).context("cannot encode a frame")?;
-    writer.finish().context("cannot encode a frame")?;
+        crate::output::write_png(&mut out, w, h, crate::output::PngPixels::Indexed(&palette), &indices)
+    }
+    .context("cannot encode a frame")?;
     Ok(out)
 }
 
