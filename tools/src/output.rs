@@ -422,6 +422,19 @@ pub enum PngPixels<'a> {
 /// 3 % larger than at the default 6, its deflating a third faster; fdeflate made it twice as
 /// large), unfiltered: a filter predicts a sample's value, which means nothing for an index.
 pub fn write_png(w: &mut dyn Write, width: u32, height: u32, pixels: PngPixels, data: &[u8]) -> Result<()> {
+    write_png_for(w, width, height, pixels, data, false)
+}
+
+/// [`write_png`] for a piece of a page (`page`): direct colour at zlib level 3 too, for the
+/// page's size (fdeflate made the painter's cycle's page 4.4 MB, near the 5 MB it must stay under).
+pub fn write_png_for(
+    w: &mut dyn Write,
+    width: u32,
+    height: u32,
+    pixels: PngPixels,
+    data: &[u8],
+    page: bool,
+) -> Result<()> {
     let mut encoder = png::Encoder::new(w, width, height);
     encoder.set_depth(png::BitDepth::Eight);
     match pixels {
@@ -437,7 +450,11 @@ pub fn write_png(w: &mut dyn Write, width: u32, height: u32, pixels: PngPixels, 
                 PngPixels::Rgb => png::ColorType::Rgb,
                 _ => png::ColorType::Rgba,
             });
-            encoder.set_compression(png::Compression::Fast);
+            if page {
+                encoder.set_deflate_compression(png::DeflateCompression::Level(3));
+            } else {
+                encoder.set_compression(png::Compression::Fast);
+            }
             encoder.set_filter(png::Filter::Paeth);
         }
     }

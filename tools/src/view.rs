@@ -342,9 +342,16 @@ pub fn compact_png(rgba: &[u8], width: u32, (x, y, w, h): (u32, u32, u32, u32)) 
                 rgb.extend_from_slice(&p[..3]);
             }
         }
-        crate::output::write_png(&mut out, w, h, crate::output::PngPixels::Rgb, &rgb)
+        crate::output::write_png_for(&mut out, w, h, crate::output::PngPixels::Rgb, &rgb, true)
     } else {
-        crate::output::write_png(&mut out, w, h, crate::output::PngPixels::Indexed(&palette), &indices)
+        crate::output::write_png_for(
+            &mut out,
+            w,
+            h,
+            crate::output::PngPixels::Indexed(&palette),
+            &indices,
+            true,
+        )
     }
     .context("cannot encode a frame")?;
     Ok(out)
