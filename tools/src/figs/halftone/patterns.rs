@@ -170,6 +170,13 @@ pub fn pattern_table(c: &mut Canvas, cell: CellSize, steps: &[Step], step: Optio
         title.push_str(", step by step");
     }
     frame::title(c, &title, table_section(cell));
+    // While stepping, the level of the cell being chosen now, framed in ink outside the rest.
+    let current = step.and_then(|_| {
+        steps.iter().rev().find_map(|s| match s {
+            Step::Halftone(HalftoneStep::Cell { level, .. }) => Some(*level),
+            _ => None,
+        })
+    });
     let layout = table_layout(cell);
     let mut flagged = Vec::new();
     let mut unavoidable = Vec::new();
@@ -183,6 +190,9 @@ pub fn pattern_table(c: &mut Canvas, cell: CellSize, steps: &[Step], step: Optio
         outline(c, &g, 0.5, INK, 1.0, None);
         if chosen.get(k) == Some(&true) && frame_chosen {
             outline(c, &g, 7.0, ACCENT, 4.0, None);
+        }
+        if current == Some(k) {
+            outline(c, &g, 10.5, INK, 2.0, None);
         }
         let cx = g.x as f32 + g.width() as f32 / 2.0;
         let below = g.y as f32 + g.height() as f32;
@@ -244,19 +254,18 @@ pub fn pattern_table(c: &mut Canvas, cell: CellSize, steps: &[Step], step: Optio
     if frame_chosen {
         entries.push(Entry::new(ACCENT, Swatch::Square, "chosen by the case"));
     }
+    if current.is_some() {
+        entries.push(Entry::new(INK, Swatch::Line, "the level of the cell chosen now"));
+    }
     if !flagged.is_empty() {
         entries.push(Entry::new(ACCENT, Swatch::Dashed, "tiles with a stripe"));
     }
     let (lw, _) = legend::measure(&entries, SMALL - 4.0);
     legend::draw(c, &entries, pcx - lw / 2.0, y + 10.0, SMALL - 4.0);
     let last = layout.swatches.last().expect("a level at least");
-    c.text(
-        "Under each pattern: a flat area of its level, the pattern tiled, as the eye averages it from a distance.",
-        40.0,
-        last.y as f32 + last.height() as f32 + 48.0,
-        Align::Left,
-        Style::new(SMALL - 4.0, MUTED),
-    );
+    let below = (40.0, last.y as f32 + last.height() as f32 + 48.0);
+    let tiled = "Under each pattern: a flat area of its level, the pattern tiled, as the eye averages it from a distance.";
+    frame::note(c, tiled, below, Align::Left, SMALL - 4.0);
     for (row, k) in unavoidable.iter().enumerate() {
         let note = if checkerboard(cell, *k) {
             format!(
