@@ -84,10 +84,10 @@ fn random() -> SceneSpec {
 /// What `chiaro render --method auto` runs once the analysis is done (unshaded).
 fn render_chosen(scene: &Scene, options: &Options, a: &Analysis) -> Frame {
     match a.method {
-        AutoMethod::ZBuffer => fast::Prepared::new(scene, options).render(),
+        AutoMethod::ZBuffer => fast::TiledScene::new(scene, options).render(),
         m => {
             let mut frame = Frame::new(0, 0, scene.background, 0.0);
-            fast::Prepared::ordered(scene, &a.order, a.stats)
+            fast::TiledScene::ordered(scene, &a.order, a.stats)
                 .paint_into(m == AutoMethod::BackFaces, &mut frame);
             frame
         }
@@ -123,7 +123,7 @@ fn hidden(c: &mut Criterion) {
             b.iter(|| render_chosen(black_box(&scene), &options, &a).ids.len())
         });
         g.bench_function(format!("{name}/zbuffer"), |b| {
-            b.iter(|| fast::Prepared::new(black_box(&scene), &options).render().ids.len())
+            b.iter(|| fast::TiledScene::new(black_box(&scene), &options).render().ids.len())
         });
         if !cull {
             g.bench_function(format!("{name}/painter"), |b| {
@@ -145,8 +145,9 @@ fn shading(c: &mut Criterion) {
     }
     let scene = Scene::from_spec(&spec).expect("a valid benchmark scene");
     let options = Options { cull_back_faces: true };
-    let choose =
-        || shade::auto::auto(&scene, Overflow::Clamp, 1.0 / 255.0, true, &mut NoTrace).expect("valid");
+    let choose = || {
+        shade::auto::choose_methods(&scene, Overflow::Clamp, 1.0 / 255.0, true, &mut NoTrace).expect("valid")
+    };
     let (chosen, choices) = choose();
     let count = |m: Method| choices.iter().filter(|c| c.method == m).count();
     println!(

@@ -99,7 +99,7 @@ fn tiny_skia_paths(tris: &[[DVec3; 3]]) -> Vec<tiny_skia::Path> {
 fn bench_scene(c: &mut Criterion, name: &str, tris: &[[DVec3; 3]], reference: bool) {
     let scene = Scene::from_spec(&spec(tris)).expect("a valid scene");
     let options = Options::default();
-    let prepared = fast::Prepared::new(&scene, &options);
+    let prepared = fast::TiledScene::new(&scene, &options);
     let probe = prepared.render();
     eprintln!(
         "{name}: {} triangles, {} pixels covered ({:.1} per triangle), {} written",
@@ -116,13 +116,13 @@ fn bench_scene(c: &mut Criterion, name: &str, tris: &[[DVec3; 3]], reference: bo
     let mut frame8: Frame<Rgba8> = Frame::new(0, 0, [0; 4], 0.0);
     g.bench_function("fast/1 thread", |b| {
         b.iter(|| {
-            fast::Prepared::new(black_box(&scene), &options).render_into(&mut frame8);
+            fast::TiledScene::new(black_box(&scene), &options).render_into(&mut frame8);
             black_box(frame8.ids[0])
         })
     });
     g.bench_function("fast/1 thread, baseline vectors", |b| {
         b.iter(|| {
-            fast::Prepared::new(black_box(&scene), &options)
+            fast::TiledScene::new(black_box(&scene), &options)
                 .with_vectors(fast::Vectors::Baseline)
                 .render_into(&mut frame8);
             black_box(frame8.ids[0])
@@ -204,7 +204,7 @@ fn zbuffer(c: &mut Criterion) {
         DVec3::new(1.0, 3.0, 1.0),
     ]]))
     .expect("a valid scene");
-    let prepared = fast::Prepared::new(&tiny, &Options::default());
+    let prepared = fast::TiledScene::new(&tiny, &Options::default());
     let mut frame = prepared.render();
     let mut frame8: Frame<Rgba8> = Frame::new(0, 0, [0; 4], 0.0);
     c.bench_function("frame only, RGBA8", |b| {

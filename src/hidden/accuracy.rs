@@ -201,10 +201,10 @@ pub fn back_faces_alone(scene: &Scene) -> Frame {
 }
 
 /// [`back_faces_alone`] through the z-buffer's fast rasteriser
-/// ([`zbuffer::fast::Prepared::paint_into`], keeping the first face at each pixel): the same
+/// ([`zbuffer::fast::TiledScene::paint_into`], keeping the first face at each pixel): the same
 /// ids, untraced, so that it compares with the fast z-buffer.
 pub fn back_faces_alone_fast(scene: &Scene) -> Frame {
-    let prepared = zbuffer::fast::Prepared::new(scene, &zbuffer::Options { cull_back_faces: true });
+    let prepared = zbuffer::fast::TiledScene::new(scene, &zbuffer::Options { cull_back_faces: true });
     let mut frame = Frame::new(0, 0, scene.background, 0.0);
     prepared.paint_into(true, &mut frame);
     frame

@@ -79,7 +79,7 @@ const MANY_EDGES: usize = 16;
 type Candidate = (usize, Relation, Option<Vec<u32>>);
 
 /// A polygon prepared once.
-struct Prepared {
+struct WarnockPolygon {
     area: AreaPolygon,
     /// Every edge: what a small polygon is classified by in every area.
     edges: Vec<u32>,
@@ -109,13 +109,13 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Warno
     let near_is_small = scene.depth == DepthConvention::NearIsSmall;
     let key = move |z: f64| if near_is_small { z } else { -z };
     let background = key(f64::INFINITY);
-    let prepared: Vec<Prepared> = scene
+    let prepared: Vec<WarnockPolygon> = scene
         .polygons
         .iter()
         .map(|p| {
             let outline = Outline::new(&p.vertices);
             let area = AreaPolygon::new(outline.fixed());
-            Prepared {
+            WarnockPolygon {
                 edges: area.all_edges(),
                 area,
                 outline,
@@ -258,7 +258,7 @@ pub fn warnock_shaded<S: Shader, T: Tracer>(
 /// kept polygon over the whole area (see the module docs); `None` otherwise.
 fn surrounding_in_front(
     kept: &[(usize, Relation)],
-    prepared: &[Prepared],
+    prepared: &[WarnockPolygon],
     rect: &Rect,
     key: impl Fn(f64) -> f64,
 ) -> Option<usize> {

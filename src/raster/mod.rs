@@ -42,6 +42,7 @@
 pub mod depth;
 pub(crate) mod outline;
 mod span;
+pub(crate) mod triangle;
 
 pub use crate::trace::SpanEnd;
 pub use depth::DepthPlane;

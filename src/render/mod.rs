@@ -206,7 +206,7 @@ pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Ans
                 zbuffer::render(scene, &options, &mut Stage::of(scene, request.colouring), t)
             } else if fast {
                 let mut frame = Frame::new(0, 0, scene.background, 0.0);
-                fast::Prepared::ordered(scene, &a.order, a.stats)
+                fast::TiledScene::ordered(scene, &a.order, a.stats)
                     .paint_into(a.method == AutoMethod::BackFaces, &mut frame);
                 frame
             } else {
@@ -320,7 +320,7 @@ fn visible_frame(
 /// The z-buffer's fast path (or auto's choice of it): straight into 8-bit colour when no f64
 /// colour is wanted, on the request's threads.
 fn fast_zbuffer(scene: &Scene, options: &Options, request: &Request<'_>, auto: Option<AutoMethod>) -> Answer {
-    let prepared = fast::Prepared::new(scene, options);
+    let prepared = fast::TiledScene::new(scene, options);
     let report = |s: zbuffer::Stats| match auto {
         Some(chosen) => Report::Auto { chosen, depth_tests: s.depth_tests },
         None => Report::ZBuffer { depth_tests: s.depth_tests, replacements: s.pixels_written },

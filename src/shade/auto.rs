@@ -84,7 +84,7 @@ impl From<Method> for ShadingChoice {
 /// Prepares `scene` for shading with a method per polygon chosen as the module docs say
 /// (traced: the checks and the choice of each polygon), and the choices. `tolerance` must be
 /// finite and >= 0 ([`AutoShadingError::Tolerance`] otherwise).
-pub fn auto<T: Tracer>(
+pub fn choose_methods<T: Tracer>(
     scene: &Scene,
     overflow: Overflow,
     tolerance: f64,

@@ -45,19 +45,19 @@ pub enum ImageError {
 
 /// A grid of pixels, row-major from the top row: the shape both images share.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Plane<T> {
+pub struct PixelGrid<T> {
     width: usize,
     height: usize,
     pixels: Vec<T>,
 }
 
 /// A grey image: intensities in [0, 1], row-major from the top row.
-pub type GreyImage = Plane<f64>;
+pub type GreyImage = PixelGrid<f64>;
 
 /// A bilevel image: each pixel on (intensity 1) or off (intensity 0), row-major from the top row.
-pub type BilevelImage = Plane<bool>;
+pub type BilevelImage = PixelGrid<bool>;
 
-impl<T: Copy> Plane<T> {
+impl<T: Copy> PixelGrid<T> {
     /// The width in pixels.
     #[inline]
     pub fn width(&self) -> usize {
@@ -101,7 +101,7 @@ impl GreyImage {
                 return Err(ImageError::OutOfRange { x, y, value });
             }
         }
-        Ok(Plane { width, height, pixels })
+        Ok(PixelGrid { width, height, pixels })
     }
 
     /// Makes an image by asking `f(x, y)` for each pixel; values are checked as in [`new`](Self::new).
@@ -122,7 +122,7 @@ impl GreyImage {
     /// An image of one intensity, clamped to [0, 1] (NaN becomes 0).
     pub fn flat(width: usize, height: usize, intensity: f64) -> Self {
         let v = if intensity.is_nan() { 0.0 } else { intensity.clamp(0.0, 1.0) };
-        Plane { width, height, pixels: vec![v; width * height] }
+        PixelGrid { width, height, pixels: vec![v; width * height] }
     }
 
     /// The mean intensity; 0 for an empty image.
@@ -134,7 +134,7 @@ impl GreyImage {
 impl BilevelImage {
     /// An image with every pixel off.
     pub fn off(width: usize, height: usize) -> Self {
-        Plane { width, height, pixels: vec![false; width * height] }
+        PixelGrid { width, height, pixels: vec![false; width * height] }
     }
 
     /// Makes an image from rows of text, `#` for on and `.` for off (the corpus's form);
@@ -156,7 +156,7 @@ impl BilevelImage {
                 });
             }
         }
-        Some(Plane { width, height, pixels: on })
+        Some(PixelGrid { width, height, pixels: on })
     }
 
     /// The rows as text, `#` for on and `.` for off.
@@ -184,7 +184,7 @@ impl BilevelImage {
 
     /// The image as grey intensities (on = 1, off = 0).
     pub fn to_grey(&self) -> GreyImage {
-        Plane {
+        PixelGrid {
             width: self.width,
             height: self.height,
             pixels: self.pixels.iter().map(|&b| if b { 1.0 } else { 0.0 }).collect(),

@@ -32,7 +32,7 @@ pub mod vertex_normal;
 
 pub use bilevel::{BilevelMethod, UnknownMethod};
 pub use halftone::{CellSize, Layout};
-pub use image::{BilevelImage, GreyImage, ImageError, Plane};
+pub use image::{BilevelImage, GreyImage, ImageError, PixelGrid};
 pub use prepare::Shading;
 pub use renderer::StageShader;
 pub use stage::{Method, PolygonShader, ShadePolygon, SpanEdges, SpanShader};

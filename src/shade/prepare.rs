@@ -27,11 +27,11 @@ pub struct Shading {
     per_polygon: Option<Vec<Method>>,
     /// The validated lights, with the viewer and the overflow rule.
     pub lights: Lights,
-    polygons: Vec<Prepared>,
+    polygons: Vec<LitPolygon>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
-struct Prepared {
+struct LitPolygon {
     normals: Vec<DVec3>,
     material: Material,
 }
@@ -73,7 +73,7 @@ impl Shading {
                 }
                 (None, None) => vec![p.plane.normal; p.vertices.len()],
             };
-            polygons.push(Prepared { normals, material });
+            polygons.push(LitPolygon { normals, material });
         }
         Ok(Shading { method, lights, polygons, per_polygon: None })
     }

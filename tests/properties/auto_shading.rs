@@ -149,7 +149,7 @@ proptest! {
         let s = scene(&tris, &extras, lights).ok_or_else(rejected)?;
         let options = Options { cull_back_faces: cull };
         let mut rec = Recorder::new();
-        let (auto_shading, choices) = shade::auto::auto(&s, Overflow::Clamp, tolerance, cull, &mut rec).unwrap();
+        let (auto_shading, choices) = shade::auto::choose_methods(&s, Overflow::Clamp, tolerance, cull, &mut rec).unwrap();
         let phong = Shading::new(&s, Method::Phong, Overflow::Clamp, &mut NoTrace).unwrap();
         let a = render(&s, &options, &mut StageShader::new(&s, &auto_shading), &mut NoTrace);
         let p = render(&s, &options, &mut StageShader::new(&s, &phong), &mut NoTrace);
@@ -186,7 +186,7 @@ proptest! {
         ];
         // Triangles share no vertex here (random), so the averaged normals are the planes'.
         let s = scene(&tris, &extras, lights).ok_or_else(rejected)?;
-        let (_, choices) = shade::auto::auto(&s, Overflow::Clamp, 0.0, false, &mut NoTrace).unwrap();
+        let (_, choices) = shade::auto::choose_methods(&s, Overflow::Clamp, 0.0, false, &mut NoTrace).unwrap();
         for c in &choices {
             prop_assert_eq!(c.method, Method::Flat, "{:?}", c);
         }

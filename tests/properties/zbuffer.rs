@@ -163,7 +163,7 @@ proptest! {
         let scene = scene_of(&polys, depth).ok_or_else(rejected)?;
         let options = Options { cull_back_faces: cull };
         let fast = fast_matches_the_reference(&scene, &options)?;
-        let prepared = fast::Prepared::new(&scene, &options);
+        let prepared = fast::TiledScene::new(&scene, &options);
         let bands = prepared.render_bands(3);
         prop_assert_eq!(&fast.ids, &bands.ids);
         prop_assert_eq!(fast.stats, bands.stats);
@@ -226,11 +226,11 @@ proptest! {
         let options = Options::default();
         let fast = fast_matches_the_reference(&scene, &options)?;
         let mut eight: Frame<Rgba8> = Frame::new(0, 0, [0; 4], 0.0);
-        fast::Prepared::new(&scene, &options).render_bands_into(2, &mut eight);
+        fast::TiledScene::new(&scene, &options).render_bands_into(2, &mut eight);
         prop_assert_eq!(&fast.ids, &eight.ids);
         prop_assert_eq!(fast.stats, eight.stats);
         // The baseline copy of the tile loop (no wider vectors): the same frame, bit for bit.
-        let baseline = fast::Prepared::new(&scene, &options).with_vectors(fast::Vectors::Baseline).render();
+        let baseline = fast::TiledScene::new(&scene, &options).with_vectors(fast::Vectors::Baseline).render();
         prop_assert_eq!(&fast, &baseline);
     }
 }
@@ -299,7 +299,7 @@ proptest! {
             return Err(rejected());
         };
         let fast = fast_matches_the_reference(&scene, &Options::default())?;
-        let baseline = fast::Prepared::new(&scene, &Options::default()).with_vectors(fast::Vectors::Baseline).render();
+        let baseline = fast::TiledScene::new(&scene, &Options::default()).with_vectors(fast::Vectors::Baseline).render();
         prop_assert_eq!(&fast, &baseline);
     }
 }

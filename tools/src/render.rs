@@ -143,7 +143,7 @@ pub struct RenderArgs {
 }
 
 /// What the shading stage was given: the preparation and, for `--shading auto`, the choices.
-pub struct Prepared {
+pub struct PreparedShading {
     /// The lights and normals (and, for auto, each polygon's method).
     pub shading: shade::Shading,
     /// `--shading auto`'s choice for each polygon.
@@ -174,15 +174,20 @@ pub fn prepare_shading(
     shading: Option<ShadingArg>,
     tolerance: Option<f64>,
     cull_back_faces: bool,
-) -> Result<Option<Prepared>> {
+) -> Result<Option<PreparedShading>> {
     let start = Instant::now();
     let prepared = match shading {
         None => return Ok(None),
         Some(ShadingArg::Auto) => {
             let tolerance = tolerance.unwrap_or(shade::auto::DEFAULT_TOLERANCE);
-            let (shading, choices) =
-                shade::auto::auto(scene, Overflow::Clamp, tolerance, cull_back_faces, &mut NoTrace)?;
-            Prepared { shading, choices: Some(choices), tolerance, seconds: 0.0 }
+            let (shading, choices) = shade::auto::choose_methods(
+                scene,
+                Overflow::Clamp,
+                tolerance,
+                cull_back_faces,
+                &mut NoTrace,
+            )?;
+            PreparedShading { shading, choices: Some(choices), tolerance, seconds: 0.0 }
         }
         Some(m) => {
             let method = match m {
@@ -191,10 +196,10 @@ pub fn prepare_shading(
                 _ => shade::Method::Phong,
             };
             let shading = shade::Shading::new(scene, method, Overflow::Clamp, &mut NoTrace)?;
-            Prepared { shading, choices: None, tolerance: 0.0, seconds: 0.0 }
+            PreparedShading { shading, choices: None, tolerance: 0.0, seconds: 0.0 }
         }
     };
-    Ok(Some(Prepared { seconds: start.elapsed().as_secs_f64(), ..prepared }))
+    Ok(Some(PreparedShading { seconds: start.elapsed().as_secs_f64(), ..prepared }))
 }
 
 /// The library's method for `method` (auto's analysis made beforehand, with the same culling).
@@ -212,7 +217,7 @@ pub fn request<'a>(
     method: Method,
     analysis: Option<&'a auto::Analysis>,
     cull_back_faces: bool,
-    shading: Option<&'a Prepared>,
+    shading: Option<&'a PreparedShading>,
     outputs: Outputs,
     threads: usize,
 ) -> Result<Request<'a>> {

@@ -14,7 +14,7 @@ use chiaro::shade;
 use chiaro::trace::{AutoMethod, AutoReason, ShadingReason};
 use serde_json::{Value, json};
 
-use crate::render::{Method, Prepared};
+use crate::render::{Method, PreparedShading};
 
 /// The most polygons whose `--shading auto` choice `--stats` lists one by one.
 const LISTED: usize = 100;
@@ -43,7 +43,7 @@ pub fn stats(
     cull_back_faces: bool,
     answer: &Answer,
     analysis: Option<&Analysis>,
-    shading: Option<&Prepared>,
+    shading: Option<&PreparedShading>,
     times: &Times,
 ) -> Value {
     let c = answer.counts;
@@ -199,7 +199,7 @@ fn shading_reason(r: &ShadingReason) -> Value {
 
 /// `shading`: the method (and, for auto, the count of each method chosen, the tolerance, the
 /// analysis time and the first [`LISTED`] polygons' choices and reasons).
-fn shading_stats(scene: &Scene, p: &Prepared) -> Value {
+fn shading_stats(scene: &Scene, p: &PreparedShading) -> Value {
     let lit = !p.shading.lights.is_empty();
     let Some(choices) = &p.choices else {
         return json!({ "method": p.shading.method.name(), "lit": lit });

@@ -1,0 +1,129 @@
+//! A split of one entry by another's plane (the two pieces' recipes) and the cut it leaves on
+//! the screen: the half-plane each piece keeps of its source polygon's pixels.
+
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+use super::{SLIVER_AREA, Sorter, plane_tolerance};
+use crate::geom::{Side, newell_normal, side_tolerance, split_by_plane_within};
+use crate::raster::{DepthPlane, Outline, for_each_span};
+use crate::trace::{NoTrace, PainterStep, PieceStep, Step, Tracer};
+
+/// A half-plane of the screen, `a x + b y + c >= 0` (or the rest of the screen when
+/// `negative`): the side of a cut that a piece keeps, evaluated at pixel centres.
+///
+/// A centre within `tol` of the line counts as on it, and a centre on the line goes to the
+/// side it would be on if moved a hair right (and a smaller hair down): the rasteriser's
+/// top-left rule in another form. So the two pieces of a cut partition their polygon's
+/// pixels, and pieces of *different* polygons cut along the same line (a cycle broken at the
+/// line where two planes meet) never both take a centre on it, whatever the rounding.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Cut {
+    pub a: f64,
+    pub b: f64,
+    pub c: f64,
+    pub tol: f64,
+    pub negative: bool,
+}
+
+impl Cut {
+    /// Whether the screen point (x, y) is on the kept side.
+    #[inline]
+    pub fn keeps(&self, x: f64, y: f64) -> bool {
+        let f = self.a * x + self.b * y + self.c;
+        let positive = if f > self.tol {
+            true
+        } else if f < -self.tol {
+            false
+        } else if self.a.abs() > 1e-12 * self.b.abs() {
+            self.a > 0.0
+        } else {
+            self.b > 0.0
+        };
+        positive != self.negative
+    }
+}
+
+impl<T: Tracer> Sorter<'_, T> {
+    /// Whether a piece of `source` within `cuts` would paint a pixel: a sliver that would (a
+    /// needle across a pixel centre, or a piece of a sliver polygon) is kept, or its pixels
+    /// would be lost.
+    fn owns_a_pixel(&self, source: usize, cuts: &[Cut]) -> bool {
+        let (w, h) = (self.scene.viewport.width, self.scene.viewport.height);
+        let mut owns = false;
+        for_each_span(&Outline::new(&self.scene.polygons[source].vertices), w, h, &mut NoTrace, |span| {
+            let yc = f64::from(span.y) + 0.5;
+            owns = owns || span.xs().any(|x| cuts.iter().all(|c| c.keeps(f64::from(x) + 0.5, yc)));
+        });
+        owns
+    }
+
+    /// Splits entry `x` by the plane of entry `by` if that plane cuts it; the pieces replace it.
+    pub(super) fn try_split(&mut self, x: usize, by: usize) -> bool {
+        let plane = self.entries[by].plane;
+        let ex = &self.entries[x];
+        let split = split_by_plane_within(&ex.vertices, &plane, |v| plane_tolerance(v, &plane));
+        if split.side != Side::Spanning {
+            return false;
+        }
+        self.stats.splits += 1;
+        // The screen line where the cutting plane meets x's source plane: on x's plane
+        // z = z0 + dz_dx·x + dz_dy·y, so the signed distance is linear in (x, y).
+        let n = plane.normal;
+        let cut = match DepthPlane::from_vertices(&self.scene.polygons[ex.source].vertices) {
+            Some(dp) => {
+                let (a, b, c) = (n.x + n.z * dp.dz_dx, n.y + n.z * dp.dz_dy, n.z * dp.z0 + plane.d);
+                let (w, h) = (f64::from(self.scene.viewport.width), f64::from(self.scene.viewport.height));
+                // The terms of a x + b y + c over the viewport, and of c's own sum.
+                let terms = (a * w).abs() + (b * h).abs() + (n.z * dp.z0).abs() + plane.d.abs();
+                Cut { a, b, c, tol: side_tolerance(terms), negative: false }
+            }
+            // An edge-on source covers no pixel: any cut will do.
+            None => Cut { a: 0.0, b: 0.0, c: 0.0, tol: 0.0, negative: false },
+        };
+        // Q.1 is the piece on the far side of the plane from the viewer, Q.2 the near one.
+        let far_is_back = self.viewer_side(&plane) >= 0.0;
+        let (far, near) = if far_is_back { (&split.back, &split.front) } else { (&split.front, &split.back) };
+        let pieces: Vec<(Vec<DVec3>, bool)> = [(far, far_is_back), (near, !far_is_back)]
+            .into_iter()
+            .map(|(recipe, negative)| (recipe.iter().map(|r| r.point(&ex.vertices)).collect(), negative))
+            .collect();
+        let (source, base, cuts) = (ex.source, ex.name.clone(), ex.cuts.clone());
+        let by_name = self.entries[by].name.clone();
+        self.remove(x);
+        let mut traced = Vec::new();
+        for (k, (verts, negative)) in pieces.into_iter().enumerate() {
+            let name = format!("{base}.{}", k + 1);
+            let area = newell_normal(&verts).length() / 2.0;
+            let mut c = cuts.clone();
+            c.push(Cut { negative, ..cut });
+            if area < SLIVER_AREA && !self.owns_a_pixel(source, &c) {
+                self.stats.slivers_dropped += 1;
+                self.t.emit(|| Step::Painter(PainterStep::SliverDropped { polygon: name.clone(), area }));
+                continue;
+            }
+            if self.t.enabled() {
+                let vertices = verts.iter().map(|v| (v.x, v.y, v.z)).collect();
+                traced.push(PieceStep { polygon: name.clone(), vertices });
+            }
+            let e = self.entry(source, name, verts, c);
+            self.insert(e);
+        }
+        // The swapped entries are exactly those at the front of the list.
+        for &f in &self.front {
+            self.entries[f].swapped = false;
+        }
+        if self.t.enabled() {
+            let normal = (n.x, n.y, n.z);
+            let polygon = base;
+            self.t.step(Step::Painter(PainterStep::Split {
+                polygon,
+                by: by_name,
+                normal,
+                d: plane.d,
+                pieces: traced,
+            }));
+        }
+        true
+    }
+}
