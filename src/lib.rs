@@ -21,6 +21,7 @@ pub mod hidden;
 pub mod light;
 pub mod motion;
 pub mod number;
+pub mod random;
 pub mod raster;
 pub mod render;
 pub mod ron_io;

@@ -92,7 +92,7 @@ macro_rules! cases {
                         let mut recorder = crate::trace::Recorder::new();
                         let out = c.run(&mut recorder)?;
                         let config = ron::ser::PrettyConfig::new().compact_arrays(true).indentor("  ");
-                        let text = ron_options().to_string_pretty(&out, config).map_err(|e| RunError(e.to_string()))?;
+                        let text = ron_options().to_string_pretty(&out, config).map_err(|e| RunError::Input(e.to_string()))?;
                         Ok((text, recorder.into_steps()))
                     }),*
                 }
@@ -106,7 +106,7 @@ macro_rules! cases {
                     $(Case::$variant(ref c) => { c.run(&mut recorder)?; }),*
                 }
                 if recorder.is_truncated() {
-                    return Err(RunError(format!(
+                    return Err(RunError::Input(format!(
                         "its trace is longer than {} steps, the recorder's cap (too long to print or \
                          draw; replay still checks it)",
                         recorder.cap()

@@ -1,8 +1,6 @@
 //! Replaying one case: the run with [`NoTrace`] must give the expected output, the traced run
 //! the same output and the expected steps (matched as they come by a [`StepMatcher`]).
 
-use std::fmt;
-
 use serde::{Deserialize, Serialize};
 
 use super::compare::{Tolerance, differences, first_difference};
@@ -52,20 +50,30 @@ impl ExpectSteps {
     }
 }
 
-/// Why a run failed: a message for the reader.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct RunError(pub String);
-
-impl fmt::Display for RunError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl<E: std::error::Error> From<E> for RunError {
-    fn from(e: E) -> Self {
-        RunError(e.to_string())
-    }
+/// Why a run failed: the algorithm's own error, or the case's input refused by the runner.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// The case's input is not one the algorithm takes (a message naming the field).
+    #[error("{0}")]
+    Input(String),
+    /// The scene is refused.
+    #[error(transparent)]
+    Scene(#[from] crate::scene::SceneError),
+    /// A light, material or motion field is refused.
+    #[error(transparent)]
+    Field(#[from] crate::light::FieldError),
+    /// A colour conversion fails.
+    #[error(transparent)]
+    Colour(#[from] crate::colour::ColourError),
+    /// A CIE question fails.
+    #[error(transparent)]
+    Cie(#[from] crate::colour::cie::CieError),
+    /// A halftone image is refused.
+    #[error(transparent)]
+    Image(#[from] crate::shade::ImageError),
+    /// `--shading auto`'s tolerance is refused.
+    #[error(transparent)]
+    AutoShading(#[from] crate::shade::auto::AutoShadingError),
 }
 
 /// One family of cases: the input of an algorithm, what it expects, and how to run it.
@@ -116,8 +124,9 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
 
     match (&expect.error, &untraced) {
         (Some(want), Err(e)) => {
-            if !e.0.contains(want.as_str()) {
-                failures.push(format!("expected an error containing {want:?}, got the error {:?}", e.0));
+            let message = e.to_string();
+            if !message.contains(want.as_str()) {
+                failures.push(format!("expected an error containing {want:?}, got the error {message:?}"));
             }
         }
         (Some(want), Ok(_)) => {
@@ -140,7 +149,7 @@ pub fn replay<F: Family>(case: &F) -> Verdict {
                 failures.push(format!("tracing changed the output: {d}"));
             }
         }
-        (Err(a), Err(b)) if a == b => {}
+        (Err(a), Err(b)) if a.to_string() == b.to_string() => {}
         _ => failures.push("tracing changed whether the run fails".to_owned()),
     }
     // On a mismatch, the whole account: every missing, extra or differing step, from the

@@ -41,17 +41,6 @@ impl Plane {
         self.normal.dot(p) + self.d
     }
 
-    /// The depth z of the plane above (x, y): z = −(Ax + By + D)/C; `None` when the plane is
-    /// edge-on to the screen (C = 0).
-    #[inline]
-    pub fn depth_at(&self, x: f64, y: f64) -> Option<f64> {
-        let c = self.normal.z;
-        if c == 0.0 {
-            return None;
-        }
-        Some(-(self.normal.x * x + self.normal.y * y + self.d) / c)
-    }
-
     /// The same plane facing the other way.
     #[inline]
     pub fn flipped(&self) -> Plane {
@@ -96,7 +85,7 @@ mod tests {
         ])
         .unwrap();
         assert_eq!(p.normal, DVec3::new(0.0, 0.0, -1.0));
-        assert_eq!(p.depth_at(3.0, 4.0), Some(5.0));
+        assert_eq!(p.signed_distance(DVec3::new(3.0, 4.0, 5.0)), 0.0, "(3, 4) lies at depth 5");
         assert!(p.signed_distance(DVec3::new(1.0, 1.0, 0.0)) > 0.0, "the viewer's side is positive");
     }
 

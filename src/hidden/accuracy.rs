@@ -28,20 +28,9 @@ use glam::{DQuat, DVec3};
 use crate::geom::{centroid, newell_normal};
 use crate::hidden::auto::{self, Analysis};
 use crate::hidden::zbuffer::{self, BACKGROUND, Frame, OwnColour, Stats};
+use crate::random::Lcg;
 use crate::scene::{DepthConvention, Scene, SceneError, SceneSpec};
 use crate::trace::{AutoMethod, AutoReason, NoTrace};
-
-/// A 64-bit linear congruential generator (Knuth's MMIX constants), uniform in [0, 1).
-#[derive(Debug, Clone)]
-pub struct Lcg(pub u64);
-
-impl Lcg {
-    /// The next number in [0, 1) (the top 53 bits).
-    pub fn next_f64(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 /// The random-cubes scene of the hidden-surface chart.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -40,7 +40,7 @@ use crate::geom::Plane;
 use crate::hidden::backface;
 use crate::hidden::zbuffer::{self, Fragment, Frame, Options, Shader, Stats};
 use crate::raster::DepthPlane;
-use crate::scene::{DepthConvention, Scene};
+use crate::scene::Scene;
 use crate::trace::{AutoCheck, AutoMethod, AutoReason, Facing, SceneStep, Step, Tracer};
 
 /// What the analysis found: the method and the polygons to paint, in painting order.
@@ -166,10 +166,6 @@ fn convex_solid(scene: &Scene, options: &Options) -> (bool, AutoReason) {
 
 /// Check 2: the drawn polygons farthest first, or the first pair that overlaps in depth.
 fn depth_order(scene: &Scene, drawn: &[usize]) -> (Option<Vec<usize>>, AutoReason) {
-    let far_sign = match scene.depth {
-        DepthConvention::NearIsSmall => 1.0,
-        DepthConvention::NearIsLarge => -1.0,
-    };
     let mut extents: Vec<Extent> = drawn
         .iter()
         .map(|&index| {
@@ -179,7 +175,7 @@ fn depth_order(scene: &Scene, drawn: &[usize]) -> (Option<Vec<usize>>, AutoReaso
             let mut hi = DVec3::splat(f64::NEG_INFINITY);
             for v in &p.vertices {
                 // Depth measured so that larger is farther, in either convention.
-                let v = DVec3::new(v.x, v.y, far_sign * v.z);
+                let v = DVec3::new(v.x, v.y, scene.depth.far_key(v.z));
                 lo = lo.min(v);
                 hi = hi.max(v);
             }

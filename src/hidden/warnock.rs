@@ -45,7 +45,7 @@ use serde::{Deserialize, Serialize};
 use crate::geom::{AreaPolygon, PixelArea, Rect, Relation};
 use crate::hidden::zbuffer::Shader;
 use crate::raster::{DepthPlane, Outline, for_each_span_in};
-use crate::scene::{DepthConvention, Scene};
+use crate::scene::Scene;
 use crate::trace::NoTrace;
 use crate::trace::{Decision, Step, Tracer, WarnockStep};
 
@@ -106,9 +106,9 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
 /// Warnock's algorithm on the polygons `drawn` only (scene indices, in scene order): the
 /// others, back faces removed before hidden-surface removal, are never classified.
 pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> WarnockFrame {
-    let near_is_small = scene.depth == DepthConvention::NearIsSmall;
-    let key = move |z: f64| if near_is_small { z } else { -z };
-    let background = key(f64::INFINITY);
+    let convention = scene.depth;
+    let key = move |z: f64| convention.far_key(z);
+    let background = convention.farthest();
     let prepared: Vec<WarnockPolygon> = scene
         .polygons
         .iter()

@@ -110,6 +110,11 @@ fn channel8(v: f64) -> u8 {
 }
 
 impl<C: Copy> Frame<C> {
+    /// The bytes a frame holds per pixel: a colour, an id and a depth (the three buffers
+    /// [`Frame::new`] allocates).
+    pub const BYTES_PER_PIXEL: u64 =
+        (std::mem::size_of::<C>() + std::mem::size_of::<u32>() + std::mem::size_of::<f64>()) as u64;
+
     /// The background frame: colour `background`, no ids, depth `depth` everywhere.
     pub fn new(width: u32, height: u32, background: C, depth: f64) -> Frame<C> {
         let n = width as usize * height as usize;
@@ -137,20 +142,13 @@ impl<C: Copy> Frame<C> {
 
 /// The depth the buffer starts at: the farthest possible.
 pub fn initial_depth(convention: DepthConvention) -> f64 {
-    match convention {
-        DepthConvention::NearIsSmall => f64::INFINITY,
-        DepthConvention::NearIsLarge => f64::NEG_INFINITY,
-    }
+    convention.farthest()
 }
 
 /// The strict depth test: the verdict on a new depth `z` against the `stored` one.
 #[inline]
 pub fn depth_test(convention: DepthConvention, z: f64, stored: f64) -> DepthVerdict {
-    let nearer = match convention {
-        DepthConvention::NearIsSmall => z < stored,
-        DepthConvention::NearIsLarge => z > stored,
-    };
-    if nearer {
+    if convention.nearer(z, stored) {
         DepthVerdict::Replaced
     } else if z == stored {
         DepthVerdict::Tie

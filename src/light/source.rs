@@ -178,8 +178,11 @@ impl Material {
 }
 
 /// What is wrong with a field.
-#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Problem {
+    /// Anything else, in words (a motion's field: `must be a finite number, not inf`).
+    #[error("{0}")]
+    Invalid(String),
     /// Not a finite number.
     #[error("not a finite number")]
     NonFinite,
@@ -200,8 +203,9 @@ pub enum Problem {
     Empty(f64, f64),
 }
 
-/// A field of the input that no model can use: `field` names it, dotted from the scene's top
-/// (`lights[2].direction`, `polygons[0].material.kd`).
+/// A field of the input that no model can use: `field` names it, dotted from the file's top
+/// (`lights[2].direction`, `polygons[0].material.kd`, `objects[1].motion.mass`). The one
+/// field error of lights, materials and motions.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{field}: {problem}")]
 pub struct FieldError {
@@ -215,6 +219,11 @@ impl FieldError {
     /// An error in `field`.
     pub fn new(field: impl Into<String>, problem: Problem) -> Self {
         FieldError { field: field.into(), problem }
+    }
+
+    /// An error in `field` that `message` words.
+    pub fn invalid(field: impl Into<String>, message: impl Into<String>) -> Self {
+        FieldError::new(field, Problem::Invalid(message.into()))
     }
 
     /// The same error seen from the enclosing value: `kd` within `material` is `material.kd`.

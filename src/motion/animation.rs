@@ -27,7 +27,8 @@ use std::path::Path;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use super::{Motion, MotionError, Rig, RigFrame, RigObject, finite, rotation_matrix};
+use super::{Motion, Rig, RigFrame, RigObject, finite, rotation_matrix};
+use crate::light::FieldError;
 use crate::number::Short;
 use crate::ron_io::{LoadError, locate, parse_ron, read_text};
 use crate::scene::{MAX_COORDINATE, Scene, SceneError, SceneSpec};
@@ -83,7 +84,7 @@ pub enum AnimationError {
     Diverged { index: usize, t: f64, object: usize, name: String, position: DVec3 },
     /// An object or a motion is wrong.
     #[error(transparent)]
-    Motion(#[from] MotionError),
+    Motion(#[from] FieldError),
 }
 
 impl AnimationError {
@@ -129,7 +130,7 @@ impl Animation {
     pub fn from_spec(spec: AnimationSpec, until: f64) -> Result<Animation, AnimationError> {
         finite("duration", spec.duration)?;
         if spec.duration <= 0.0 {
-            return Err(MotionError::new(
+            return Err(FieldError::invalid(
                 "duration",
                 format!("must be positive, not {}", Short(spec.duration)),
             )
@@ -144,16 +145,16 @@ impl Animation {
         let mut rig_objects = Vec::with_capacity(spec.objects.len());
         for (i, o) in spec.objects.iter().enumerate() {
             if o.polygons.is_empty() {
-                return Err(MotionError::new(format!("objects[{i}].polygons"), "names no polygon").into());
+                return Err(FieldError::invalid(format!("objects[{i}].polygons"), "names no polygon").into());
             }
             let mut mine = Vec::with_capacity(o.polygons.len());
             for (j, id) in o.polygons.iter().enumerate() {
                 let field = format!("objects[{i}].polygons[{j}]");
                 let Some(k) = spec.scene.polygons.iter().position(|p| &p.id == id) else {
-                    return Err(MotionError::new(field, format!("the scene has no polygon {id:?}")).into());
+                    return Err(FieldError::invalid(field, format!("the scene has no polygon {id:?}")).into());
                 };
                 if let Some(other) = owner[k] {
-                    return Err(MotionError::new(
+                    return Err(FieldError::invalid(
                         field,
                         format!("polygon {id:?} already belongs to objects[{other}]"),
                     )

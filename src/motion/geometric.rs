@@ -18,7 +18,8 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use super::{MotionError, arr, finite, finite3};
+use super::{arr, finite, finite3};
+use crate::light::FieldError;
 use crate::trace::{MotionStep, Step, Tracer};
 
 /// One key: at time `t`, these angles and this translation.
@@ -78,9 +79,9 @@ pub struct KeySample {
 
 impl Keyframes {
     /// At least one key, finite values, times strictly increasing.
-    pub fn validate(&self, field: &str) -> Result<(), MotionError> {
+    pub fn validate(&self, field: &str) -> Result<(), FieldError> {
         if self.keys.is_empty() {
-            return Err(MotionError::new(format!("{field}.keys"), "needs at least one key"));
+            return Err(FieldError::invalid(format!("{field}.keys"), "needs at least one key"));
         }
         for (i, k) in self.keys.iter().enumerate() {
             let at = format!("{field}.keys[{i}]");
@@ -88,7 +89,7 @@ impl Keyframes {
             finite3(&format!("{at}.rotation"), k.rotation)?;
             finite3(&format!("{at}.translation"), k.translation)?;
             if i > 0 && k.t <= self.keys[i - 1].t {
-                return Err(MotionError::new(
+                return Err(FieldError::invalid(
                     format!("{at}.t"),
                     format!("key times must increase: {} follows {}", k.t, self.keys[i - 1].t),
                 ));

@@ -17,7 +17,8 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use super::{MotionError, arr, finite3};
+use super::{arr, finite3};
+use crate::light::FieldError;
 use crate::trace::{MotionStep, Step, Tracer};
 
 /// Initial position, velocity, constant acceleration, and the same for the rotation angles.
@@ -64,7 +65,7 @@ pub fn constant_acceleration(x0: DVec3, v0: DVec3, a: DVec3, t: f64) -> DVec3 {
 
 impl Kinematic {
     /// Every given vector finite.
-    pub fn validate(&self, field: &str) -> Result<(), MotionError> {
+    pub fn validate(&self, field: &str) -> Result<(), FieldError> {
         if let Some(p) = self.position {
             finite3(&format!("{field}.position"), p)?;
         }

@@ -42,6 +42,7 @@ pub mod rig;
 use glam::{DMat3, DVec3};
 use serde::{Deserialize, Serialize};
 
+use crate::light::FieldError;
 use crate::number::Short;
 
 pub use animation::{Animation, AnimationError, AnimationObject, AnimationSpec};
@@ -67,7 +68,7 @@ pub enum Motion {
 
 impl Motion {
     /// Checks every number and every constraint; `field` names the motion in errors.
-    pub fn validate(&self, field: &str) -> Result<(), MotionError> {
+    pub fn validate(&self, field: &str) -> Result<(), FieldError> {
         match self {
             Motion::Geometric(k) => k.validate(field),
             Motion::Kinematic(k) => k.validate(field),
@@ -122,49 +123,31 @@ pub fn rotation_matrix(degrees: DVec3) -> DMat3 {
         * DMat3::from_rotation_x(degrees.x.to_radians())
 }
 
-/// A motion that cannot be run: the field (as a path from the file's top, e.g.
-/// `objects[1].motion.mass`) and what is wrong with it.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{field}: {message}")]
-pub struct MotionError {
-    /// The offending field.
-    pub field: String,
-    /// What is wrong.
-    pub message: String,
-}
-
-impl MotionError {
-    /// An error at `field`.
-    pub fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
-        MotionError { field: field.into(), message: message.into() }
-    }
-}
-
 /// Rejects a non-finite number at `field`.
-pub(crate) fn finite(field: &str, x: f64) -> Result<(), MotionError> {
+pub(crate) fn finite(field: &str, x: f64) -> Result<(), FieldError> {
     if x.is_finite() {
         Ok(())
     } else {
-        Err(MotionError::new(field, format!("must be a finite number, not {}", Short(x))))
+        Err(FieldError::invalid(field, format!("must be a finite number, not {}", Short(x))))
     }
 }
 
 /// Rejects a non-finite or negative number at `field`.
-pub(crate) fn non_negative(field: &str, x: f64) -> Result<(), MotionError> {
+pub(crate) fn non_negative(field: &str, x: f64) -> Result<(), FieldError> {
     finite(field, x)?;
     if x < 0.0 {
-        Err(MotionError::new(field, format!("must not be negative, not {}", Short(x))))
+        Err(FieldError::invalid(field, format!("must not be negative, not {}", Short(x))))
     } else {
         Ok(())
     }
 }
 
 /// Rejects a vector with a non-finite component at `field`.
-pub(crate) fn finite3(field: &str, v: DVec3) -> Result<(), MotionError> {
+pub(crate) fn finite3(field: &str, v: DVec3) -> Result<(), FieldError> {
     if v.is_finite() {
         Ok(())
     } else {
-        Err(MotionError::new(field, format!("must be finite, not ({}, {}, {})", v.x, v.y, v.z)))
+        Err(FieldError::invalid(field, format!("must be finite, not ({}, {}, {})", v.x, v.y, v.z)))
     }
 }
 

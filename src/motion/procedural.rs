@@ -25,7 +25,8 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use super::{MotionError, Pose, arr, finite, finite3, non_negative};
+use super::{Pose, arr, finite, finite3, non_negative};
+use crate::light::FieldError;
 use crate::trace::{MotionStep, Step, Tracer};
 
 /// A rule between the object and its target.
@@ -85,7 +86,7 @@ impl Rule {
 
     /// Finite numbers, delay, radius and distance ≥ 0, period ≠ 0. (That the target exists is
     /// the rig's check.)
-    pub fn validate(&self, field: &str) -> Result<(), MotionError> {
+    pub fn validate(&self, field: &str) -> Result<(), FieldError> {
         let at = |name: &str| format!("{field}.{name}");
         let non_negative = |name: &str, x: f64| non_negative(&at(name), x);
         match *self {
@@ -97,7 +98,7 @@ impl Rule {
                 non_negative("radius", radius)?;
                 finite(&at("period"), period)?;
                 if period == 0.0 {
-                    return Err(MotionError::new(at("period"), "must not be zero"));
+                    return Err(FieldError::invalid(at("period"), "must not be zero"));
                 }
                 finite(&at("phase"), phase)
             }

@@ -15,7 +15,8 @@ use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 use super::physical::Simulation;
-use super::{Motion, MotionError, Pose, arr, finite3};
+use super::{Motion, Pose, arr, finite3};
+use crate::light::FieldError;
 use crate::trace::{MotionStep, NoTrace, Step, Tracer};
 
 /// One object: its name, its pivot at rest, and how it moves (none: it stands still).
@@ -66,14 +67,14 @@ pub struct Rig {
 impl Rig {
     /// Checks the objects (see the module docs) for evaluation up to time `until`; `field`
     /// names the list in errors (`objects` gives `objects[2].motion.mass`).
-    pub fn new(objects: Vec<RigObject>, until: f64, field: &str) -> Result<Rig, MotionError> {
+    pub fn new(objects: Vec<RigObject>, until: f64, field: &str) -> Result<Rig, FieldError> {
         let at = |i: usize, name: &str| format!("{field}[{i}].{name}");
         for (i, o) in objects.iter().enumerate() {
             if o.name.is_empty() {
-                return Err(MotionError::new(at(i, "name"), "must not be empty"));
+                return Err(FieldError::invalid(at(i, "name"), "must not be empty"));
             }
             if let Some(j) = objects[..i].iter().position(|p| p.name == o.name) {
-                return Err(MotionError::new(
+                return Err(FieldError::invalid(
                     at(i, "name"),
                     format!("{:?} is already the name of {field}[{j}]", o.name),
                 ));
@@ -93,13 +94,13 @@ impl Rig {
                 let name = rule.target();
                 match objects.iter().position(|p| p.name == name) {
                     None => {
-                        return Err(MotionError::new(
+                        return Err(FieldError::invalid(
                             at(i, "motion.target"),
                             format!("no object is named {name:?}"),
                         ));
                     }
                     Some(j) if j == i => {
-                        return Err(MotionError::new(
+                        return Err(FieldError::invalid(
                             at(i, "motion.target"),
                             "an object cannot follow itself",
                         ));
@@ -116,7 +117,7 @@ impl Rig {
                 if chain.contains(&next) {
                     chain.push(next);
                     let names: Vec<&str> = chain.iter().map(|&k| objects[k].name.as_str()).collect();
-                    return Err(MotionError::new(
+                    return Err(FieldError::invalid(
                         at(start, "motion.target"),
                         format!("the rules form a cycle: {}", names.join(" -> ")),
                     ));

@@ -150,6 +150,7 @@ mod tests {
     use glam::DVec3;
 
     use super::{TriangleSpans, sorted_by_y};
+    use crate::random::Lcg;
     use crate::raster::{Outline, for_each_span_in, snap};
     use crate::trace::NoTrace;
 
@@ -166,11 +167,8 @@ mod tests {
     fn the_edge_walk_gives_the_outlines_spans() {
         // Vertices on the half-pixel grid (every tie of the top-left rule), off it, and clipped
         // by the viewport and the rows; a fixed LCG so the cases are the same every run.
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        let mut next = |range: f64| {
-            state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
-            (state >> 11) as f64 / (1u64 << 53) as f64 * range - 4.0
-        };
+        let mut rng = Lcg(20);
+        let mut next = |range: f64| rng.next_f64() * range - 4.0;
         for case in 0..2000 {
             let grid = if case % 2 == 0 { 2.0 } else { 256.0 };
             let mut point =

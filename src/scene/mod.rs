@@ -44,6 +44,45 @@ pub enum DepthConvention {
     NearIsLarge,
 }
 
+/// Every question about which way is near, answered once for every method.
+impl DepthConvention {
+    /// The farthest depth: where a depth buffer starts, and a background pixel's depth (+∞
+    /// with `NearIsSmall`, −∞ with `NearIsLarge`).
+    pub const fn farthest(self) -> f64 {
+        match self {
+            DepthConvention::NearIsSmall => f64::INFINITY,
+            DepthConvention::NearIsLarge => f64::NEG_INFINITY,
+        }
+    }
+
+    /// A depth as a key that grows with the distance from the viewer: z, or −z with
+    /// `NearIsLarge` (the painter's sort, Warnock's and auto's extents, in one direction).
+    pub fn far_key(self, z: f64) -> f64 {
+        match self {
+            DepthConvention::NearIsSmall => z,
+            DepthConvention::NearIsLarge => -z,
+        }
+    }
+
+    /// The unit direction towards the viewer in screen space: −z with `NearIsSmall`, +z with
+    /// `NearIsLarge` (the default viewer, and the side the painter's tests (d) and (e) call near).
+    pub const fn towards_viewer(self) -> DVec3 {
+        match self {
+            DepthConvention::NearIsSmall => DVec3::NEG_Z,
+            DepthConvention::NearIsLarge => DVec3::Z,
+        }
+    }
+
+    /// Whether depth `z` is strictly nearer the viewer than `than` (the z-buffer's test).
+    #[inline]
+    pub fn nearer(self, z: f64, than: f64) -> bool {
+        match self {
+            DepthConvention::NearIsSmall => z < than,
+            DepthConvention::NearIsLarge => z > than,
+        }
+    }
+}
+
 /// A validated polygon, in screen space.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Polygon {

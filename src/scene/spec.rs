@@ -71,16 +71,13 @@ impl SceneSpec {
     /// The viewer the scene gives, or the default for its depth convention: the depth test,
     /// the painter's tests (d) and (e), back faces and V in V·R then agree on which side is near.
     pub fn viewer(&self) -> DVec3 {
-        self.viewer.unwrap_or(match self.depth {
-            DepthConvention::NearIsSmall => default_viewer(),
-            DepthConvention::NearIsLarge => DVec3::Z,
-        })
+        self.viewer.unwrap_or(self.depth.towards_viewer())
     }
 }
 
 /// The viewer of a screen-space `NearIsSmall` scene: towards −z.
 pub fn default_viewer() -> DVec3 {
-    DVec3::new(0.0, 0.0, -1.0)
+    DepthConvention::NearIsSmall.towards_viewer()
 }
 
 /// One polygon as the file writes it.

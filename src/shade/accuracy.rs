@@ -24,7 +24,8 @@
 use glam::DVec3;
 use serde::Serialize;
 
-use super::stage::{Method, PolygonShader, ShadePolygon, SpanEdges};
+use super::Method;
+use super::stage::{PolygonShader, ShadePolygon, SpanEdges};
 use crate::light::{Intensity, Light, Lights, Material, Overflow};
 use crate::raster;
 use crate::trace::NoTrace;

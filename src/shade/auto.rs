@@ -37,13 +37,14 @@
 
 use glam::DVec3;
 
+use super::Method;
 use super::prepare::Shading;
-use super::stage::{Method, PolygonShader, SpanEdges};
+use super::stage::{PolygonShader, SpanEdges};
 use crate::hidden::backface;
 use crate::light::{FieldError, Overflow, Source};
 use crate::raster::{DepthPlane, spans};
 use crate::scene::Scene;
-use crate::trace::{Facing, NoTrace, SceneStep, ShadingCheck, ShadingChoice, ShadingReason, Step, Tracer};
+use crate::trace::{Facing, NoTrace, SceneStep, ShadingCheck, ShadingReason, Step, Tracer};
 
 /// The default tolerance of `--shading auto`: one 8-bit level.
 pub const DEFAULT_TOLERANCE: f64 = 1.0 / 255.0;
@@ -69,16 +70,6 @@ pub struct Choice {
     pub method: Method,
     /// The reason of the last check that ran.
     pub reason: ShadingReason,
-}
-
-impl From<Method> for ShadingChoice {
-    fn from(m: Method) -> Self {
-        match m {
-            Method::Flat => ShadingChoice::Flat,
-            Method::Gouraud => ShadingChoice::Gouraud,
-            Method::Phong => ShadingChoice::Phong,
-        }
-    }
 }
 
 /// Prepares `scene` for shading with a method per polygon chosen as the module docs say
@@ -114,7 +105,7 @@ pub fn choose_methods<T: Tracer>(
             check(t, i, ShadingCheck::GouraudWithin, within, &reason);
             Choice { method: if within { Method::Gouraud } else { Method::Phong }, reason }
         };
-        let method = choice.method.into();
+        let method = choice.method;
         t.emit(|| Step::Scene(SceneStep::ShadingChose { polygon: i, method }));
         choices.push(choice);
     }

@@ -30,10 +30,12 @@ pub mod stage;
 pub mod test_images;
 pub mod vertex_normal;
 
+/// A shading method: the one type the trace and the renderers share.
+pub use crate::trace::ShadingMethod as Method;
 pub use bilevel::{BilevelMethod, UnknownMethod};
 pub use halftone::{CellSize, Layout};
 pub use image::{BilevelImage, GreyImage, ImageError, PixelGrid};
 pub use prepare::Shading;
 pub use renderer::StageShader;
-pub use stage::{Method, PolygonShader, ShadePolygon, SpanEdges, SpanShader};
+pub use stage::{PolygonShader, ShadePolygon, SpanEdges, SpanShader};
 pub use vertex_normal::{Mesh, vertex_normals};

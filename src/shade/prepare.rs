@@ -11,7 +11,8 @@
 
 use glam::DVec3;
 
-use super::stage::{Method, ShadePolygon};
+use super::Method;
+use super::stage::ShadePolygon;
 use super::vertex_normal::{Mesh, vertex_normals};
 use crate::light::{FieldError, Lights, Material, Overflow, unit};
 use crate::scene::Scene;

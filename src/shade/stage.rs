@@ -21,8 +21,8 @@
 //! shader per polygon (an indirect call per pixel).
 
 use glam::DVec3;
-use serde::{Deserialize, Serialize};
 
+use super::Method;
 use super::flat::flat;
 use super::gouraud::gouraud;
 use super::interpolate::{PolygonWalk, SpanWalk};
@@ -30,37 +30,6 @@ use super::phong::{Attributes, phong, renormalise};
 use crate::light::{Lights, Material};
 use crate::raster::Span;
 use crate::trace::{ShadeStep, Step, Tracer};
-
-/// A shading method (`--shading flat|gouraud|phong`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-pub enum Method {
-    /// One intensity per polygon.
-    #[default]
-    Flat,
-    /// Intensities at the vertices, interpolated.
-    Gouraud,
-    /// Normals interpolated, the model at every pixel.
-    Phong,
-}
-
-impl Method {
-    /// Every method, in the notes' order.
-    pub const ALL: [Method; 3] = [Method::Flat, Method::Gouraud, Method::Phong];
-
-    /// The method's name on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Method::Flat => "flat",
-            Method::Gouraud => "gouraud",
-            Method::Phong => "phong",
-        }
-    }
-
-    /// The method of a command-line name.
-    pub fn from_name(name: &str) -> Option<Method> {
-        Method::ALL.into_iter().find(|m| m.name() == name)
-    }
-}
 
 /// One polygon as the stage needs it, in screen space.
 #[derive(Debug, Clone, Copy, PartialEq)]

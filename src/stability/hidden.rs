@@ -8,9 +8,10 @@ use glam::{DVec2, DVec3};
 
 use super::{Table, sci};
 // The same deterministic generator as the hidden-surface chart, so the tables are the same on every run.
-use crate::hidden::accuracy::{Lcg, ids_u32};
+use crate::hidden::accuracy::ids_u32;
 use crate::hidden::zbuffer::BACKGROUND;
 use crate::hidden::{painter, warnock};
+use crate::random::Lcg;
 use crate::render;
 use crate::scene::{DepthConvention, Scene, SceneError, SceneSpec};
 use crate::trace::{Decision, NoTrace};

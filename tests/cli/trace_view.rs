@@ -125,3 +125,24 @@ fn render_refuses_a_page_or_trace_it_cannot_write_before_rendering() {
         assert_clean_failure(&out, needle, &dir, &["scene.ron"]);
     }
 }
+
+#[test]
+fn a_reader_that_closes_the_trace_early_is_no_error() {
+    // `chiaro trace CASE | head -1`: the trace (far more than a pipe holds) meets a closed pipe.
+    use std::io::BufRead;
+    let case = "corpus/motion/physical/spring-quarter-period.ron"; // 400 kB of JSON Lines
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_chiaro"))
+        .args(["trace", case, "--format", "json"])
+        .current_dir(repo_root())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the chiaro binary runs");
+    let mut first = String::new();
+    std::io::BufReader::new(child.stdout.take().expect("piped")).read_line(&mut first).expect("a line");
+    assert!(first.starts_with('{'), "the first step: {first:?}");
+    // The reader is dropped here: the pipe is closed with most of the trace unwritten.
+    let out = child.wait_with_output().expect("chiaro ends");
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert_eq!(stderr(&out), "", "no panic, no error line");
+}

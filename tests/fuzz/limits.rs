@@ -9,6 +9,7 @@ use chiaro::geom::self_intersection;
 use chiaro::hidden::painter::{PainterOptions, painter, painter_with, split_bound};
 use chiaro::hidden::warnock::warnock;
 use chiaro::hidden::zbuffer::fast;
+use chiaro::random::Lcg;
 use chiaro::scene::{DepthConvention, Scene, SceneSpec};
 use chiaro::trace::NoTrace;
 use glam::DVec3;
@@ -162,11 +163,9 @@ fn warnock_on_a_circle_of_many_vertices_is_the_z_buffers_picture() {
 /// `n` triangles at random places and depths in a `size` square (fixed seed): they pierce each
 /// other all over. `large` makes every triangle cover most of the square.
 fn piercing(n: usize, size: f64, large: bool, seed: u64) -> Scene {
-    let mut s = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-    let mut r = move || {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = Lcg(seed);
+    rng.next_u64(); // the first state is the seed's own: the scenes as they were first drawn
+    let mut r = move || rng.next_f64();
     let tris = (0..n)
         .map(|_| {
             (0..3)

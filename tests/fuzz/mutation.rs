@@ -18,26 +18,10 @@ use std::time::{Duration, Instant};
 
 use chiaro::corpus::parse_case;
 use chiaro::motion::animation::Animation;
+use chiaro::random::Lcg;
 use chiaro::scene::Scene;
 
 use crate::{Budget, report, write_failure};
-
-/// A small deterministic generator (SplitMix64): the seed names the run.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
 
 const HOSTILE_BYTES: &[u8] = b"()[],:-.0123456789eE\"'/\\ \nNaN\x00\xff\xef\xbb\xbf";
 const HOSTILE_NUMBERS: &[&str] = &[
@@ -60,7 +44,7 @@ const HOSTILE_NUMBERS: &[&str] = &[
 ];
 
 /// One mutation of `input` (with `other` for a splice).
-fn mutate(rng: &mut Rng, input: &[u8], other: &[u8]) -> Vec<u8> {
+fn mutate(rng: &mut Lcg, input: &[u8], other: &[u8]) -> Vec<u8> {
     let mut v = input.to_vec();
     let at = rng.below(v.len() + 1);
     match rng.below(7) {
@@ -194,7 +178,7 @@ fn no_ron_loader_panics_on_mutated_files() {
     let scenes: Vec<String> = case_texts.iter().filter_map(|t| scene_in(t)).collect();
     let seeds: Vec<(&str, Vec<String>)> =
         vec![("scene", scenes), ("case", case_texts), ("animation", animations.iter().map(read).collect())];
-    let mut rng = Rng(budget.seed);
+    let mut rng = Lcg(budget.seed);
     let mut inputs = 0u64;
     while budget.more(inputs) {
         let (kind, texts) = &seeds[rng.below(seeds.len())];
@@ -271,7 +255,7 @@ fn no_image_loader_crashes_on_mutated_images() {
     let dir = std::env::temp_dir().join(format!("chiaro-fuzz-images-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("a scratch folder");
     let seeds = images();
-    let mut rng = Rng(budget.seed ^ 0x1A9E5);
+    let mut rng = Lcg(budget.seed ^ 0x1A9E5);
     let mut inputs = 0u64;
     while budget.more(inputs) {
         let (ext, bytes) = &seeds[rng.below(seeds.len())];

@@ -93,7 +93,7 @@ pub fn write_all(dir: &Path) -> Result<()> {
         progress(done, total, cf.file);
         let path = replay::corpus_root().join(cf.case);
         let case = load_case(&path)?;
-        let steps = case.trace().map_err(|e| anyhow::anyhow!("{}: the run failed: {e}", path.display()))?;
+        let steps = case.trace().with_context(|| format!("{}: the run failed", path.display()))?;
         let canvas =
             figs::draw_trace(&case, &steps, None, None).with_context(|| path.display().to_string())?;
         files_written.push(Pending::create(next()?)?.bytes(&canvas.png()?)?);

@@ -109,11 +109,21 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(code) => code,
+        // The reader closed standard output (`chiaro trace CASE | head`): it has what it wanted.
+        Err(e) if closed_stdout(&e) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("chiaro: error: {}", one_line(&e));
             ExitCode::from(2)
         }
     }
+}
+
+/// Whether `e` is a write to a pipe whose reader has gone (Rust ignores SIGPIPE, so the write
+/// fails with `BrokenPipe` instead of ending the process).
+fn closed_stdout(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>().is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    })
 }
 
 /// An error and its causes on one line.

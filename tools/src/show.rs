@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
 use chiaro::corpus::load_case;
 use chiaro::trace::step_line;
 
@@ -66,7 +66,7 @@ pub fn new(args: NewArgs) -> Result<ExitCode> {
 pub fn show(args: ShowArgs) -> Result<ExitCode> {
     let case = load_case(&args.case)?;
     let (output, steps) =
-        case.draft().map_err(|e| anyhow::anyhow!("{}: the input is refused: {e}", args.case.display()))?;
+        case.draft().with_context(|| format!("{}: the input is refused", args.case.display()))?;
     println!("// DRAFT computed by chiaro from {}: not a hand calculation.", args.case.display());
     println!("// Check every value by hand before it goes in a case; no case in corpus/ is written");
     println!("// by running the engine (docs/cases.md).");

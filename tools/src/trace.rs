@@ -55,7 +55,7 @@ pub const CAP: usize = 1_000_000;
 /// Prints a case's trace in the form asked.
 pub fn run(args: TraceArgs) -> Result<ExitCode> {
     let case = load_case(&args.case)?;
-    let steps = case.trace().map_err(|e| anyhow::anyhow!("{}: the run failed: {e}", args.case.display()))?;
+    let steps = case.trace().with_context(|| format!("{}: the run failed", args.case.display()))?;
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());
     let mut writer = Writer::new(args.format, &mut out, &args.case.display().to_string())?;
     for step in steps {

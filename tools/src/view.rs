@@ -57,7 +57,7 @@ pub fn run(args: ViewArgs) -> Result<ExitCode> {
     let mut plan = Plan::new(&[&args.case]);
     let out = plan.file("-o", &args.output, Format::HTML)?;
     let case = load_case(&args.case)?;
-    let steps = case.trace().map_err(|e| anyhow::anyhow!("{}: the run failed: {e}", args.case.display()))?;
+    let steps = case.trace().with_context(|| format!("{}: the run failed", args.case.display()))?;
     let title = format!("{}: {}", case.algorithm(), file_stem(&args.case));
     let html = page(&title, case.source(), &steps, Some(&case))?;
     plan.commit(vec![out.bytes(html.as_bytes())?])?;

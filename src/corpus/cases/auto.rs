@@ -20,7 +20,7 @@ use crate::hidden::auto::render;
 use crate::hidden::zbuffer::{Options, OwnColour};
 use crate::light::Overflow;
 use crate::scene::{Scene, SceneSpec};
-use crate::trace::{AutoMethod, ShadingChoice, Tracer};
+use crate::trace::{AutoMethod, ShadingMethod, Tracer};
 
 /// What auto chose and what it drew.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -65,7 +65,7 @@ family!(AutoCase, AutoOutput, |case, t| {
 #[serde(deny_unknown_fields)]
 pub struct AutoShadingOutput {
     /// (polygon id, method), in scene order.
-    pub methods: Vec<(String, ShadingChoice)>,
+    pub methods: Vec<(String, ShadingMethod)>,
 }
 
 /// An `AutoShading` case: a lit scene and the tolerance E of `--shading auto`.

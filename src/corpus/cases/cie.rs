@@ -131,7 +131,7 @@ family!(SpectralCase, Vec<SpectralPoint>, |case, _tracer| {
     case.wavelengths_nm
         .iter()
         .map(|&w| {
-            let out = || RunError(format!("wavelength {w} nm is outside the table (360–830 nm)"));
+            let out = || RunError::Input(format!("wavelength {w} nm is outside the table (360–830 nm)"));
             Ok(SpectralPoint {
                 cmf: cmf::cmf(w).ok_or_else(out)?,
                 xy: locus::spectral_chromaticity(w).ok_or_else(out)?,

@@ -99,15 +99,15 @@ pub struct MixOutput {
 family!(MixCase, MixOutput, |case, tracer| {
     for (what, v) in [("hue", case.hue), ("white", case.white), ("black", case.black)] {
         if !v.is_finite() || (what != "hue" && !(0.0..=1.0).contains(&v)) {
-            return Err(RunError(format!("{what} = {v} is not a number in [0, 1]")));
+            return Err(RunError::Input(format!("{what} = {v} is not a number in [0, 1]")));
         }
     }
     let hsv = match case.kind {
         MixKind::Tint if case.black == 0.0 => colour::tint(case.hue, case.white, tracer),
         MixKind::Shade if case.white == 0.0 => colour::shade(case.hue, case.black, tracer),
         MixKind::Tone => colour::tone(case.hue, case.white, case.black, tracer),
-        MixKind::Tint => return Err(RunError("a tint adds white only: give no `black`".into())),
-        MixKind::Shade => return Err(RunError("a shade adds black only: give no `white`".into())),
+        MixKind::Tint => return Err(RunError::Input("a tint adds white only: give no `black`".into())),
+        MixKind::Shade => return Err(RunError::Input("a shade adds black only: give no `white`".into())),
     };
     let rgb = hsv.to_rgb(tracer);
     let name = colour::name_of(hsv, tracer);

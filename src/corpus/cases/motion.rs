@@ -5,8 +5,9 @@ use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 use crate::corpus::{Expect, Family, RunError, Tolerance};
+use crate::light::FieldError;
 use crate::motion::physical::{MeasuredPeriod, Simulation};
-use crate::motion::{MotionError, Physical, Rig, RigFrame, RigObject};
+use crate::motion::{Physical, Rig, RigFrame, RigObject};
 use crate::trace::Tracer;
 
 /// Objects with motions, and the times to evaluate them at: the output is one frame of poses
@@ -28,7 +29,7 @@ pub struct MotionCase {
 }
 
 /// Checks the times of a case (finite, `times[i]` named) and gives the latest.
-fn latest(times: &[f64]) -> Result<f64, MotionError> {
+fn latest(times: &[f64]) -> Result<f64, FieldError> {
     let mut until = 0.0_f64;
     for (i, &t) in times.iter().enumerate() {
         crate::motion::finite(&format!("times[{i}]"), t)?;
@@ -93,10 +94,10 @@ impl Family for PeriodCase {
         crate::motion::finite("until", self.until)?;
         self.motion.validate_horizon("motion", self.until)?;
         if self.axis > 2 {
-            return Err(RunError(format!("axis: must be 0, 1 or 2, not {}", self.axis)));
+            return Err(RunError::Input(format!("axis: must be 0, 1 or 2, not {}", self.axis)));
         }
         Simulation::new(&self.motion, self.pivot)
             .period("motion", self.axis, self.until, tracer)
-            .ok_or_else(|| RunError("fewer than two maxima: no period".to_owned()))
+            .ok_or_else(|| RunError::Input("fewer than two maxima: no period".to_owned()))
     }
 }

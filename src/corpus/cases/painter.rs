@@ -46,7 +46,10 @@ pub struct PainterOutput {
 /// character), `.` for the background.
 pub fn picture(scene: &Scene, ids: &[Option<usize>]) -> Result<Vec<String>, RunError> {
     if let Some(p) = scene.polygons.iter().find(|p| p.id.chars().count() != 1) {
-        return Err(RunError(format!("polygon {:?}: id: a case's picture needs one-character ids", p.id)));
+        return Err(RunError::Input(format!(
+            "polygon {:?}: id: a case's picture needs one-character ids",
+            p.id
+        )));
     }
     let w = scene.viewport.width as usize;
     Ok(ids

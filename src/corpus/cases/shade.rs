@@ -58,8 +58,8 @@ impl VertexNormalCase {
             first.get_or_insert(n);
             sum += n;
         }
-        let first =
-            first.ok_or_else(|| RunError("normals: at least one polygon must share the vertex".into()))?;
+        let first = first
+            .ok_or_else(|| RunError::Input("normals: at least one polygon must share the vertex".into()))?;
         let polygons: Vec<usize> = (0..self.normals.len()).collect();
         Ok(average(0, &polygons, sum, first, t))
     }
@@ -96,7 +96,7 @@ impl GouraudSpanCase {
     fn compute<T: Tracer>(&self, t: &mut T) -> Result<Vec<(i64, f64)>, RunError> {
         let ((a_x, a_s), (b_x, b_s)) = (self.a, self.b);
         if ![a_x, a_s, b_x, b_s].iter().all(|v| v.is_finite()) || b_x < a_x {
-            return Err(RunError("a, b: finite, with A_x <= B_x".into()));
+            return Err(RunError::Input("a, b: finite, with A_x <= B_x".into()));
         }
         let (a, b) = (DVec3::splat(a_s), DVec3::splat(b_s));
         let (first, last, mut walk) = match self.sampling {

@@ -4,15 +4,11 @@
 use glam::{DVec2, DVec3};
 
 use super::{Cut, Entry, Found, Key, PaintedPiece, Sorter};
-use crate::scene::DepthConvention;
 use crate::trace::{PainterStep, PainterTest, Step, Tracer};
 
 impl<T: Tracer> Sorter<'_, T> {
     fn depth_key(&self, z: f64) -> f64 {
-        match self.scene.depth {
-            DepthConvention::NearIsSmall => z,
-            DepthConvention::NearIsLarge => -z,
-        }
+        self.scene.depth.far_key(z)
     }
 
     pub(super) fn entry(&self, source: usize, name: String, vertices: Vec<DVec3>, cuts: Vec<Cut>) -> Entry {

@@ -85,7 +85,7 @@ pub use cut::Cut;
 pub use paint::{PainterFrame, paint, painter, painter_of, painter_shaded, painter_with};
 
 use crate::geom::{Plane, side_tolerance};
-use crate::scene::{DepthConvention, Scene};
+use crate::scene::Scene;
 use crate::trace::{PainterStep, Step, Tracer};
 
 /// Pieces of a split with a smaller area (in square pixels, in 3-D) are dropped as slivers.
@@ -241,10 +241,7 @@ pub fn depth_sort_of<T: Tracer>(
     drawn: &[usize],
     t: &mut T,
 ) -> (Vec<PaintedPiece>, PainterStats) {
-    let view = match scene.depth {
-        DepthConvention::NearIsSmall => DVec3::NEG_Z,
-        DepthConvention::NearIsLarge => DVec3::Z,
-    };
+    let view = scene.depth.towards_viewer();
     let mut s = Sorter {
         scene,
         entries: Vec::with_capacity(drawn.len()),

@@ -6,7 +6,7 @@ use glam::DVec3;
 use super::{PaintedPiece, PainterOptions, PainterStats, depth_sort_of, depth_sort_with};
 use crate::hidden::zbuffer::{Fragment, Shader};
 use crate::raster::{DepthPlane, Outline, for_each_span};
-use crate::scene::{DepthConvention, Scene};
+use crate::scene::Scene;
 use crate::trace::{NoTrace, Tracer};
 
 /// The painter's picture: the polygon (scene index) painted last at each pixel, row-major from
@@ -84,10 +84,7 @@ fn paint_pieces<S: Shader, T: Tracer>(
     t: &mut T,
 ) -> (Vec<Option<usize>>, Vec<f64>, Vec<DVec3>) {
     let (w, h) = (scene.viewport.width, scene.viewport.height);
-    let background = match scene.depth {
-        DepthConvention::NearIsSmall => f64::INFINITY,
-        DepthConvention::NearIsLarge => f64::NEG_INFINITY,
-    };
+    let background = scene.depth.farthest();
     let mut ids = vec![None; scene.pixel_count()];
     let mut depth = vec![background; scene.pixel_count()];
     let mut colour = if shader.is_some() { vec![scene.background; scene.pixel_count()] } else { Vec::new() };

@@ -49,7 +49,8 @@ use serde::{Deserialize, Serialize};
 pub use closed_form::spring_period;
 pub use simulation::{MeasuredPeriod, Simulation};
 
-use super::{MotionError, finite, finite3, non_negative};
+use super::{finite, finite3, non_negative};
+use crate::light::FieldError;
 
 /// A force on the object's pivot.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -177,15 +178,15 @@ pub const MAX_STEPS: f64 = 1e7;
 
 impl Physical {
     /// Mass > 0, step > 0, stiffness, rest length and drag ≥ 0, everything finite.
-    pub fn validate(&self, field: &str) -> Result<(), MotionError> {
+    pub fn validate(&self, field: &str) -> Result<(), FieldError> {
         let at = |name: &str| format!("{field}.{name}");
         finite(&at("mass"), self.mass)?;
         if self.mass <= 0.0 {
-            return Err(MotionError::new(at("mass"), format!("must be positive, not {}", self.mass)));
+            return Err(FieldError::invalid(at("mass"), format!("must be positive, not {}", self.mass)));
         }
         finite(&at("step"), self.step)?;
         if self.step <= 0.0 {
-            return Err(MotionError::new(
+            return Err(FieldError::invalid(
                 at("step"),
                 format!("the time step must be positive, not {}", self.step),
             ));
@@ -212,9 +213,9 @@ impl Physical {
     }
 
     /// Checks that reaching `until` takes no more than [`MAX_STEPS`] steps.
-    pub fn validate_horizon(&self, field: &str, until: f64) -> Result<(), MotionError> {
+    pub fn validate_horizon(&self, field: &str, until: f64) -> Result<(), FieldError> {
         if until / self.step > MAX_STEPS {
-            return Err(MotionError::new(
+            return Err(FieldError::invalid(
                 format!("{field}.step"),
                 format!("a step of {} needs more than {MAX_STEPS:e} steps to reach t = {until}", self.step),
             ));

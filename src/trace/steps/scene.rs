@@ -34,7 +34,7 @@ pub enum SceneStep {
         /// The polygon's index in the scene.
         polygon: usize,
         /// The method.
-        method: ShadingChoice,
+        method: ShadingMethod,
     },
 }
 
@@ -47,15 +47,36 @@ pub enum ShadingCheck {
     GouraudWithin,
 }
 
-/// The shading methods `--shading auto` chooses between, cheapest first.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum ShadingChoice {
+/// A shading method of the notes (`--shading flat|gouraud|phong`; the choices of
+/// `--shading auto`, cheapest first). `shade::Method` is this type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+pub enum ShadingMethod {
     /// One intensity per polygon.
+    #[default]
     Flat,
-    /// Vertex intensities interpolated.
+    /// Intensities at the vertices, interpolated.
     Gouraud,
     /// Normals interpolated, the model at every pixel.
     Phong,
+}
+
+impl ShadingMethod {
+    /// Every method, in the notes' order.
+    pub const ALL: [ShadingMethod; 3] = [ShadingMethod::Flat, ShadingMethod::Gouraud, ShadingMethod::Phong];
+
+    /// The method's name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            ShadingMethod::Flat => "flat",
+            ShadingMethod::Gouraud => "gouraud",
+            ShadingMethod::Phong => "phong",
+        }
+    }
+
+    /// The method of a command-line name.
+    pub fn from_name(name: &str) -> Option<ShadingMethod> {
+        ShadingMethod::ALL.into_iter().find(|m| m.name() == name)
+    }
 }
 
 /// Why a check of `--shading auto` passed or failed.

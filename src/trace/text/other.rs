@@ -3,7 +3,7 @@
 
 use super::{num, vector};
 use crate::trace::{
-    AutoCheck, AutoMethod, AutoReason, MotionStep, SceneStep, ShadingCheck, ShadingChoice, ShadingReason,
+    AutoCheck, AutoMethod, AutoReason, MotionStep, SceneStep, ShadingCheck, ShadingMethod, ShadingReason,
 };
 
 fn auto_reason(r: &AutoReason) -> String {
@@ -95,9 +95,9 @@ pub(super) fn scene(s: &SceneStep) -> String {
         }
         SceneStep::ShadingChose { polygon, method } => {
             let m = match method {
-                ShadingChoice::Flat => "flat",
-                ShadingChoice::Gouraud => "Gouraud",
-                ShadingChoice::Phong => "Phong",
+                ShadingMethod::Flat => "flat",
+                ShadingMethod::Gouraud => "Gouraud",
+                ShadingMethod::Phong => "Phong",
             };
             format!("automatic shading, polygon {polygon}: {m}")
         }

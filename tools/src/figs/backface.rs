@@ -12,7 +12,7 @@
 //! Rejected: one picture of the whole scene with the back faces greyed out: on a closed solid
 //! the back faces lie exactly behind the front ones and nothing grey would show.
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
 use chiaro::corpus::cases::backface::BackFaceCase;
 use chiaro::scene::Scene;
 use chiaro::trace::{BackFaceForm, BackFaceStep, Facing, Step};
@@ -278,7 +278,7 @@ fn viewer_line(t: &Tested) -> Option<String> {
 
 /// Draws the panels of `case`'s trace `steps`.
 pub fn draw(c: &mut Canvas, case: &BackFaceCase, steps: &[Step], step: Option<usize>) -> Result<()> {
-    let scene = Scene::from_spec(&case.scene).map_err(|e| anyhow::anyhow!("scene: {e}"))?;
+    let scene = Scene::from_spec(&case.scene).context("scene")?;
     let all = tests(steps, scene.polygons.len());
     let Some(first) = all.iter().flatten().next() else { bail!("the trace has no back-face tests to draw") };
     let title = match step {

@@ -3,7 +3,7 @@
 //! line, the complementary one), a complement, a gamut triangle, a mixing line, the spectral
 //! points.
 
-use anyhow::{Result, anyhow};
+use anyhow::{Context, Result, anyhow};
 use chiaro::colour::cie::locus::locus_at;
 use chiaro::colour::cie::{Dominance, Gamut, WhitePoint, complement, dominant_wavelength};
 use chiaro::corpus::Case;
@@ -26,7 +26,7 @@ fn white_point(w: White) -> Result<WhitePoint> {
         White::C => WhitePoint::C,
         White::D65 => WhitePoint::D65,
         White::E => WhitePoint::E,
-        White::Custom(x, y) => WhitePoint::custom(x, y).map_err(|e| anyhow!("white: {e}"))?,
+        White::Custom(x, y) => WhitePoint::custom(x, y).context("white")?,
     })
 }
 
@@ -40,7 +40,7 @@ fn gamut(p: Primaries) -> Result<Gamut> {
     match p {
         Primaries::CieRgb => Ok(Gamut::CIE_RGB),
         Primaries::Ntsc => Ok(Gamut::NTSC),
-        Primaries::Custom(r, g, b) => Gamut::new(r, g, b).map_err(|e| anyhow!("primaries: {e}")),
+        Primaries::Custom(r, g, b) => Gamut::new(r, g, b).context("primaries"),
     }
 }
 
@@ -139,7 +139,7 @@ pub fn draw(c: &mut Canvas, case: &Case) -> Option<Result<()>> {
             Case::CieComplement(k) => {
                 let w = white_point(k.white)?;
                 white = Some(w);
-                let comp = complement(k.colour, w, &mut NoTrace).map_err(|e| anyhow!("{e}"))?;
+                let comp = complement(k.colour, w, &mut NoTrace)?;
                 c.dashed(pt(&chart, k.colour), pt(&chart, comp.point), series(4), 3.5, 12.0);
                 point(c, &chart, k.colour, "P", 0);
                 point(c, &chart, comp.point, "Q", 4);

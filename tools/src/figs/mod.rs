@@ -27,7 +27,7 @@ pub mod zbuffer;
 #[cfg(test)]
 mod label_test;
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
 use chiaro::corpus::Case;
 use chiaro::trace::Step;
 
@@ -403,7 +403,7 @@ pub fn draw_case_at(case: &Case, step: Option<usize>, level: Option<u32>) -> Res
     if step.is_some() && answer_only(case) {
         bail!("--step: the figure of a {} case shows its answer, not its steps", case.algorithm());
     }
-    let steps = case.trace().map_err(|e| anyhow::anyhow!("the run failed: {e}"))?;
+    let steps = case.trace().context("the run failed")?;
     draw_trace(case, &steps, step, level)
 }
 
@@ -457,8 +457,7 @@ pub fn draw_trace(case: &Case, steps: &[Step], step: Option<usize>, level: Optio
         Case::BackFace(b) => backface::draw(&mut c, b, shown, step)?,
         Case::Painter(p) => painter::draw(&mut c, p, shown, step)?,
         Case::Warnock(w) => {
-            let scene =
-                chiaro::scene::Scene::from_spec(&w.scene).map_err(|e| anyhow::anyhow!("scene: {e}"))?;
+            let scene = chiaro::scene::Scene::from_spec(&w.scene).context("scene")?;
             frame::title(&mut c, &warnock::title(step), &frame::section(&w.source));
             warnock::draw(&mut c, &scene, shown, level)?
         }

@@ -3,7 +3,7 @@
 //! own rig (keyframes interpolated, kinematics in closed form, physics integrated, rules
 //! applied), its position at each of the case's times marked and labelled with the time.
 
-use anyhow::{Result, anyhow};
+use anyhow::Result;
 use chiaro::corpus::cases::motion::MotionCase;
 use chiaro::motion::Motion;
 use chiaro::motion::rig::Rig;
@@ -39,7 +39,7 @@ pub fn draw(c: &mut Canvas, case: &MotionCase) -> Result<()> {
     if !until.is_finite() || case.objects.is_empty() {
         anyhow::bail!("the case has no objects or no finite times to draw");
     }
-    let mut rig = Rig::new(case.objects.clone(), until, "objects").map_err(|e| anyhow!("{e}"))?;
+    let mut rig = Rig::new(case.objects.clone(), until, "objects")?;
     let n = case.objects.len();
     let mut paths = vec![Vec::new(); n];
     for k in 0..=SAMPLES {
@@ -49,7 +49,7 @@ pub fn draw(c: &mut Canvas, case: &MotionCase) -> Result<()> {
         }
     }
     let mut marks = vec![Vec::new(); n];
-    let mut rig = Rig::new(case.objects.clone(), until, "objects").map_err(|e| anyhow!("{e}"))?;
+    let mut rig = Rig::new(case.objects.clone(), until, "objects")?;
     let mut times = case.times.clone();
     times.sort_by(f64::total_cmp);
     for &t in &times {

@@ -12,7 +12,7 @@
 //! same source-pixel rule as the painter itself); the numbering, swaps and splits from the
 //! trace's `Paint`, `Swap` and `Split` steps.
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
 use chiaro::corpus::cases::painter::PainterCase;
 use chiaro::hidden::painter::{PaintedPiece, PainterOptions, depth_sort_with, paint};
 use chiaro::scene::Scene;
@@ -373,7 +373,7 @@ struct Sorted {
 
 /// Reads `case`'s trace `steps` and sorts its scene again untraced, for the pieces' vertices.
 fn sorted(case: &PainterCase, steps: &[Step]) -> Result<Sorted> {
-    let scene = Scene::from_spec(&case.scene).map_err(|e| anyhow::anyhow!("scene: {e}"))?;
+    let scene = Scene::from_spec(&case.scene).context("scene")?;
     if !steps.iter().any(|s| matches!(s, Step::Painter(_))) {
         bail!("the trace has no painter's steps to draw");
     }
