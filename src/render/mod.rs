@@ -50,6 +50,32 @@ pub enum Method<'a> {
     Auto(&'a Analysis),
 }
 
+impl Method<'_> {
+    /// The method without its options or analysis.
+    pub fn kind(&self) -> MethodKind {
+        match self {
+            Method::ZBuffer => MethodKind::ZBuffer,
+            Method::Painter(_) => MethodKind::Painter,
+            Method::Warnock => MethodKind::Warnock,
+            Method::Auto(_) => MethodKind::Auto,
+        }
+    }
+}
+
+/// A hidden-surface method by name alone: what a render's memory depends on, known before
+/// auto's analysis is made ([`bytes_per_pixel`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MethodKind {
+    /// [`Method::ZBuffer`].
+    ZBuffer,
+    /// [`Method::Painter`].
+    Painter,
+    /// [`Method::Warnock`].
+    Warnock,
+    /// [`Method::Auto`], whichever method its analysis chooses.
+    Auto,
+}
+
 /// How each visible pixel is coloured.
 #[derive(Debug, Clone, Copy)]
 pub enum Colouring<'a> {
@@ -187,7 +213,8 @@ pub struct Answer {
 /// the colouring is the polygons' own).
 pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Answer {
     let options = Options { cull_back_faces: request.cull_back_faces };
-    let fast = request.path == Path::Fastest && !t.enabled() && matches!(request.colouring, Colouring::Own);
+    let shaded = matches!(request.colouring, Colouring::Shaded(_));
+    let fast = takes_fast_path(request.path, t.enabled(), shaded);
     let (frame, report) = match request.method {
         Method::ZBuffer if fast => return fast_zbuffer(scene, &options, request, None),
         Method::ZBuffer => {
@@ -234,6 +261,55 @@ pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Ans
     };
     answer(scene, frame, request.outputs, report)
 }
+
+/// Whether a render runs the untraced fast paths (the z-buffer's tiles, auto's painting without
+/// a depth buffer): asked the fastest, untraced and unshaded. [`render`] and
+/// [`bytes_per_pixel`] both decide by it.
+fn takes_fast_path(path: Path, traced: bool, shaded: bool) -> bool {
+    path == Path::Fastest && !traced && !shaded
+}
+
+/// The most bytes per pixel a render of `kind` allocates (shaded or not, with `outputs`, on
+/// `path`, traced or not), from the types of the buffers each path allocates, at the moment
+/// most of them are held at once: a painting method's own ids, depths and shaded colours
+/// while the frame is built from them, or the frame while the answer's 8-bit image or depth
+/// is made from it. For a memory
+/// budget checked before any of them is allocated. (What grows with the polygons, or with a
+/// trace, is not per pixel and not counted.)
+pub fn bytes_per_pixel(kind: MethodKind, shaded: bool, outputs: Outputs, path: Path, traced: bool) -> u64 {
+    let size = |bytes: usize, wanted: bool| if wanted { bytes as u64 } else { 0 };
+    let f64_frame = Frame::<DVec3>::BYTES_PER_PIXEL;
+    // `answer`'s 8-bit image from an f64 frame.
+    let image = size(std::mem::size_of::<Rgba8>(), outputs.image);
+    let fast = takes_fast_path(path, traced, shaded);
+    let zbuffer = if fast && !outputs.colour {
+        // Straight into 8-bit colour.
+        Frame::<Rgba8>::BYTES_PER_PIXEL
+    } else {
+        f64_frame + image
+    };
+    // A painting method's ids and depths (`PainterFrame`, `WarnockFrame`) and the colours shaded
+    // into a buffer of their own, held while `visible_frame` builds the frame from them (and
+    // dropped before `answer` makes the image).
+    let own = (std::mem::size_of::<Option<usize>>() + std::mem::size_of::<f64>()) as u64
+        + size(std::mem::size_of::<DVec3>(), shaded);
+    let painted = (own + f64_frame).max(f64_frame + image);
+    match kind {
+        MethodKind::ZBuffer => zbuffer,
+        MethodKind::Painter | MethodKind::Warnock => painted,
+        // The z-buffer, or painted without a depth buffer into a frame whose depths `answer`
+        // computes from the planes when asked.
+        MethodKind::Auto => zbuffer.max(f64_frame + size(std::mem::size_of::<f64>(), outputs.depth) + image),
+    }
+}
+
+/// The types [`bytes_per_pixel`] counts for the painting methods' buffers: a change to them
+/// stops the build here instead of leaving the estimate behind.
+#[allow(clippy::type_complexity)]
+const _PAINTED_BUFFERS: for<'a> fn(
+    &'a painter::PainterFrame,
+    &'a warnock::WarnockFrame,
+) -> [(&'a Vec<Option<usize>>, &'a Vec<f64>); 2] = |p, w| [(&p.ids, &p.depth), (&w.ids, &w.depth)];
 
 /// The request's colour stage: the polygons' own colours or the shading stage.
 #[allow(clippy::large_enum_variant)] // one per render, on the stack: boxing would only add a pointer chase
@@ -393,5 +469,59 @@ fn answer(scene: &Scene, frame: Frame, outputs: Outputs, report: Report) -> Answ
         image,
         counts,
         report,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{DepthConvention, SceneSpec};
+
+    /// The bytes of the buffers an answer hands back.
+    fn held(a: &Answer) -> u64 {
+        let n = |len: Option<usize>, each: usize| (len.unwrap_or(0) * each) as u64;
+        n(a.ids.as_ref().map(Vec::len), 4)
+            + n(a.depth.as_ref().map(Vec::len), 8)
+            + n(a.colour.as_ref().map(Vec::len), 24)
+            + n(a.image.as_ref().map(Vec::len), 4)
+    }
+
+    #[test]
+    fn an_answer_holds_no_more_than_the_estimate_and_the_fast_path_less_than_the_f64_frame() {
+        let square = |z: f64| {
+            [[1.0, 1.0], [7.0, 1.0], [7.0, 5.0], [1.0, 5.0]].map(|[x, y]| DVec3::new(x, y, z)).to_vec()
+        };
+        let spec = SceneSpec::from_polygons(8, 6, DepthConvention::NearIsSmall, [square(1.0), square(2.0)]);
+        let scene = Scene::from_spec(&spec).unwrap();
+        let analysis = auto::analyse(&scene, &Options::default(), &mut crate::trace::NoTrace);
+        let pixels = 48;
+        for method in [
+            Method::ZBuffer,
+            Method::Painter(PainterOptions::default()),
+            Method::Warnock,
+            Method::Auto(&analysis),
+        ] {
+            for (ids, depth, colour, image) in
+                [(true, true, true, true), (false, false, false, true), (true, false, true, false)]
+            {
+                let outputs = Outputs { ids, depth, colour, image };
+                let request = Request { outputs, ..Request::new(method) };
+                let answer = render(&scene, &request, &mut crate::trace::NoTrace);
+                let estimate = bytes_per_pixel(method.kind(), false, outputs, Path::Fastest, false);
+                assert!(
+                    held(&answer) <= estimate * pixels,
+                    "{method:?} {outputs:?}: {} > {estimate} a pixel",
+                    held(&answer)
+                );
+            }
+        }
+        // The 8-bit fast path: an RGBA8 frame, 16 bytes a pixel, not the f64 frame's 36.
+        let image = Outputs { image: true, ..Outputs::default() };
+        assert_eq!(bytes_per_pixel(MethodKind::ZBuffer, false, image, Path::Fastest, false), 4 + 4 + 8);
+        assert_eq!(bytes_per_pixel(MethodKind::ZBuffer, true, image, Path::Fastest, false), 24 + 4 + 8 + 4);
+        // The painter's ids (16), depths (8) and shaded colours (24) beside the frame (36); then
+        // the frame and its image (4).
+        assert_eq!(bytes_per_pixel(MethodKind::Painter, true, image, Path::Fastest, false), 16 + 8 + 24 + 36);
+        assert_eq!(bytes_per_pixel(MethodKind::ZBuffer, false, image, Path::Reference, false), 36 + 4);
     }
 }

@@ -24,6 +24,10 @@ use image::{Delay, Frame, RgbImage, RgbaImage};
 use crate::budget;
 use crate::output::{Format, Pending, Plan, encode_png};
 
+/// The buffers a frame is rendered into: the 8-bit image alone.
+const FRAME_OUTPUTS: chiaro::render::Outputs =
+    chiaro::render::Outputs { ids: false, depth: false, colour: false, image: true };
+
 /// The most frames one run may ask for.
 const MAX_FRAMES: u32 = 10_000;
 /// The frame rates accepted: from one frame in 1000 s to 1000 frames a second (a GIF shows
@@ -136,6 +140,8 @@ pub fn run(args: AnimateArgs) -> Result<ExitCode> {
     let asked = budget::Asked {
         method: args.method,
         shaded: args.shading.is_some(),
+        outputs: FRAME_OUTPUTS,
+        traced: args.trace.is_some(),
         halftone: None,
         // The GIF encoder's RGBA copy of a frame and the frame itself.
         extra: if gif_file.is_some() { 4 + 3 } else { 0 },
@@ -285,7 +291,7 @@ fn render<T: Tracer>(scene: &Scene, how: &Render, tracer: &mut T) -> Result<RgbI
     let options = chiaro::hidden::zbuffer::Options { cull_back_faces: how.cull_back_faces };
     let analysis = (how.method == crate::render::Method::Auto)
         .then(|| chiaro::hidden::auto::analyse(scene, &options, tracer));
-    let outputs = chiaro::render::Outputs { image: true, ..Default::default() };
+    let outputs = FRAME_OUTPUTS;
     let request = crate::render::request(
         how.method,
         analysis.as_ref(),

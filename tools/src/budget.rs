@@ -2,16 +2,17 @@
 //! asked before any buffer is allocated, against one stated budget ([`BUDGET`]): a render over
 //! it is refused (exit 2, naming the viewport) instead of aborting part-way.
 //!
-//! The estimate counts what grows with the pixels, from the buffers the renderers allocate
-//! (their element types' sizes): the frame every method hands back (colour, id and depth per
-//! pixel), the painter's and Warnock's own id and depth buffers (and shaded colours) held while
-//! that frame is built, the 8-bit image, and a halftone's grey and bilevel images at its scale.
-//! The ids and depth JSON are written as they go and cost nothing per pixel. What grows with
-//! the polygons is bounded by the scene file's size, not counted here.
+//! The estimate counts what grows with the pixels: what the render allocates for the request
+//! (the library answers it, [`render::bytes_per_pixel`], from the buffers of the path the
+//! request takes: 16 bytes a pixel for the z-buffer's 8-bit fast path, an f64 frame and the
+//! painting methods' own buffers for the others), then what the command holds beside it: the
+//! PNG's 8-bit RGB copy, or a halftone's grey and bilevel images at its scale, and the
+//! caller's extra (an animation's GIF frame). The ids and depth JSON are written as they go
+//! and cost nothing per pixel. What grows with the polygons is bounded by the scene file's
+//! size, not counted here.
 
 use anyhow::{Result, bail};
-use chiaro::hidden::zbuffer::Frame;
-use glam::DVec3;
+use chiaro::render::{self, MethodKind, Outputs, Path};
 
 use crate::render::Method;
 
@@ -23,39 +24,35 @@ pub const BUDGET: u64 = 4 << 30;
 pub struct Asked {
     /// The hidden-surface method.
     pub method: Method,
-    /// Shaded (`--shading`): the painter and Warnock then keep a colour per pixel too.
+    /// Shaded (`--shading`): no fast path, and the painter and Warnock keep a colour per pixel.
     pub shaded: bool,
+    /// The buffers asked of the render.
+    pub outputs: Outputs,
+    /// Traced (the reference paths).
+    pub traced: bool,
     /// The halftone's scale (2 or 3 for the patterns grown, 1 for the others), if any.
     pub halftone: Option<u64>,
     /// Extra bytes per pixel the caller holds (an animation's GIF frame).
     pub extra: u64,
 }
 
-/// The bytes per pixel of the frame every method returns ([`Frame`]: colour, id, depth).
-fn frame_bytes() -> u64 {
-    #[allow(clippy::type_complexity)] // the frame's three buffers, named to pin their types
-    let _: fn(&Frame) -> (&Vec<DVec3>, &Vec<u32>, &Vec<f64>) = |f| (&f.colour, &f.ids, &f.depth);
-    (std::mem::size_of::<DVec3>() + std::mem::size_of::<u32>() + std::mem::size_of::<f64>()) as u64
-}
-
 /// The estimated bytes a render of `width` × `height` pixels needs.
 pub fn render_bytes(width: u32, height: u32, asked: Asked) -> u64 {
     let pixels = u64::from(width) * u64::from(height);
-    let own = match asked.method {
-        // The painter's and Warnock's ids (`Option<usize>`) and depths, and shaded colours.
-        Method::Painter | Method::Warnock => {
-            (std::mem::size_of::<Option<usize>>() + std::mem::size_of::<f64>()) as u64
-                + if asked.shaded { std::mem::size_of::<DVec3>() as u64 } else { 0 }
-        }
-        Method::Zbuffer | Method::Auto => 0,
+    let kind = match asked.method {
+        Method::Zbuffer => MethodKind::ZBuffer,
+        Method::Painter => MethodKind::Painter,
+        Method::Warnock => MethodKind::Warnock,
+        Method::Auto => MethodKind::Auto,
     };
-    let image = 3; // 8-bit RGB
-    let halftone = match asked.halftone {
+    let rendered = render::bytes_per_pixel(kind, asked.shaded, asked.outputs, Path::Fastest, asked.traced);
+    let held = match asked.halftone {
         // Luma, grey intensities (f64), then the bilevel image and its 8-bit copy at scale².
         Some(s) => 1 + 8 + 2 * s * s,
-        None => 0,
+        // The PNG's 8-bit RGB.
+        None => 3,
     };
-    pixels.saturating_mul(frame_bytes() + own + image + halftone + asked.extra)
+    pixels.saturating_mul(rendered + held + asked.extra)
 }
 
 /// Refuses a render whose estimate is over [`BUDGET`], naming the viewport and the largest
@@ -79,28 +76,39 @@ pub fn check(width: u32, height: u32, asked: Asked) -> Result<()> {
 mod tests {
     use super::*;
 
+    /// `chiaro render -o a.png` by `method`: the 8-bit image alone.
     fn asked(method: Method) -> Asked {
-        Asked { method, shaded: false, halftone: None, extra: 0 }
+        let outputs = Outputs { image: true, ..Outputs::default() };
+        Asked { method, shaded: false, outputs, traced: false, halftone: None, extra: 0 }
     }
 
     #[test]
     fn the_estimate_counts_each_buffer() {
-        // The frame (24 + 4 + 8) and the RGB image.
-        assert_eq!(render_bytes(10, 10, asked(Method::Zbuffer)), 100 * 39);
-        // The painter's own ids (16) and depths (8), and shaded colours (24).
+        // The fast path's 8-bit frame (4 + 4 + 8) and the PNG's RGB (3).
+        assert_eq!(render_bytes(10, 10, asked(Method::Zbuffer)), 100 * 19);
+        // Traced: the f64 frame (24 + 4 + 8), its 8-bit image (4) and the RGB.
+        assert_eq!(render_bytes(10, 10, Asked { traced: true, ..asked(Method::Zbuffer) }), 100 * 43);
+        // The painter's own ids (16) and depths (8) beside the f64 frame, then the RGB; Warnock
+        // shaded: its colours (24) too.
         assert_eq!(render_bytes(10, 10, asked(Method::Painter)), 100 * 63);
         assert_eq!(render_bytes(10, 10, Asked { shaded: true, ..asked(Method::Warnock) }), 100 * 87);
-        // A 3×3 halftone: luma, grey f64, and two bilevel copies of 9 pixels each.
-        assert_eq!(render_bytes(1, 1, Asked { halftone: Some(3), ..asked(Method::Auto) }), 39 + 27);
+        // A 3×3 halftone of the f64 colour: the f64 frame (auto's painting, at most), luma,
+        // grey f64, and two bilevel copies of 9 pixels each.
+        let colour = Outputs { colour: true, ..Outputs::default() };
+        assert_eq!(
+            render_bytes(1, 1, Asked { halftone: Some(3), outputs: colour, ..asked(Method::Auto) }),
+            36 + 27
+        );
     }
 
     #[test]
     fn the_largest_viewport_is_refused_and_the_message_says_what_fits() {
         let e = check(16384, 16384, asked(Method::Zbuffer)).unwrap_err().to_string();
-        assert!(e.starts_with("viewport: 16384×16384 would need about 9.8 GiB"), "{e}");
-        assert!(e.contains("the largest square viewport within it is 10494×10494"), "{e}");
-        check(10494, 10494, asked(Method::Zbuffer)).unwrap();
-        check(10495, 10495, asked(Method::Zbuffer)).unwrap_err();
+        // 16384² pixels × 19 bytes = 4.75 GiB; the largest square: ⌊√⌊2^32 / 19⌋⌋ = 15034.
+        assert!(e.starts_with("viewport: 16384×16384 would need about 4.8 GiB"), "{e}");
+        assert!(e.contains("the largest square viewport within it is 15034×15034"), "{e}");
+        check(15034, 15034, asked(Method::Zbuffer)).unwrap();
+        check(15035, 15035, asked(Method::Zbuffer)).unwrap_err();
         check(8192, 8192, asked(Method::Painter)).unwrap();
         // Far beyond any viewport, no overflow.
         check(u32::MAX, u32::MAX, Asked { halftone: Some(3), ..asked(Method::Painter) }).unwrap_err();

@@ -242,9 +242,18 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
     let start = Instant::now();
     let scene = Scene::load(&args.scene)?;
     let load_seconds = start.elapsed().as_secs_f64();
+    // Only the buffers the outputs need: the 8-bit image for the PNG, f64 colour to halftone.
+    let outputs = Outputs {
+        ids: args.ids.is_some(),
+        depth: args.depth_out.is_some(),
+        colour: halftone.is_some(),
+        image: halftone.is_none(),
+    };
     let asked = budget::Asked {
         method: args.method,
         shaded: args.shading.is_some(),
+        outputs,
+        traced: false,
         halftone: halftone.map(|(m, l)| m.scale(l) as u64),
         extra: 0,
     };
@@ -263,13 +272,6 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
     let analysis = (args.method == Method::Auto).then(|| auto::analyse(&scene, &options, &mut NoTrace));
     let analysis_seconds = start.elapsed().as_secs_f64();
 
-    // Only the buffers the outputs need: the 8-bit image for the PNG, f64 colour to halftone.
-    let outputs = Outputs {
-        ids: args.ids.is_some(),
-        depth: args.depth_out.is_some(),
-        colour: halftone.is_some(),
-        image: halftone.is_none(),
-    };
     let threads = args.threads.map_or_else(default_threads, |n| n as usize);
     let request =
         request(args.method, analysis.as_ref(), args.cull_back_faces, shading.as_ref(), outputs, threads)?;
