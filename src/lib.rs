@@ -13,6 +13,12 @@
 //! assert_eq!(recorder.steps().len(), 1);
 //! assert!(!NoTrace.enabled());
 //! ```
+//!
+//! The algorithms are re-exported here under the notes' names: the render pipeline every
+//! hidden-surface method runs through ([`render()`], a [`Request`] in, an [`Answer`] out), each
+//! method on its own ([`zbuffer`], [`painter()`], [`warnock()`], [`backface`]), shading
+//! ([`Shading`]), halftoning ([`BilevelMethod`]), the colour models ([`convert`]), and the
+//! tracers ([`Tracer`], [`NoTrace`], [`Recorder`]).
 
 pub mod colour;
 pub mod corpus;
@@ -30,3 +36,12 @@ pub mod shade;
 pub mod stability;
 pub mod trace;
 pub mod value;
+
+pub use colour::{Model, convert};
+pub use hidden::painter::painter;
+pub use hidden::warnock::warnock;
+pub use hidden::{backface, zbuffer};
+pub use render::{Answer, Colouring, Outputs, Request, render};
+pub use scene::{DepthConvention, Scene};
+pub use shade::{BilevelMethod, Shading};
+pub use trace::{NoTrace, Recorder, Step, Tracer};

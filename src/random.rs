@@ -19,6 +19,6 @@ impl Lcg {
 
     /// The next integer in `0..n` for n below 2^32 (0 when `n` is 0), from the top 32 bits.
     pub fn below(&mut self, n: usize) -> usize {
-        ((self.next_u64() >> 32) * n as u64 >> 32) as usize
+        (((self.next_u64() >> 32) * n as u64) >> 32) as usize
     }
 }

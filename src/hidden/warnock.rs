@@ -137,6 +137,8 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Warno
     // surrounding an area surrounds its quadrants.
     let all = drawn.iter().map(|&i| (i, Relation::Intersecting, None)).collect();
     let mut stack: Vec<(Area, Vec<Candidate>)> = vec![(root, all)];
+    // A pixel-level decision's row crossings, one buffer for every pixel (no allocation per test).
+    let mut crossings = Vec::new();
     while let Some((area, candidates)) = stack.pop() {
         // Step 1: the area.
         let Area { x, y, w, h, level } = area;
@@ -201,7 +203,7 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Warno
             for &(i, _) in &kept {
                 let p = &prepared[i];
                 let Some(dp) = p.depth else { continue };
-                if !p.outline.covers(i64::from(x), i64::from(y)) {
+                if !p.outline.covers_with(i64::from(x), i64::from(y), &mut crossings) {
                     continue;
                 }
                 let z = dp.at_pixel(x, y);

@@ -129,8 +129,13 @@ impl Outline {
     /// Whether pixel (x, y) is covered: by the same crossings and parity as the spans, so it
     /// agrees with [`for_each_span`](super::for_each_span) on every pixel.
     pub fn covers(&self, x: i64, y: i64) -> bool {
-        let mut crossings = Vec::new();
-        self.crossings(y, &mut crossings);
+        self.covers_with(x, y, &mut Vec::new())
+    }
+
+    /// [`covers`](Self::covers) with the row's crossings gathered in `crossings` (its old
+    /// content replaced): no allocation per pixel for a caller that asks about many.
+    pub(crate) fn covers_with(&self, x: i64, y: i64, crossings: &mut Vec<Crossing>) -> bool {
+        self.crossings(y, crossings);
         // Pixel x lies in a span [p_2k, p_2k+1) exactly when an odd number of crossings start
         // at or before it.
         crossings.iter().filter(|c| c.p <= x).count() % 2 == 1

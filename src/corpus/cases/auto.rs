@@ -104,6 +104,6 @@ family!(AutoShadingCase, AutoShadingOutput, |case, t| {
     let scene = Scene::from_spec(&case.scene)?;
     let (_, choices) =
         crate::shade::auto::choose_methods(&scene, Overflow::Clamp, case.within, case.cull_back_faces, t)?;
-    let methods = scene.polygons.iter().zip(&choices).map(|(p, c)| (p.id.clone(), c.method.into())).collect();
+    let methods = scene.polygons.iter().zip(&choices).map(|(p, c)| (p.id.clone(), c.method)).collect();
     Ok(AutoShadingOutput { methods })
 });
