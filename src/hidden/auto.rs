@@ -38,8 +38,8 @@ use glam::DVec3;
 
 use crate::geom::Plane;
 use crate::hidden::backface;
-use crate::hidden::zbuffer::{self, Fragment, Frame, Options, Shader, Stats};
-use crate::raster::DepthPlane;
+use crate::hidden::zbuffer::{self, Frame, Options, Shader, Stats};
+use crate::raster::{DepthPlane, Outline, walk};
 use crate::scene::Scene;
 use crate::trace::{AutoCheck, AutoMethod, AutoReason, Facing, SceneStep, Step, Tracer};
 
@@ -225,18 +225,16 @@ pub fn paint<S: Shader, T: Tracer>(scene: &Scene, analysis: &Analysis, shader: &
     for &index in &analysis.order {
         let polygon = &scene.polygons[index];
         let Some(plane) = DepthPlane::from_vertices(&polygon.vertices) else { continue };
-        zbuffer::shade_spans(scene, index, shader, t, |span, shader, t| {
-            let row = span.y as usize * width as usize;
-            for x in span.xs() {
-                let at = row + x as usize;
-                if keep_first && frame.ids[at] != zbuffer::BACKGROUND {
-                    continue;
-                }
-                frame.stats.pixels_written += 1;
-                frame.ids[at] = index as u32;
-                let fragment = Fragment { polygon: index, x, y: span.y, z: plane.at_pixel(x, span.y), span };
-                frame.colour[at] = shader.shade(scene, &fragment, t);
+        let outline = Outline::new(&polygon.vertices);
+        let Frame { colour, ids, stats, .. } = &mut frame;
+        walk(scene, index, &outline, &plane, true, Some((&mut *shader, colour)), t, |x, y, _, _| {
+            let at = y as usize * width as usize + x as usize;
+            if keep_first && ids[at] != zbuffer::BACKGROUND {
+                return None;
             }
+            stats.pixels_written += 1;
+            ids[at] = index as u32;
+            Some(at)
         });
     }
     frame

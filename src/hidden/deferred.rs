@@ -14,44 +14,38 @@
 
 use glam::DVec3;
 
-use crate::hidden::zbuffer::{Fragment, Shader};
-use crate::raster::{DepthPlane, Outline, for_each_span};
+use crate::raster::{DepthPlane, Outline, Shader, walk};
 use crate::scene::Scene;
-use crate::trace::{NoTrace, Tracer};
+use crate::trace::Tracer;
 
 /// The colour of every pixel (row-major from the top row) for the id buffer `ids` (the
 /// visible polygon's index, `None` for the background, which keeps the scene's background
-/// colour) and its `depth` at each pixel centre. Each polygon that shows at least one pixel
-/// is begun once; pixels are shaded once each.
+/// colour), each fragment's depth the polygon's plane at the pixel centre (the depth every
+/// method stores). Each polygon that shows at least one pixel is begun once; pixels are shaded
+/// once each.
 pub fn shade_visible<S: Shader, T: Tracer>(
     scene: &Scene,
     ids: &[Option<usize>],
-    depth: &[f64],
     shader: &mut S,
     t: &mut T,
 ) -> Vec<DVec3> {
-    let (w, h) = (scene.viewport.width, scene.viewport.height);
+    let w = scene.viewport.width;
     let mut colour = vec![scene.background; ids.len()];
     let mut shows = vec![false; scene.polygons.len()];
     for i in ids.iter().flatten() {
         shows[*i] = true;
     }
     for (index, polygon) in scene.polygons.iter().enumerate() {
-        if !shows[index] || DepthPlane::from_vertices(&polygon.vertices).is_none() {
+        if !shows[index] {
             continue;
         }
-        shader.begin_polygon(scene, index, t);
+        let Some(plane) = DepthPlane::from_vertices(&polygon.vertices) else { continue };
         let outline = Outline::new(&polygon.vertices);
-        for_each_span(&outline, w, h, &mut NoTrace, |span| {
-            shader.begin_span(scene, span, t);
-            let row = span.y as usize * w as usize;
-            for x in span.xs() {
-                let at = row + x as usize;
-                if ids[at] == Some(index) {
-                    let fragment = Fragment { polygon: index, x, y: span.y, z: depth[at], span };
-                    colour[at] = shader.shade(scene, &fragment, t);
-                }
-            }
+        // The method's rule: the pixels the id buffer gives this polygon. (Their depth is the
+        // plane's at the centre, as Warnock stored it.)
+        walk(scene, index, &outline, &plane, false, Some((&mut *shader, &mut colour)), t, |x, y, _, _| {
+            let at = y as usize * w as usize + x as usize;
+            (ids[at] == Some(index)).then_some(at)
         });
     }
     colour

@@ -43,7 +43,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::geom::{AreaPolygon, PixelArea, Rect, Relation};
-use crate::hidden::zbuffer::Shader;
+use crate::raster::Shader;
 use crate::raster::{DepthPlane, Outline, for_each_span_in};
 use crate::scene::Scene;
 use crate::trace::NoTrace;
@@ -252,7 +252,7 @@ pub fn warnock_shaded<S: Shader, T: Tracer>(
     t: &mut T,
 ) -> (WarnockFrame, Vec<glam::DVec3>) {
     let frame = warnock(scene, t);
-    let colour = crate::hidden::deferred::shade_visible(scene, &frame.ids, &frame.depth, shader, t);
+    let colour = crate::hidden::deferred::shade_visible(scene, &frame.ids, shader, t);
     (frame, colour)
 }
 

@@ -38,7 +38,8 @@ pub mod fast;
 use glam::DVec3;
 
 use crate::hidden::backface;
-use crate::raster::{DepthPlane, Outline, Span, for_each_span};
+use crate::raster::{DepthPlane, Outline, walk};
+pub use crate::raster::{Fragment, OwnColour, Shader};
 use crate::scene::{DepthConvention, Scene};
 use crate::trace::{DepthVerdict, Step, Tracer, ZStep};
 
@@ -157,46 +158,6 @@ pub fn depth_test(convention: DepthConvention, z: f64, stored: f64) -> DepthVerd
     }
 }
 
-/// One pixel of a polygon that won its depth test.
-#[derive(Debug, Clone, Copy)]
-pub struct Fragment<'a> {
-    /// The polygon's index in the scene.
-    pub polygon: usize,
-    /// The pixel's column.
-    pub x: u32,
-    /// Its row.
-    pub y: u32,
-    /// The depth at the pixel's centre.
-    pub z: f64,
-    /// The span the pixel lies on, with its edge crossings.
-    pub span: &'a Span,
-}
-
-/// The per-fragment colour stage of the renderer.
-pub trait Shader {
-    /// Called once before a polygon's spans (set-up: vertex intensities, edge steps, ...).
-    fn begin_polygon<T: Tracer>(&mut self, _scene: &Scene, _polygon: usize, _t: &mut T) {}
-    /// Called for every span of the polygon, top to bottom, before its pixels, whether any of
-    /// them wins or not: a shader that walks down the polygon incrementally (Gouraud, Phong)
-    /// then walks the same rows in every method, so a pixel's shade does not depend on which
-    /// pixels the method found hidden.
-    fn begin_span<T: Tracer>(&mut self, _scene: &Scene, _span: &Span, _t: &mut T) {}
-    /// The colour of the fragment.
-    fn shade<T: Tracer>(&mut self, scene: &Scene, fragment: &Fragment<'_>, t: &mut T) -> DVec3;
-}
-
-/// No lights: each polygon shows its own colour (its first vertex's colour when the scene gives
-/// one per vertex; interpolating them is Gouraud shading's business).
-#[derive(Debug, Clone, Copy, Default)]
-pub struct OwnColour;
-
-impl Shader for OwnColour {
-    #[inline]
-    fn shade<T: Tracer>(&mut self, scene: &Scene, fragment: &Fragment<'_>, _t: &mut T) -> DVec3 {
-        scene.polygons[fragment.polygon].colours[0]
-    }
-}
-
 /// Renders the scene with the depth buffer (the reference path: traced, f64 throughout).
 pub fn render<S: Shader, T: Tracer>(scene: &Scene, options: &Options, shader: &mut S, t: &mut T) -> Frame {
     let (width, height) = (scene.viewport.width, scene.viewport.height);
@@ -221,49 +182,26 @@ pub fn render<S: Shader, T: Tracer>(scene: &Scene, options: &Options, shader: &m
             frame.stats.edge_on += 1;
             continue;
         };
-        shade_spans(scene, index, shader, t, |span, shader, t| {
-            let row = span.y as usize * width as usize;
+        let outline = Outline::new(&polygon.vertices);
+        let Frame { colour, ids, depth, stats, .. } = &mut frame;
+        walk(scene, index, &outline, &plane, true, Some((shader, colour)), t, |x, y, z, t| {
             // The depth at each pixel centre, from the plane (as every method decides it; the
             // notes' z(x + 1) = z(x) − A/C gives the same to rounding, `DepthPlane::incremental`).
-            for x in span.xs() {
-                let z = plane.at_pixel(x, span.y);
-                let at = row + x as usize;
-                let stored = frame.depth[at];
-                // Steps 3–4: replace only when strictly nearer.
-                let verdict = depth_test(convention, z, stored);
-                t.emit(|| Step::Z(ZStep::DepthTest { x, y: span.y, polygon: index, z, stored, verdict }));
-                frame.stats.depth_tests += 1;
-                if verdict == DepthVerdict::Replaced {
-                    frame.stats.pixels_written += 1;
-                    frame.depth[at] = z;
-                    frame.ids[at] = index as u32;
-                    let fragment = Fragment { polygon: index, x, y: span.y, z, span };
-                    frame.colour[at] = shader.shade(scene, &fragment, t);
-                }
-            }
+            let at = y as usize * width as usize + x as usize;
+            let stored = depth[at];
+            // Steps 3–4: replace only when strictly nearer.
+            let verdict = depth_test(convention, z, stored);
+            t.emit(|| Step::Z(ZStep::DepthTest { x, y, polygon: index, z, stored, verdict }));
+            stats.depth_tests += 1;
+            (verdict == DepthVerdict::Replaced).then(|| {
+                stats.pixels_written += 1;
+                depth[at] = z;
+                ids[at] = index as u32;
+                at
+            })
         });
     }
     frame
-}
-
-/// The shading stage's walk over one polygon, shared by the renderers that shade as they
-/// scan: `begin_polygon`, the polygon's spans (traced), then for each span `begin_span` and
-/// `pixels(span, shader, t)`.
-pub(crate) fn shade_spans<S: Shader, T: Tracer>(
-    scene: &Scene,
-    index: usize,
-    shader: &mut S,
-    t: &mut T,
-    mut pixels: impl FnMut(&Span, &mut S, &mut T),
-) {
-    shader.begin_polygon(scene, index, t);
-    let outline = Outline::new(&scene.polygons[index].vertices);
-    let mut spans = Vec::new();
-    for_each_span(&outline, scene.viewport.width, scene.viewport.height, t, |s| spans.push(*s));
-    for span in &spans {
-        shader.begin_span(scene, span, t);
-        pixels(span, shader, t);
-    }
 }
 
 #[cfg(test)]

@@ -43,8 +43,10 @@ pub mod depth;
 pub(crate) mod outline;
 mod span;
 pub(crate) mod triangle;
+mod walk;
 
 pub use crate::trace::SpanEnd;
 pub use depth::DepthPlane;
 pub use outline::{Outline, SUBPIXEL_BITS, snap};
 pub use span::{Span, covers, for_each_span, for_each_span_in, spans};
+pub use walk::{Fragment, OwnColour, Shader, Shading, walk};

@@ -254,7 +254,7 @@ pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Ans
             let f = warnock::warnock_of(scene, &drawn, t);
             let colour = match &mut Stage::of(scene, request.colouring) {
                 Stage::Own(_) => Vec::new(),
-                stage => deferred::shade_visible(scene, &f.ids, &f.depth, stage, t),
+                stage => deferred::shade_visible(scene, &f.ids, stage, t),
             };
             (visible_frame(scene, &f.ids, &f.depth, colour, counts), Report::Warnock(f.stats))
         }

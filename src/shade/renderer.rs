@@ -18,8 +18,8 @@ use glam::DVec3;
 
 use super::prepare::Shading;
 use super::stage::{PolygonShader, SpanEdges, SpanShader};
-use crate::hidden::zbuffer::{Fragment, Shader};
 use crate::raster::Span;
+use crate::raster::{Fragment, Shader};
 use crate::scene::Scene;
 use crate::trace::Tracer;
 

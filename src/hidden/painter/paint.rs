@@ -4,8 +4,7 @@
 use glam::DVec3;
 
 use super::{PaintedPiece, PainterOptions, PainterStats, depth_sort_of, depth_sort_with};
-use crate::hidden::zbuffer::{Fragment, Shader};
-use crate::raster::{DepthPlane, Outline, for_each_span};
+use crate::raster::{DepthPlane, Outline, Shader, walk};
 use crate::scene::Scene;
 use crate::trace::{NoTrace, Tracer};
 
@@ -83,7 +82,7 @@ fn paint_pieces<S: Shader, T: Tracer>(
     mut shader: Option<&mut S>,
     t: &mut T,
 ) -> (Vec<Option<usize>>, Vec<f64>, Vec<DVec3>) {
-    let (w, h) = (scene.viewport.width, scene.viewport.height);
+    let w = scene.viewport.width as usize;
     let background = scene.depth.farthest();
     let mut ids = vec![None; scene.pixel_count()];
     let mut depth = vec![background; scene.pixel_count()];
@@ -91,30 +90,20 @@ fn paint_pieces<S: Shader, T: Tracer>(
     let mut outlines: Vec<Option<Outline>> = vec![None; scene.polygons.len()];
     for (k, piece) in order.iter().enumerate() {
         let source = &scene.polygons[piece.source];
+        // An edge-on source covers no pixel: nothing to paint.
+        let Some(plane) = DepthPlane::from_vertices(&source.vertices) else { continue };
         let outline = outlines[piece.source].get_or_insert_with(|| Outline::new(&source.vertices));
-        let plane = DepthPlane::from_vertices(&source.vertices);
-        if let Some(s) = shader.as_deref_mut() {
-            s.begin_polygon(scene, piece.source, t);
-        }
-        // The spans are not traced here: the paint order is the painter's story.
-        for_each_span(outline, w, h, &mut NoTrace, |span| {
-            if let Some(s) = shader.as_deref_mut() {
-                s.begin_span(scene, span, t);
-            }
-            let yc = f64::from(span.y) + 0.5;
-            for x in span.xs() {
-                let xc = f64::from(x) + 0.5;
-                if piece.cuts.iter().all(|c| c.keeps(xc, yc)) {
-                    let i = span.y as usize * w as usize + x as usize;
-                    let z = plane.map_or(background, |dp| dp.at_pixel(x, span.y));
-                    ids[i] = Some(k);
-                    depth[i] = z;
-                    if let Some(s) = shader.as_deref_mut() {
-                        let fragment = Fragment { polygon: piece.source, x, y: span.y, z, span };
-                        colour[i] = s.shade(scene, &fragment, t);
-                    }
-                }
-            }
+        let shading = shader.as_deref_mut().map(|s| (s, colour.as_mut_slice()));
+        // The spans are not traced here: the paint order is the painter's story. The method's
+        // rule: the piece's side of every cut.
+        walk(scene, piece.source, outline, &plane, false, shading, t, |x, y, z, _| {
+            let (xc, yc) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
+            piece.cuts.iter().all(|c| c.keeps(xc, yc)).then(|| {
+                let i = y as usize * w + x as usize;
+                ids[i] = Some(k);
+                depth[i] = z;
+                i
+            })
         });
     }
     (ids, depth, colour)
