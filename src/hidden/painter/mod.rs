@@ -13,7 +13,8 @@
 //!    the side tolerance, do not overlap: the two pieces of a cut share their cut vertices only
 //!    up to rounding), (d) P on the far side of Q's
 //!    plane, (e) Q on the viewer's side of P's plane, (f) the projections do not overlap (exact,
-//!    [`projections_overlap`]).
+//!    [`projections_overlap`]) and no pixel centre is painted by both (touching outlines can
+//!    share one on their boundary).
 //!    - a) every Q passes: **paint** P (`Paint`).
 //!    - b) every test fails for some Q: can Q go before P? (d) and (e) with the roles swapped
 //!      (notes (10)–(11), `Reversed`). If so, **swap**: Q moves ahead of P and is marked
