@@ -167,8 +167,8 @@ pub fn validate_owned(mut spec: SceneSpec) -> Result<Scene, (SceneError, Option<
 /// polygon's plane.
 fn check(spec: &SceneSpec) -> Result<(DVec3, Vec<Plane>), SceneError> {
     // Non-finite numbers anywhere: a quick walk of the typed spec, then, only when it finds
-    // one, the serialised tree to name its field (building that tree for every scene took
-    // half the loading time of a 100 000-polygon scene).
+    // one, the serialised tree to name its field (building that tree for every scene was a
+    // large part of a large scene's loading time).
     if has_non_finite(spec)
         && let Some((field, path)) = first_non_finite(&to_value(spec), spec)
     {
@@ -191,7 +191,7 @@ fn check(spec: &SceneSpec) -> Result<(DVec3, Vec<Plane>), SceneError> {
         return Err(SceneError::TooManyVertices { count });
     }
     let mut planes = Vec::with_capacity(spec.polygons.len());
-    // A set, not a scan of the earlier polygons: a 100 000-polygon scene loads in well under a second.
+    // A set, not a scan of the earlier polygons: linear in the polygons.
     let mut seen = std::collections::HashSet::with_capacity(spec.polygons.len());
     for (i, p) in spec.polygons.iter().enumerate() {
         if p.id.is_empty() {
@@ -305,10 +305,7 @@ fn check_lights(lights: &[Light]) -> Result<(), SceneError> {
 fn check_polygon(p: &PolygonSpec, index: usize) -> Result<Plane, SceneError> {
     let id = || p.id.clone();
     let n = p.vertices.len();
-    // Distinct vertices by a set of their bits (-0 counted as 0): linear, where a scan of the
-    // earlier vertices took 76 s for a 400 000-vertex polygon.
-    let key = |v: &DVec3| (*v + DVec3::ZERO).to_array().map(f64::to_bits);
-    let distinct = p.vertices.iter().map(key).collect::<std::collections::HashSet<_>>().len();
+    let distinct = distinct_vertices(&p.vertices);
     if distinct < 3 {
         return Err(SceneError::TooFewVertices { id: id(), distinct });
     }
@@ -348,6 +345,26 @@ fn check_polygon(p: &PolygonSpec, index: usize) -> Result<Plane, SceneError> {
         }
     }
     Ok(plane)
+}
+
+/// The number of different vertices (-0 counted as 0), by their bits: by comparing every pair
+/// for a few vertices (no allocation for a triangle), by a set for more (linear, where a scan
+/// of the earlier vertices is quadratic in a polygon's vertices).
+fn distinct_vertices(vertices: &[DVec3]) -> usize {
+    let key = |v: &DVec3| (*v + DVec3::ZERO).to_array().map(f64::to_bits);
+    if vertices.len() <= 8 {
+        let mut seen = [[0u64; 3]; 8];
+        let mut count = 0;
+        for v in vertices {
+            let k = key(v);
+            if !seen[..count].contains(&k) {
+                seen[count] = k;
+                count += 1;
+            }
+        }
+        return count;
+    }
+    vertices.iter().map(key).collect::<std::collections::HashSet<_>>().len()
 }
 
 /// Why a polygon of at least three distinct vertices has no Newell plane: its vertices are
