@@ -151,8 +151,9 @@ fn shading(c: &mut Criterion) {
     }
     let scene = Scene::from_spec(&spec).expect("a valid benchmark scene");
     let options = Options { cull_back_faces: true };
-    let choose =
-        || shade::auto::auto(&scene, Overflow::Clamp, 1.0 / 255.0, true, &mut NoTrace).expect("valid");
+    let choose = || {
+        shade::auto::choose_methods(&scene, Overflow::Clamp, 1.0 / 255.0, true, &mut NoTrace).expect("valid")
+    };
     let (chosen, choices) = choose();
     let count = |m: Method| choices.iter().filter(|c| c.method == m).count();
     println!(

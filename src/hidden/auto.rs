@@ -38,9 +38,9 @@ use glam::DVec3;
 
 use crate::geom::Plane;
 use crate::hidden::backface;
-use crate::hidden::zbuffer::{self, Fragment, Frame, Options, Shader, Stats};
-use crate::raster::DepthPlane;
-use crate::scene::{DepthConvention, Scene};
+use crate::hidden::zbuffer::{self, Frame, Options, Shader, Stats};
+use crate::raster::{DepthPlane, Outline, walk};
+use crate::scene::Scene;
 use crate::trace::{AutoCheck, AutoMethod, AutoReason, Facing, SceneStep, Step, Tracer};
 
 /// What the analysis found: the method and the polygons to paint, in painting order.
@@ -166,10 +166,6 @@ fn convex_solid(scene: &Scene, options: &Options) -> (bool, AutoReason) {
 
 /// Check 2: the drawn polygons farthest first, or the first pair that overlaps in depth.
 fn depth_order(scene: &Scene, drawn: &[usize]) -> (Option<Vec<usize>>, AutoReason) {
-    let far_sign = match scene.depth {
-        DepthConvention::NearIsSmall => 1.0,
-        DepthConvention::NearIsLarge => -1.0,
-    };
     let mut extents: Vec<Extent> = drawn
         .iter()
         .map(|&index| {
@@ -179,7 +175,7 @@ fn depth_order(scene: &Scene, drawn: &[usize]) -> (Option<Vec<usize>>, AutoReaso
             let mut hi = DVec3::splat(f64::NEG_INFINITY);
             for v in &p.vertices {
                 // Depth measured so that larger is farther, in either convention.
-                let v = DVec3::new(v.x, v.y, far_sign * v.z);
+                let v = DVec3::new(v.x, v.y, scene.depth.far_key(v.z));
                 lo = lo.min(v);
                 hi = hi.max(v);
             }
@@ -229,18 +225,16 @@ pub fn paint<S: Shader, T: Tracer>(scene: &Scene, analysis: &Analysis, shader: &
     for &index in &analysis.order {
         let polygon = &scene.polygons[index];
         let Some(plane) = DepthPlane::from_vertices(&polygon.vertices) else { continue };
-        zbuffer::shade_spans(scene, index, shader, t, |span, shader, t| {
-            let row = span.y as usize * width as usize;
-            for x in span.xs() {
-                let at = row + x as usize;
-                if keep_first && frame.ids[at] != zbuffer::BACKGROUND {
-                    continue;
-                }
-                frame.stats.pixels_written += 1;
-                frame.ids[at] = index as u32;
-                let fragment = Fragment { polygon: index, x, y: span.y, z: plane.at_pixel(x, span.y), span };
-                frame.colour[at] = shader.shade(scene, &fragment, t);
+        let outline = Outline::new(&polygon.vertices);
+        let Frame { colour, ids, stats, .. } = &mut frame;
+        walk(scene, index, &outline, &plane, true, Some((&mut *shader, colour)), t, |x, y, _, _| {
+            let at = y as usize * width as usize + x as usize;
+            if keep_first && ids[at] != zbuffer::BACKGROUND {
+                return None;
             }
+            stats.pixels_written += 1;
+            ids[at] = index as u32;
+            Some(at)
         });
     }
     frame

@@ -43,9 +43,9 @@
 use serde::{Deserialize, Serialize};
 
 use crate::geom::{AreaPolygon, PixelArea, Rect, Relation};
-use crate::hidden::zbuffer::Shader;
+use crate::raster::Shader;
 use crate::raster::{DepthPlane, Outline, for_each_span_in};
-use crate::scene::{DepthConvention, Scene};
+use crate::scene::Scene;
 use crate::trace::NoTrace;
 use crate::trace::{Decision, Step, Tracer, WarnockStep};
 
@@ -79,7 +79,7 @@ const MANY_EDGES: usize = 16;
 type Candidate = (usize, Relation, Option<Vec<u32>>);
 
 /// A polygon prepared once.
-struct Prepared {
+struct WarnockPolygon {
     area: AreaPolygon,
     /// Every edge: what a small polygon is classified by in every area.
     edges: Vec<u32>,
@@ -106,16 +106,16 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
 /// Warnock's algorithm on the polygons `drawn` only (scene indices, in scene order): the
 /// others, back faces removed before hidden-surface removal, are never classified.
 pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> WarnockFrame {
-    let near_is_small = scene.depth == DepthConvention::NearIsSmall;
-    let key = move |z: f64| if near_is_small { z } else { -z };
-    let background = key(f64::INFINITY);
-    let prepared: Vec<Prepared> = scene
+    let convention = scene.depth;
+    let key = move |z: f64| convention.far_key(z);
+    let background = convention.farthest();
+    let prepared: Vec<WarnockPolygon> = scene
         .polygons
         .iter()
         .map(|p| {
             let outline = Outline::new(&p.vertices);
             let area = AreaPolygon::new(outline.fixed());
-            Prepared {
+            WarnockPolygon {
                 edges: area.all_edges(),
                 area,
                 outline,
@@ -137,6 +137,8 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Warno
     // surrounding an area surrounds its quadrants.
     let all = drawn.iter().map(|&i| (i, Relation::Intersecting, None)).collect();
     let mut stack: Vec<(Area, Vec<Candidate>)> = vec![(root, all)];
+    // A pixel-level decision's row crossings, one buffer for every pixel (no allocation per test).
+    let mut crossings = Vec::new();
     while let Some((area, candidates)) = stack.pop() {
         // Step 1: the area.
         let Area { x, y, w, h, level } = area;
@@ -201,7 +203,7 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Warno
             for &(i, _) in &kept {
                 let p = &prepared[i];
                 let Some(dp) = p.depth else { continue };
-                if !p.outline.covers(i64::from(x), i64::from(y)) {
+                if !p.outline.covers_with(i64::from(x), i64::from(y), &mut crossings) {
                     continue;
                 }
                 let z = dp.at_pixel(x, y);
@@ -250,7 +252,7 @@ pub fn warnock_shaded<S: Shader, T: Tracer>(
     t: &mut T,
 ) -> (WarnockFrame, Vec<glam::DVec3>) {
     let frame = warnock(scene, t);
-    let colour = crate::hidden::deferred::shade_visible(scene, &frame.ids, &frame.depth, shader, t);
+    let colour = crate::hidden::deferred::shade_visible(scene, &frame.ids, shader, t);
     (frame, colour)
 }
 
@@ -258,7 +260,7 @@ pub fn warnock_shaded<S: Shader, T: Tracer>(
 /// kept polygon over the whole area (see the module docs); `None` otherwise.
 fn surrounding_in_front(
     kept: &[(usize, Relation)],
-    prepared: &[Prepared],
+    prepared: &[WarnockPolygon],
     rect: &Rect,
     key: impl Fn(f64) -> f64,
 ) -> Option<usize> {

@@ -11,7 +11,8 @@
 
 use glam::DVec3;
 
-use super::stage::{Method, ShadePolygon};
+use super::Method;
+use super::stage::ShadePolygon;
 use super::vertex_normal::{Mesh, vertex_normals};
 use crate::light::{FieldError, Lights, Material, Overflow, unit};
 use crate::scene::Scene;
@@ -27,11 +28,11 @@ pub struct Shading {
     per_polygon: Option<Vec<Method>>,
     /// The validated lights, with the viewer and the overflow rule.
     pub lights: Lights,
-    polygons: Vec<Prepared>,
+    polygons: Vec<LitPolygon>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
-struct Prepared {
+struct LitPolygon {
     normals: Vec<DVec3>,
     material: Material,
 }
@@ -73,7 +74,7 @@ impl Shading {
                 }
                 (None, None) => vec![p.plane.normal; p.vertices.len()],
             };
-            polygons.push(Prepared { normals, material });
+            polygons.push(LitPolygon { normals, material });
         }
         Ok(Shading { method, lights, polygons, per_polygon: None })
     }

@@ -3,7 +3,7 @@
 //! own rig (keyframes interpolated, kinematics in closed form, physics integrated, rules
 //! applied), its position at each of the case's times marked and labelled with the time.
 
-use anyhow::{Result, anyhow};
+use anyhow::Result;
 use chiaro::corpus::cases::motion::MotionCase;
 use chiaro::motion::Motion;
 use chiaro::motion::rig::Rig;
@@ -40,7 +40,7 @@ pub fn draw(c: &mut Canvas, case: &MotionCase) -> Result<()> {
     if !until.is_finite() || case.objects.is_empty() {
         anyhow::bail!("the case has no objects or no finite times to draw");
     }
-    let mut rig = Rig::new(case.objects.clone(), until, "objects").map_err(|e| anyhow!("{e}"))?;
+    let mut rig = Rig::new(case.objects.clone(), until, "objects")?;
     let n = case.objects.len();
     let mut paths = vec![Vec::new(); n];
     for k in 0..=SAMPLES {
@@ -50,7 +50,7 @@ pub fn draw(c: &mut Canvas, case: &MotionCase) -> Result<()> {
         }
     }
     let mut marks = vec![Vec::new(); n];
-    let mut rig = Rig::new(case.objects.clone(), until, "objects").map_err(|e| anyhow!("{e}"))?;
+    let mut rig = Rig::new(case.objects.clone(), until, "objects")?;
     let mut times = case.times.clone();
     times.sort_by(f64::total_cmp);
     // A kinematic object's velocity at each time, from the closed form's own step.
@@ -161,7 +161,7 @@ fn energies(case: &MotionCase, until: f64) -> Result<Option<(String, Vec<[f64; 4
     let Some(o) = case.objects.iter().find(|o| matches!(o.motion, Some(Motion::Physical(_)))) else {
         return Ok(None);
     };
-    let mut rig = Rig::new(case.objects.clone(), until, "objects").map_err(|e| anyhow!("{e}"))?;
+    let mut rig = Rig::new(case.objects.clone(), until, "objects").map_err(|e| anyhow::anyhow!("{e}"))?;
     let mut points = Vec::new();
     for k in 0..=SAMPLES / 2 {
         let mut rec = Recorder::new();

@@ -126,7 +126,9 @@ pub fn draw(c: &mut Canvas, scene: &Scene, row: u32, rect: (f32, f32, f32, f32),
     let clip = (rx, ry, rx + rw, ry + rh);
     // The planes' traces, then the polygons' cuts over them.
     for (i, p) in scene.polygons.iter().enumerate() {
-        let (Some(z0), Some(z1)) = (p.plane.depth_at(0.0, y), p.plane.depth_at(w, y)) else { continue };
+        // The depth every method uses (edge-on polygons have none: no trace to draw).
+        let Some(depth) = chiaro::raster::DepthPlane::from_vertices(&p.vertices) else { continue };
+        let (z0, z1) = (depth.at(0.0, y), depth.at(w, y));
         if let Some((a, b)) = crate::draw::view::clip_segment(axes.at(0.0, z0), axes.at(w, z1), clip) {
             c.dashed(a, b, series(i).tint(0.4), 1.5, 5.0);
         }

@@ -34,13 +34,23 @@
 //! animation would visibly explode; an adaptive step — the issue asks for a fixed step, so the
 //! error can be charted against it.
 
-use std::f64::consts::TAU;
+//!
+//! The files: this one the dynamics (forces, acceleration, energy); `integrate.rs` the two
+//! integrators and the time grid; `closed_form.rs` the exact linear motion; `simulation.rs` a
+//! run over time.
+
+mod closed_form;
+mod integrate;
+mod simulation;
 
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use super::{MotionError, arr, finite, finite3, non_negative};
-use crate::trace::{MotionStep, Step, Tracer};
+pub use closed_form::spring_period;
+pub use simulation::{MeasuredPeriod, Simulation};
+
+use super::{finite, finite3, non_negative};
+use crate::light::FieldError;
 
 /// A force on the object's pivot.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -168,15 +178,15 @@ pub const MAX_STEPS: f64 = 1e7;
 
 impl Physical {
     /// Mass > 0, step > 0, stiffness, rest length and drag ≥ 0, everything finite.
-    pub fn validate(&self, field: &str) -> Result<(), MotionError> {
+    pub fn validate(&self, field: &str) -> Result<(), FieldError> {
         let at = |name: &str| format!("{field}.{name}");
         finite(&at("mass"), self.mass)?;
         if self.mass <= 0.0 {
-            return Err(MotionError::new(at("mass"), format!("must be positive, not {}", self.mass)));
+            return Err(FieldError::invalid(at("mass"), format!("must be positive, not {}", self.mass)));
         }
         finite(&at("step"), self.step)?;
         if self.step <= 0.0 {
-            return Err(MotionError::new(
+            return Err(FieldError::invalid(
                 at("step"),
                 format!("the time step must be positive, not {}", self.step),
             ));
@@ -203,9 +213,9 @@ impl Physical {
     }
 
     /// Checks that reaching `until` takes no more than [`MAX_STEPS`] steps.
-    pub fn validate_horizon(&self, field: &str, until: f64) -> Result<(), MotionError> {
+    pub fn validate_horizon(&self, field: &str, until: f64) -> Result<(), FieldError> {
         if until / self.step > MAX_STEPS {
-            return Err(MotionError::new(
+            return Err(FieldError::invalid(
                 format!("{field}.step"),
                 format!("a step of {} needs more than {MAX_STEPS:e} steps to reach t = {until}", self.step),
             ));
@@ -267,283 +277,6 @@ impl Physical {
             .sum();
         Energy { kinetic: 0.5 * self.mass * s.velocity.length_squared(), potential, dissipated: s.dissipated }
     }
-
-    /// One step of length `h` from `s` with this motion's integrator: the new state (time and
-    /// `n` not advanced) and the acceleration at the start of the step.
-    pub fn step_by(&self, s: &PhysicalState, h: f64) -> (PhysicalState, DVec3) {
-        let b = self.drag();
-        let a0 = self.acceleration(s.position, s.velocity);
-        let next = match self.integrator {
-            Integrator::SemiImplicitEuler => {
-                let v = s.velocity + a0 * h;
-                let x = s.position + v * h;
-                PhysicalState {
-                    position: x,
-                    velocity: v,
-                    dissipated: s.dissipated + h * b * s.velocity.dot(v),
-                    ..*s
-                }
-            }
-            Integrator::Rk4 => {
-                // The derivative of (x, v, D) is (v, a(x, v), b|v|²).
-                let (x0, v0) = (s.position, s.velocity);
-                let (k1x, k1v, k1d) = (v0, a0, b * v0.length_squared());
-                let (x, v) = (x0 + k1x * (h / 2.0), v0 + k1v * (h / 2.0));
-                let (k2x, k2v, k2d) = (v, self.acceleration(x, v), b * v.length_squared());
-                let (x, v) = (x0 + k2x * (h / 2.0), v0 + k2v * (h / 2.0));
-                let (k3x, k3v, k3d) = (v, self.acceleration(x, v), b * v.length_squared());
-                let (x, v) = (x0 + k3x * h, v0 + k3v * h);
-                let (k4x, k4v, k4d) = (v, self.acceleration(x, v), b * v.length_squared());
-                PhysicalState {
-                    position: x0 + (k1x + 2.0 * k2x + 2.0 * k3x + k4x) * (h / 6.0),
-                    velocity: v0 + (k1v + 2.0 * k2v + 2.0 * k3v + k4v) * (h / 6.0),
-                    dissipated: s.dissipated + (k1d + 2.0 * k2d + 2.0 * k3d + k4d) * (h / 6.0),
-                    ..*s
-                }
-            }
-        };
-        (next, a0)
-    }
-
-    /// Where `t` falls on the grid: the whole steps to take and the length of a shorter last
-    /// step (0 when `t` is on the grid, within 1e-9 of a step).
-    pub fn grid(&self, t: f64) -> (u64, f64) {
-        let q = t.max(0.0) / self.step;
-        let nearest = q.round();
-        if (q - nearest).abs() <= 1e-9 * nearest.max(1.0) {
-            (nearest as u64, 0.0)
-        } else {
-            let n = q.floor();
-            (n as u64, t - n * self.step)
-        }
-    }
-
-    /// The exact motion at time `t` for an object whose rest pivot is `rest`, when the force is
-    /// linear (every spring of rest length 0); `None` otherwise. Position and velocity.
-    pub fn closed_form(&self, rest: DVec3, t: f64) -> Option<(DVec3, DVec3)> {
-        // x'' + β x' + K x = c, per component.
-        let (mut k, mut beta, mut c) = (0.0, 0.0, DVec3::ZERO);
-        for f in &self.forces {
-            match *f {
-                Force::Gravity { g } => c += g,
-                Force::Spring { anchor, stiffness, rest_length } => {
-                    if rest_length != 0.0 {
-                        return None;
-                    }
-                    k += stiffness / self.mass;
-                    c += anchor * (stiffness / self.mass);
-                }
-                Force::Drag { b } => beta += b / self.mass,
-            }
-        }
-        let x0 = self.position.unwrap_or(rest);
-        let v0 = self.velocity;
-        let t = t.max(0.0);
-        let mut x = DVec3::ZERO;
-        let mut v = DVec3::ZERO;
-        for i in 0..3 {
-            let (xi, vi) = linear_oscillator(x0[i], v0[i], k, beta, c[i], t);
-            x[i] = xi;
-            v[i] = vi;
-        }
-        Some((x, v))
-    }
-}
-
-/// Solves `x'' + β·x' + K·x = c`, `x(0) = x0`, `x'(0) = v0`, at `t`: position and velocity.
-/// Critical damping is taken when `|β² − 4K| ≤ 1e-12·max(β², K)` (the under- and over-damped
-/// forms divide by a root of the discriminant there).
-fn linear_oscillator(x0: f64, v0: f64, k: f64, beta: f64, c: f64, t: f64) -> (f64, f64) {
-    if k == 0.0 {
-        if beta == 0.0 {
-            return (x0 + v0 * t + 0.5 * c * t * t, v0 + c * t);
-        }
-        // x'' = c − β x': the velocity relaxes to c/β.
-        let terminal = c / beta;
-        let decay = (-beta * t).exp();
-        let gone = -(-beta * t).exp_m1(); // 1 − e^{−βt}, without cancellation
-        return (x0 + terminal * t + (v0 - terminal) * gone / beta, terminal + (v0 - terminal) * decay);
-    }
-    let xe = c / k;
-    let u0 = x0 - xe;
-    let disc = beta * beta - 4.0 * k;
-    let (u, du) = if disc.abs() <= 1e-12 * (beta * beta).max(k) {
-        let r = -beta / 2.0;
-        let (a, b) = (u0, v0 - r * u0);
-        let e = (r * t).exp();
-        (e * (a + b * t), e * (r * (a + b * t) + b))
-    } else if disc < 0.0 {
-        let w = (k - beta * beta / 4.0).sqrt();
-        let r = -beta / 2.0;
-        let (a, b) = (u0, (v0 - r * u0) / w);
-        let (s, co) = (w * t).sin_cos();
-        let e = (r * t).exp();
-        (e * (a * co + b * s), e * (r * (a * co + b * s) + w * (b * co - a * s)))
-    } else {
-        let sq = disc.sqrt();
-        let (r1, r2) = ((-beta + sq) / 2.0, (-beta - sq) / 2.0);
-        let c1 = (v0 - r2 * u0) / (r1 - r2);
-        let c2 = u0 - c1;
-        let (e1, e2) = ((r1 * t).exp(), (r2 * t).exp());
-        (c1 * e1 + c2 * e2, c1 * r1 * e1 + c2 * r2 * e2)
-    };
-    (xe + u, du)
-}
-
-/// A physical motion being run: its initial state and energy, and the last grid state reached.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Simulation {
-    physical: Physical,
-    initial: PhysicalState,
-    grid: PhysicalState,
-    e0: f64,
-}
-
-impl Simulation {
-    /// A run from t = 0 for an object whose rest pivot is `rest`.
-    pub fn new(physical: &Physical, rest: DVec3) -> Self {
-        let initial = physical.initial(rest);
-        let e0 = physical.energy(&initial).conserved();
-        Simulation { physical: physical.clone(), initial, grid: initial, e0 }
-    }
-
-    /// The motion being run.
-    pub fn physical(&self) -> &Physical {
-        &self.physical
-    }
-
-    /// The state at time `t` (t < 0 answers the initial state): integrates on from the last
-    /// grid state reached (from t = 0 when `t` is earlier), then one shorter step when `t` is
-    /// off the grid. Named steps: `Simulate`, `Integrate` per step, `Energy`.
-    pub fn at<T: Tracer>(&mut self, object: &str, t: f64, tracer: &mut T) -> PhysicalState {
-        let p = &self.physical;
-        let h = p.step;
-        let (n, last) = p.grid(t);
-        if self.grid.n > n {
-            self.grid = self.initial;
-        }
-        let steps = (n - self.grid.n) + u64::from(last > 0.0);
-        if steps > 0 {
-            tracer.emit(|| {
-                Step::Motion(MotionStep::Simulate {
-                    object: object.to_owned(),
-                    integrator: p.integrator.name().to_owned(),
-                    h,
-                    from_t: self.grid.t,
-                    to_t: t.max(0.0),
-                    steps,
-                    last_h: if last > 0.0 { last } else { h },
-                })
-            });
-        }
-        // The whole steps on the grid t_n = n·h.
-        while self.grid.n < n {
-            let (mut next, a0) = p.step_by(&self.grid, h);
-            next.n = self.grid.n + 1;
-            next.t = next.n as f64 * h;
-            emit_integrate(tracer, object, &next, a0);
-            self.grid = next;
-        }
-        // The shorter last step, off the grid.
-        let state = if last > 0.0 {
-            let (mut s, a0) = p.step_by(&self.grid, last);
-            s.n = self.grid.n;
-            s.t = t;
-            emit_integrate(tracer, object, &s, a0);
-            s
-        } else {
-            self.grid
-        };
-        if tracer.enabled() {
-            let e = p.energy(&state);
-            tracer.step(Step::Motion(MotionStep::Energy {
-                object: object.to_owned(),
-                t: state.t,
-                kinetic: e.kinetic,
-                potential: e.potential,
-                dissipated: e.dissipated,
-                total: e.mechanical(),
-                drift: e.conserved() - self.e0,
-            }));
-        }
-        state
-    }
-
-    /// The energy drift `E + D − E(0)` of a state of this run.
-    pub fn drift(&self, s: &PhysicalState) -> f64 {
-        self.physical.energy(s).conserved() - self.e0
-    }
-
-    /// Measures the period of oscillation along `axis` (0, 1, 2 for x, y, z) over `[0, until]`:
-    /// the mean spacing of the maxima (velocity component + → −, time interpolated linearly in
-    /// the step). `None` with fewer than two maxima or an axis above 2. Named steps: one
-    /// `Maximum` per maximum, then `Period`.
-    pub fn period<T: Tracer>(
-        &self,
-        object: &str,
-        axis: usize,
-        until: f64,
-        tracer: &mut T,
-    ) -> Option<MeasuredPeriod> {
-        if axis > 2 {
-            return None;
-        }
-        let p = &self.physical;
-        let h = p.step;
-        let (n, _) = p.grid(until);
-        let mut s = self.initial;
-        let mut maxima: Vec<f64> = Vec::new();
-        for i in 1..=n {
-            let (mut next, _) = p.step_by(&s, h);
-            next.n = i;
-            next.t = i as f64 * h;
-            let (va, vb) = (s.velocity[axis], next.velocity[axis]);
-            if va > 0.0 && vb <= 0.0 {
-                let t = s.t + h * va / (va - vb);
-                maxima.push(t);
-                tracer.emit(|| Step::Motion(MotionStep::Maximum { object: object.to_owned(), axis, t }));
-            }
-            s = next;
-        }
-        if maxima.len() < 2 {
-            return None;
-        }
-        let period = (maxima[maxima.len() - 1] - maxima[0]) / (maxima.len() - 1) as f64;
-        tracer.emit(|| {
-            Step::Motion(MotionStep::Period { object: object.to_owned(), axis, maxima: maxima.len(), period })
-        });
-        Some(MeasuredPeriod { period, maxima: maxima.len() })
-    }
-}
-
-/// A period of oscillation measured from a run.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MeasuredPeriod {
-    /// Seconds per oscillation: the mean spacing of the maxima.
-    pub period: f64,
-    /// How many maxima it was measured from.
-    pub maxima: usize,
-}
-
-fn emit_integrate<T: Tracer>(tracer: &mut T, object: &str, s: &PhysicalState, a0: DVec3) {
-    tracer.emit(|| {
-        Step::Motion(MotionStep::Integrate {
-            object: object.to_owned(),
-            n: s.n,
-            t: s.t,
-            acceleration: arr(a0),
-            position: arr(s.position),
-            velocity: arr(s.velocity),
-        })
-    });
-}
-
-/// The period of an undamped spring of stiffness `k` on a mass `m`: `2π·√(m/k)` (`None` unless
-/// both are positive and finite).
-pub fn spring_period(mass: f64, stiffness: f64) -> Option<f64> {
-    (mass > 0.0 && stiffness > 0.0 && mass.is_finite() && stiffness.is_finite())
-        .then(|| TAU * (mass / stiffness).sqrt())
 }
 
 #[cfg(test)]
