@@ -127,6 +127,25 @@ fn render_refuses_a_page_or_trace_it_cannot_write_before_rendering() {
 }
 
 #[test]
+fn a_reader_that_closes_the_replay_early_is_no_error() {
+    // `chiaro replay | head -1`: replay prints with `println!`, one line a case.
+    use std::io::BufRead;
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_chiaro"))
+        .args(["replay"])
+        .current_dir(repo_root())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the chiaro binary runs");
+    let mut first = String::new();
+    std::io::BufReader::new(child.stdout.take().expect("piped")).read_line(&mut first).expect("a line");
+    assert!(first.starts_with("ok "), "the first case: {first:?}");
+    let out = child.wait_with_output().expect("chiaro ends");
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert_eq!(stderr(&out), "", "no panic, no error line");
+}
+
+#[test]
 fn a_reader_that_closes_the_trace_early_is_no_error() {
     // `chiaro trace CASE | head -1`: the trace (far more than a pipe holds) meets a closed pipe.
     use std::io::BufRead;

@@ -94,6 +94,7 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    quiet_on_closed_stdout();
     let result = match cli.command.unwrap_or(Command::Figures(figures::FiguresArgs::default())) {
         Command::Figures(args) => figures::run(args),
         Command::Draw(args) => draw_case::run(args),
@@ -119,6 +120,21 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// `print!` and `println!` panic when standard output is a pipe whose reader has gone
+/// (`chiaro replay | head`): that reader has what it wanted, so the process ends quietly with
+/// exit 0, as a command that returns the write's error does ([`closed_stdout`]). Every other
+/// panic keeps the default report.
+fn quiet_on_closed_stdout() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let report = info.to_string();
+        if report.contains("failed printing to stdout") && report.contains("Broken pipe") {
+            std::process::exit(0);
+        }
+        default(info);
+    }));
 }
 
 /// Whether `e` is a write to a pipe whose reader has gone (Rust ignores SIGPIPE, so the write
