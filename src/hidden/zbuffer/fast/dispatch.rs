@@ -44,8 +44,8 @@ impl TiledScene {
     }
 
     // Small triangles by their edge functions in the AVX-512 copy only: with AVX2 or SSE2,
-    // 16 i32 lanes and their masks (no mask registers) cost more than the edge walk (the
-    // 100 000 small triangles, prepared: AVX2 20 → 30 ms, SSE2 22 → 44 ms).
+    // 16 i32 lanes and their masks (no mask registers) cost more than the edge walk
+    // (measured: BENCHMARKS.md, "The fast path's design choices").
     wider_band!(band_avx512, "avx512f", true);
     wider_band!(band_avx2, "avx2", false);
 

@@ -81,8 +81,8 @@ const LANE_OFFSETS: [[f64; 2 * LANES]; 2 * LANES + 1] = {
 ///
 /// A short span passes every lane inside and a NaN depth past its end: the nearer of z and the
 /// stored depth is then the new depth, one min (or max) a pair of lanes with SSE2, where a mask
-/// cost a compare, an and and a three-instruction select (the SSE2 copy's 100 000 small
-/// triangles, prepared, 20.2 → 17.9 ms). A small triangle passes the mask its edge functions
+/// cost a compare, an and and a three-instruction select (measured: BENCHMARKS.md, "The fast
+/// path's design choices"). A small triangle passes the mask its edge functions
 /// give, which AVX-512 applies in the compare itself.
 #[inline(always)]
 pub(super) fn lanes<const NEAR_SMALL: bool>(

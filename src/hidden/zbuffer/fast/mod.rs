@@ -13,13 +13,12 @@
 //!   sub-slices of the depth and id buffers, walked with `zip`;
 //! - **tiles of 64 rows**: the polygons are binned by the rows they reach, and each tile is
 //!   drawn whole (every polygon that reaches it, in scene order) while its depths and ids stay
-//!   in cache; a large polygon no longer streams the whole frame through memory
-//!   (the 1 000 large triangles: 5× faster);
+//!   in cache; a large polygon no longer streams the whole frame through memory;
 //! - **small triangles by their edge functions**: a triangle at most 16 pixels wide and 128
 //!   tall is tested at 16 column centres a row, three integer edge functions in vector lanes
 //!   stepped down the rows (`Tile::small_triangle`; half-space rasterisation, Pineda 1988):
 //!   no edge walk, no division and no branch per row, and the top-left rule at every tie
-//!   (the 100 000 small triangles drawn 18.9 → 15.7 ms; in the AVX-512 copy only);
+//!   (in the AVX-512 copy only);
 //! - **short spans as vector steps** and **hidden blocks skipped**: a span of up to 16 pixels
 //!   is one or two 8-lane steps (`lanes::test_span`), the lanes past its end given a NaN depth, which
 //!   fails every test, so that the new depth is one min a lane and no mask is needed; a longer
@@ -34,7 +33,8 @@
 //! The colour image is looked up after a tile's depth tests from its id buffer (each pixel the
 //! visible polygon's own colour, which is what the reference path gives without lights), in
 //! the frame's colour type ([`Pixel`]): the reference's f64 RGB, or RGBA8 as a display holds it
-//! (4 bytes a pixel to write instead of 24: the frame's fixed cost 8.6 → 2.0 ms at 1920×1080).
+//! (4 bytes a pixel to write instead of 24). What each of these choices gained, measured when
+//! it was made: BENCHMARKS.md, "The fast path's design choices".
 //! Triangles with a vertex beyond ±2^15 pixels take the general span path (whose i128
 //! arithmetic cannot overflow); the coverage is the same either way.
 //!

@@ -19,8 +19,8 @@ pub(super) struct Tile<'a> {
     pub(super) tests: u64,
     pub(super) written: u64,
     /// Replacements counted per lane by the short spans and small triangles: u32, half the
-    /// registers of u64 lanes, added from the mask the ids' select packs to 32 bits anyway (the
-    /// SSE2 copy's small triangles, prepared, 17.2 → 16.9 ms, 2 % fewer instructions).
+    /// registers of u64 lanes, added from the mask the ids' select packs to 32 bits anyway
+    /// (measured: BENCHMARKS.md, "The fast path's design choices").
     pub(super) counts: [u32; LANES],
     /// Depth tests counted per lane by the small triangles.
     pub(super) tested: [u32; LANES],
