@@ -32,7 +32,7 @@ const CASES_PER_FOLDER: &[(&str, usize)] = &[
     ("halftone/patterns", 8),
     ("hidden/auto", 3),
     ("hidden/backface", 4),
-    ("hidden/painter", 16),
+    ("hidden/painter", 17),
     ("hidden/warnock", 6),
     ("hidden/zbuffer", 7),
     ("light/distributed", 1),
