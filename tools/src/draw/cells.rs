@@ -68,19 +68,21 @@ impl Grid {
                 let c = cell(col, row);
                 let (x, y, s) = self.rect(col, row);
                 canvas.cell(x, y, s, s, c.fill);
+                let frame = if c.marked { (s / 12).max(3) } else { 0 };
                 if c.marked {
-                    let w = (s / 12).max(3);
+                    let w = frame;
                     for (dx, dy, ww, hh) in [(0, 0, s, w), (0, s - w, s, w), (0, 0, w, s), (s - w, 0, w, s)] {
                         canvas.cell(x + dx as i32, y + dy as i32, ww, hh, ACCENT);
                     }
                 }
                 if let Some(label) = &c.label {
                     let (cx, cy) = self.centre(col, row);
-                    // Smaller where a long value would spill into the next cell.
+                    // Smaller where a long value would spill into the next cell, or into the
+                    // frame of a marked one.
                     let style = super::text::fitted(
                         label,
                         Style::new(label_size, c.fill.ink_on()),
-                        self.cell as f32 - 4.0,
+                        self.cell as f32 - 4.0 - 2.0 * frame as f32,
                     );
                     canvas.text_mid(label, cx, cy, Align::Centre, style);
                 }

@@ -97,7 +97,7 @@ fn draw_traced(c: &mut Canvas) -> Result<()> {
     });
     depth_grid.draw(c, Some(RULE), |i, j| Cell {
         fill: WHITE,
-        label: Some(crate::figs::num(end.depth[j * w as usize + i], 2)),
+        label: Some(crate::figs::num(end.depth[j * w as usize + i], 3)),
         marked: at_pixel(i, j),
     });
     frame_grid.caption(c, "the frame buffer", LABEL - 4.0);
