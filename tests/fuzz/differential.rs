@@ -199,7 +199,9 @@ fn every_method_gives_the_reference_picture_on_hostile_scenes() {
     }
     let refused = refusals.get();
     report(
-        &format!("differential fuzzer ({refused} refused at the painter's split bound)"),
+        &format!(
+            "differential fuzzer ({refused} refused by the painter: its split bound, or a pair it could not order)"
+        ),
         &budget,
         inputs,
         started,
