@@ -126,12 +126,13 @@ fn render_refuses_a_page_or_trace_it_cannot_write_before_rendering() {
     }
 }
 
-#[test]
-fn a_reader_that_closes_the_replay_early_is_no_error() {
-    // `chiaro replay | head -1`: replay prints with `println!`, one line a case.
+/// Runs chiaro with `args`, reads the first line of its output, closes the pipe (as `| head -1`
+/// does, with most of the output unwritten) and checks that chiaro ends with exit 0 and nothing
+/// on stderr; returns that line.
+fn first_line_then_close(args: &[&str]) -> String {
     use std::io::BufRead;
     let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_chiaro"))
-        .args(["replay"])
+        .args(args)
         .current_dir(repo_root())
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
@@ -139,29 +140,29 @@ fn a_reader_that_closes_the_replay_early_is_no_error() {
         .expect("the chiaro binary runs");
     let mut first = String::new();
     std::io::BufReader::new(child.stdout.take().expect("piped")).read_line(&mut first).expect("a line");
-    assert!(first.starts_with("ok "), "the first case: {first:?}");
+    // The reader is dropped here: the pipe is closed.
     let out = child.wait_with_output().expect("chiaro ends");
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     assert_eq!(stderr(&out), "", "no panic, no error line");
+    first
+}
+
+#[test]
+fn a_reader_that_closes_the_replay_early_is_no_error() {
+    // `chiaro replay | head -1`: replay prints with `println!`, one line a case.
+    let first = first_line_then_close(&["replay"]);
+    assert!(first.starts_with("ok "), "the first case: {first:?}");
 }
 
 #[test]
 fn a_reader_that_closes_the_trace_early_is_no_error() {
-    // `chiaro trace CASE | head -1`: the trace (far more than a pipe holds) meets a closed pipe.
-    use std::io::BufRead;
-    let case = "corpus/motion/physical/spring-quarter-period.ron"; // 400 kB of JSON Lines
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_chiaro"))
-        .args(["trace", case, "--format", "json"])
-        .current_dir(repo_root())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("the chiaro binary runs");
-    let mut first = String::new();
-    std::io::BufReader::new(child.stdout.take().expect("piped")).read_line(&mut first).expect("a line");
+    // `chiaro trace CASE | head -1`: the trace (400 kB of JSON Lines, far more than a pipe
+    // holds) meets a closed pipe.
+    let first = first_line_then_close(&[
+        "trace",
+        "corpus/motion/physical/spring-quarter-period.ron",
+        "--format",
+        "json",
+    ]);
     assert!(first.starts_with('{'), "the first step: {first:?}");
-    // The reader is dropped here: the pipe is closed with most of the trace unwritten.
-    let out = child.wait_with_output().expect("chiaro ends");
-    assert_eq!(code(&out), 0, "{}", stderr(&out));
-    assert_eq!(stderr(&out), "", "no panic, no error line");
 }
