@@ -237,7 +237,9 @@ fn io_message(e: &std::io::Error) -> String {
 /// element of a list or tuple.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Key<'a> {
+    /// A field by its name.
     Field(&'a str),
+    /// An element by its index, from 0.
     Index(usize),
 }
 

@@ -9,12 +9,19 @@ use serde::ser::{self, SerializeMap};
 /// A serialised value: the serde data model, with names kept.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Value {
+    /// `()`, or a unit struct.
     Unit,
+    /// A boolean.
     Bool(bool),
+    /// Any integer, signed or not.
     Int(i128),
+    /// A floating-point number (compared with the case's tolerance).
     Float(f64),
+    /// A string or a character.
     Str(String),
+    /// An absent `Option`.
     None,
+    /// A present `Option` and its value.
     Some(Box<Value>),
     /// Sequences, tuples and tuple structs.
     Seq(Vec<Value>),
@@ -68,6 +75,7 @@ impl fmt::Display for Value {
     }
 }
 
+/// Why a value could not be turned into a tree (its `Serialize` reported an error).
 #[derive(Debug)]
 pub struct ValueError(String);
 

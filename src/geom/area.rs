@@ -33,9 +33,13 @@ pub struct AreaPolygon {
 /// An area of whole pixels: columns `x0..x1`, rows `y0..y1`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct PixelArea {
+    /// The first column.
     pub x0: u32,
+    /// The first row.
     pub y0: u32,
+    /// One past the last column.
     pub x1: u32,
+    /// One past the last row.
     pub y1: u32,
 }
 

@@ -29,9 +29,13 @@ pub use crate::trace::Relation;
 /// An axis-aligned rectangle on the screen, `[x0, x1] × [y0, y1]` (closed).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Rect {
+    /// The left edge, pixels.
     pub x0: f64,
+    /// The top edge, pixels (y down).
     pub y0: f64,
+    /// The right edge.
     pub x1: f64,
+    /// The bottom edge.
     pub y1: f64,
 }
 

@@ -27,7 +27,9 @@ use super::newell_normal;
 /// vertex k to the next distinct vertex).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct EdgesMeet {
+    /// The first vertex of the edge earlier in the polygon.
     pub first: usize,
+    /// The first vertex of the later edge.
     pub second: usize,
 }
 

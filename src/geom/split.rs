@@ -28,8 +28,11 @@ pub enum Side {
 /// (`t = 0` and `a == b` for an input vertex kept as it is).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PieceVertex {
+    /// The input vertex the point starts from.
     pub a: usize,
+    /// The input vertex it moves towards.
     pub b: usize,
+    /// How far along the edge from `a` to `b`, 0..1.
     pub t: f64,
 }
 
@@ -50,6 +53,7 @@ impl PieceVertex {
 /// The result of splitting: the side, and for a spanning polygon the two pieces.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Split {
+    /// Where the polygon lies with respect to the plane.
     pub side: Side,
     /// The piece on the positive side (empty unless `side == Spanning`).
     pub front: Vec<PieceVertex>,

@@ -44,11 +44,26 @@ use crate::trace::{LightStep, Overflow, Step, Tracer};
 #[derive(Debug, Clone, PartialEq)]
 pub enum Source {
     /// Unit vector towards a light at infinity.
-    Directional { to_light: DVec3, ip: DVec3 },
+    Directional {
+        /// The unit vector from a surface towards the light.
+        to_light: DVec3,
+        /// Ip per channel.
+        ip: DVec3,
+    },
     /// A point source.
-    Point { position: DVec3, ip: DVec3 },
+    Point {
+        /// Where the light is.
+        position: DVec3,
+        /// Ip per channel.
+        ip: DVec3,
+    },
     /// The Warn spotlight.
-    Warn { spot: Spot, ip: DVec3 },
+    Warn {
+        /// The spotlight's position, unit direction, exponent, cone and flaps.
+        spot: Spot,
+        /// Ip along the direction, per channel.
+        ip: DVec3,
+    },
     /// A distributed source, as its samples.
     Distributed(Area),
 }

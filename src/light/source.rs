@@ -76,28 +76,52 @@ impl Intensity {
 #[serde(deny_unknown_fields)]
 pub enum Light {
     /// Ambient light Ia: the light of the light-reflecting sources, from every direction.
-    Ambient { intensity: Intensity },
+    Ambient {
+        /// Ia, per channel (≥ 0; 1 is full strength).
+        intensity: Intensity,
+    },
     /// A source at infinity; `to_light` points from the surface towards it.
-    Directional { to_light: DVec3, intensity: Intensity },
+    Directional {
+        /// The direction from a surface towards the light (any length; normalised on loading).
+        to_light: DVec3,
+        /// Ip, per channel (≥ 0; 1 is full strength).
+        intensity: Intensity,
+    },
     /// A point source (an emitter smaller than the object it lights).
-    Point { position: DVec3, intensity: Intensity },
+    Point {
+        /// Where the light is, in the scene's space.
+        position: DVec3,
+        /// Ip, per channel (≥ 0; 1 is full strength).
+        intensity: Intensity,
+    },
     /// The Warn model's spotlight at `position`, aimed along `direction` (from the light into
     /// the scene): its intensity falls as cos^exponent of the angle φ from that direction.
     /// `cone` (optional, degrees) is a cut-off half-angle: no light where φ > cone. `flaps`
     /// (optional) limit the lit region to a box, two flaps per axis as in the notes.
     Warn {
+        /// Where the spotlight is, in the scene's space.
         position: DVec3,
+        /// Where it points, from the light into the scene (any length; normalised on loading).
         direction: DVec3,
+        /// The Warn exponent: the larger, the narrower the beam (1: cos φ).
         exponent: f64,
+        /// Ip along the direction, per channel (≥ 0; 1 is full strength).
         intensity: Intensity,
+        /// The cut-off half-angle in degrees: no light where φ is greater; none: no cut-off.
         #[serde(default)]
         cone: Option<f64>,
+        /// The flaps: the box outside which there is no light; none: no flaps.
         #[serde(default)]
         flaps: Option<Flaps>,
     },
     /// A distributed light source (an emitter larger than the object it lights), integrated
     /// by the stated number of samples, each a point source of `intensity / samples`.
-    Distributed { emitter: Emitter, intensity: Intensity },
+    Distributed {
+        /// Its shape and how finely it is sampled.
+        emitter: Emitter,
+        /// The whole source's Ip, per channel (≥ 0; 1 is full strength), shared equally among its samples.
+        intensity: Intensity,
+    },
 }
 
 /// The Warn model's flaps: on each axis a pair (min, max) of planes outside which the
@@ -105,10 +129,13 @@ pub enum Light {
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Flaps {
+    /// The planes x = min and x = max of the scene's space; none: x is not limited.
     #[serde(default)]
     pub x: Option<(f64, f64)>,
+    /// The planes y = min and y = max; none: y is not limited.
     #[serde(default)]
     pub y: Option<(f64, f64)>,
+    /// The planes z = min and z = max; none: z is not limited.
     #[serde(default)]
     pub z: Option<(f64, f64)>,
 }
@@ -128,10 +155,28 @@ impl Flaps {
 pub enum Emitter {
     /// The parallelogram `corner + s·u + t·v` (s, t in [0, 1]), sampled at the centres of a
     /// `samples.0 × samples.1` grid (the midpoint rule).
-    Rectangle { corner: DVec3, u: DVec3, v: DVec3, samples: (u32, u32) },
+    Rectangle {
+        /// One corner of the parallelogram.
+        corner: DVec3,
+        /// The edge from `corner` along which s runs.
+        u: DVec3,
+        /// The edge from `corner` along which t runs.
+        v: DVec3,
+        /// The grid of samples: how many along `u`, how many along `v`.
+        samples: (u32, u32),
+    },
     /// The disc of `radius` about `centre` facing `normal`, sampled at `samples.0` rings of
     /// equal area times `samples.1` sectors, each sample at its cell's centre of area.
-    Disc { centre: DVec3, normal: DVec3, radius: f64, samples: (u32, u32) },
+    Disc {
+        /// The disc's centre.
+        centre: DVec3,
+        /// The direction it faces (any length).
+        normal: DVec3,
+        /// Its radius, in the scene's units.
+        radius: f64,
+        /// The samples: how many rings of equal area, how many sectors per ring.
+        samples: (u32, u32),
+    },
 }
 
 /// How a surface reflects light: `ka` (ambient), `kd` (diffuse), `ks` (specular), `n` (Phong
@@ -139,12 +184,16 @@ pub enum Emitter {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Material {
+    /// The ambient coefficient, the part of Ia reflected (0..1); none: the same as `kd`.
     #[serde(default)]
     pub ka: Option<f64>,
+    /// The diffuse coefficient, the part of Ip reflected as kd·(N·L) (0..1; default 1).
     #[serde(default = "one")]
     pub kd: f64,
+    /// The specular coefficient, the part of Ip in the highlight (0..1; default 0).
     #[serde(default)]
     pub ks: f64,
+    /// The Phong exponent n of (V·R)^n: the larger, the smaller and sharper the highlight (default 1).
     #[serde(default = "one")]
     pub n: f64,
 }

@@ -71,17 +71,40 @@ pub enum AnimationError {
     Load(#[from] LoadError),
     /// The scene at rest is not a valid scene; `at` is the field's path in the file.
     #[error("scene: {error}")]
-    Scene { error: SceneError, at: Option<String> },
+    Scene {
+        /// What is wrong with the scene.
+        error: SceneError,
+        /// The field's path in the file (`scene.polygons[2].vertices`), when it has one.
+        at: Option<String>,
+    },
     /// A moved frame is not a valid scene (a camera's near plane, say).
     #[error("frame {index} (t = {}): scene: {error}", Short(*t))]
-    Frame { index: usize, t: f64, error: SceneError },
+    Frame {
+        /// The frame's number, from 0.
+        index: usize,
+        /// Its time, seconds.
+        t: f64,
+        /// What is wrong with its scene.
+        error: SceneError,
+    },
     /// An object's motion took it beyond any coordinate a scene may have (or to infinity): the
     /// motion diverges, whatever the polygons then look like.
     #[error(
         "frame {index} (t = {}): objects[{object}] ({name:?}): motion: the pose is ({}, {}, {}), beyond the coordinate limit of ±{} (the motion diverges)",
         Short(*t), Short(position.x), Short(position.y), Short(position.z), Short(MAX_COORDINATE)
     )]
-    Diverged { index: usize, t: f64, object: usize, name: String, position: DVec3 },
+    Diverged {
+        /// The frame's number, from 0.
+        index: usize,
+        /// Its time, seconds.
+        t: f64,
+        /// The object's index in the file's `objects`, from 0.
+        object: usize,
+        /// The object's name.
+        name: String,
+        /// Where its motion put its pivot.
+        position: DVec3,
+    },
     /// An object or a motion is wrong.
     #[error(transparent)]
     Motion(#[from] FieldError),

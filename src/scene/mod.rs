@@ -33,7 +33,9 @@ use crate::ron_io::{LoadError, locate, parse_ron, read_text};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Viewport {
+    /// The number of pixel columns, 1 to 16 384.
     pub width: u32,
+    /// The number of pixel rows, 1 to 16 384.
     pub height: u32,
 }
 
@@ -108,25 +110,38 @@ pub struct Polygon {
 /// A validated scene in screen space.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Scene {
+    /// The image's size in pixels.
     pub viewport: Viewport,
+    /// The colour where no polygon shows, RGB 0..1.
     pub background: DVec3,
+    /// Which depth is nearer the viewer.
     pub depth: DepthConvention,
     /// Unit vector towards the viewer (screen space; with a camera, (0, 0, −1)).
     pub viewer: DVec3,
+    /// The light sources, as the file wrote them (validated; for shading).
     pub lights: Vec<Light>,
     /// The camera the scene was projected with, if any.
     pub camera: Option<Camera>,
+    /// The polygons in the file's order, the order that breaks ties in depth.
     pub polygons: Vec<Polygon>,
 }
 
 /// A scene file that could not be loaded: not RON, or not a valid scene.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SceneFileError {
+    /// The file could not be read, or is not RON a scene can be read from.
     #[error(transparent)]
     Load(#[from] LoadError),
-    /// `position`: the line and column of the field the error names, where the file writes it.
+    /// The file is read but its scene is not valid.
     #[error("{path}{}: {error}", position.map(|(l, c)| format!(":{l}:{c}")).unwrap_or_default())]
-    Invalid { path: String, position: Option<(usize, usize)>, error: SceneError },
+    Invalid {
+        /// The file's path, as given.
+        path: String,
+        /// The line and column (from 1) of the field the error names, where the file writes it.
+        position: Option<(usize, usize)>,
+        /// What is wrong.
+        error: SceneError,
+    },
 }
 
 impl Scene {

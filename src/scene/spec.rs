@@ -28,6 +28,7 @@ pub struct SceneSpec {
     /// No camera: the coordinates are already screen space.
     #[serde(default)]
     pub camera: Option<Camera>,
+    /// The polygons, in the order that breaks ties in depth (the one listed first wins).
     pub polygons: Vec<PolygonSpec>,
 }
 
@@ -92,10 +93,13 @@ pub struct PolygonSpec {
     /// ... or one per vertex.
     #[serde(default)]
     pub colours: Option<Vec<DVec3>>,
+    /// The corners in order, counter-clockwise as the viewer sees the light side: screen space
+    /// (x, y in pixels, z the depth) without a camera, world space with one.
     pub vertices: Vec<DVec3>,
     /// One per vertex; default: the plane's normal.
     #[serde(default)]
     pub normals: Option<Vec<DVec3>>,
+    /// How it reflects light; default: kd = 1, ks = 0, n = 1, ka = kd.
     #[serde(default)]
     pub material: Option<Material>,
 }
@@ -104,11 +108,14 @@ pub struct PolygonSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Camera {
+    /// Where the viewer is, in world space.
     pub eye: DVec3,
+    /// The point the view is aimed at, which lands at the viewport's centre.
     pub look_at: DVec3,
     /// Default (0, 1, 0).
     #[serde(default = "default_up")]
     pub up: DVec3,
+    /// How the view volume is mapped to the viewport.
     pub projection: Projection,
 }
 
@@ -122,9 +129,19 @@ fn default_up() -> DVec3 {
 pub enum Projection {
     /// Parallel projection; `height` world units fill the viewport's height. Depth is the
     /// distance from the eye along the view direction.
-    Orthographic { height: f64 },
+    Orthographic {
+        /// How many world units fill the viewport's height.
+        height: f64,
+    },
     /// Perspective with a vertical field of view in degrees; depth is
     /// `far/(far − near)·(1 − near/d)` for distance `d` (0 at `near`, 1 at `far`), which is
     /// linear in screen space, so planes stay planes. Polygons are clipped at `near`.
-    Perspective { fov_y: f64, near: f64, far: f64 },
+    Perspective {
+        /// The vertical field of view, degrees (between 0 and 180).
+        fov_y: f64,
+        /// The distance from the eye of the near clipping plane (depth 0), > 0.
+        near: f64,
+        /// The distance of the far plane (depth 1), > near.
+        far: f64,
+    },
 }

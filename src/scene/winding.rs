@@ -17,8 +17,9 @@ use super::Scene;
 pub struct SameWayEdge {
     /// The faces, by id, in scene order.
     pub faces: (String, String),
-    /// The edge, from its first end to its second, as both faces traverse it.
+    /// The edge's first end, as both faces traverse it.
     pub from: DVec3,
+    /// Its second end.
     pub to: DVec3,
 }
 

@@ -23,13 +23,17 @@ use crate::trace::Tracer;
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PainterCase {
+    /// Where the case comes from: a section of the notes, or "hand calculation: ..".
     pub source: String,
+    /// The float tolerance: |got − expected| ≤ atol + rtol·|expected| (rtol 1e-9, atol 1e-15 unless given).
     #[serde(default)]
     pub tolerance: Tolerance,
+    /// The scene, screen space unless it has a camera.
     pub scene: SceneSpec,
     /// The most splits (default: the bound of [`crate::hidden::painter::split_bound`]).
     #[serde(default)]
     pub max_splits: Option<usize>,
+    /// The picture painted (one character per pixel), and the steps.
     pub expect: Expect<PainterOutput>,
 }
 

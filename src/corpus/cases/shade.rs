@@ -40,7 +40,9 @@ macro_rules! family {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VertexNormalCase {
+    /// Where the case comes from: a section of the notes, or "hand calculation: ..".
     pub source: String,
+    /// The float tolerance: |got − expected| ≤ atol + rtol·|expected| (rtol 1e-9, atol 1e-15 unless given).
     #[serde(default)]
     pub tolerance: Tolerance,
     /// The normals of the polygons sharing the vertex.
@@ -80,9 +82,12 @@ pub enum Sampling {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GouraudSpanCase {
+    /// Where the case comes from: a section of the notes, or "hand calculation: ..".
     pub source: String,
+    /// The float tolerance: |got − expected| ≤ atol + rtol·|expected| (rtol 1e-9, atol 1e-15 unless given).
     #[serde(default)]
     pub tolerance: Tolerance,
+    /// Which pixels of the span are shaded: the notes' integer x, or pixel centres.
     pub sampling: Sampling,
     /// (A_x, A_s).
     pub a: (f64, f64),
@@ -148,12 +153,18 @@ family!(GouraudSpanCase, Vec<(i64, f64)>);
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PhongEdgeCase {
+    /// Where the case comes from: a section of the notes, or "hand calculation: ..".
     pub source: String,
+    /// The float tolerance: |got − expected| ≤ atol + rtol·|expected| (rtol 1e-9, atol 1e-15 unless given).
     #[serde(default)]
     pub tolerance: Tolerance,
+    /// N1, the normal at vertex 1.
     pub n1: DVec3,
+    /// y1, vertex 1's screen y (pixels, down).
     pub y1: f64,
+    /// N2, the normal at vertex 2.
     pub n2: DVec3,
+    /// y2, vertex 2's screen y.
     pub y2: f64,
     /// The rows (increasing), sampled at y = row + 0.5.
     pub rows: Vec<i64>,

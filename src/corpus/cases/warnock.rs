@@ -21,10 +21,14 @@ use crate::trace::Tracer;
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WarnockCase {
+    /// Where the case comes from: a section of the notes, or "hand calculation: ..".
     pub source: String,
+    /// The float tolerance: |got − expected| ≤ atol + rtol·|expected| (rtol 1e-9, atol 1e-15 unless given).
     #[serde(default)]
     pub tolerance: Tolerance,
+    /// The scene, screen space unless it has a camera.
     pub scene: SceneSpec,
+    /// The picture (one character per pixel), and the steps.
     pub expect: Expect<WarnockOutput>,
 }
 

@@ -38,33 +38,88 @@ impl PainterTest {
 pub struct PieceStep {
     /// `Q.1` (the part on the far side of the plane from the viewpoint) or `Q.2` (the near part).
     pub polygon: String,
+    /// The piece's vertices in screen space (x, y in pixels, z the depth), in order.
     pub vertices: Vec<(f64, f64, f64)>,
 }
 
 /// The painter's depth sort (notes, Depth Sorts (Painter's Algo)), in the order the algorithm
-/// takes its steps.
+/// takes its steps. Polygons are named by their ids (a piece of a split by `id.1`, `id.2`); P
+/// is the polygon at the far end of the list, about to be painted, and Q one it may obscure.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum PainterStep {
     /// Step 1: the polygons sorted by decreasing depth (farthest z-extent end first; at equal
     /// depth the polygon listed later in the scene first, so the one listed first is painted
     /// over it: the tie rule).
-    Sorted { order: Vec<String> },
+    Sorted {
+        /// The polygons' ids, farthest first.
+        order: Vec<String>,
+    },
     /// Step 3: one test on the pair (P, Q), P the polygon about to be painted.
-    Test { p: String, q: String, test: PainterTest, passed: bool },
+    Test {
+        /// P, the polygon about to be painted.
+        p: String,
+        /// Q, a polygon whose z-extent overlaps P's.
+        q: String,
+        /// Which of the tests (a)-(f) was applied.
+        test: PainterTest,
+        /// Whether it passed: Q cannot obscure P by this test.
+        passed: bool,
+    },
     /// Notes (10)-(11): every test failed; can Q be painted before P? Test (d) or (e) with the
     /// roles swapped: Q behind P's plane (`D`), or P on the viewer's side of Q's plane (`E`).
-    Reversed { p: String, q: String, test: PainterTest, passed: bool },
+    Reversed {
+        /// P, the polygon that was about to be painted.
+        p: String,
+        /// Q, the polygon that may obscure it.
+        q: String,
+        /// `D` or `E`, applied with P and Q's roles swapped.
+        test: PainterTest,
+        /// Whether it passed: Q may be painted before P.
+        passed: bool,
+    },
     /// Step 3b: Q moves ahead of P in the list and is marked as swapped.
-    Swap { p: String, q: String },
+    Swap {
+        /// P, which now waits behind Q.
+        p: String,
+        /// Q, moved to the far end of the list.
+        q: String,
+    },
     /// Step 3b: `polygon` (already swapped, or with no order against `by`) is divided by the
     /// plane of `by` into pieces, which replace it in the list.
-    Split { polygon: String, by: String, normal: (f64, f64, f64), d: f64, pieces: Vec<PieceStep> },
+    Split {
+        /// The polygon divided.
+        polygon: String,
+        /// The polygon whose plane divides it.
+        by: String,
+        /// The cutting plane's unit normal (A, B, C), in screen space.
+        normal: (f64, f64, f64),
+        /// The plane's D: Ax + By + Cz + D = 0.
+        d: f64,
+        /// The pieces kept (a sliver dropped is not among them).
+        pieces: Vec<PieceStep>,
+    },
     /// A piece of a split whose area is below the sliver bound is dropped.
-    SliverDropped { polygon: String, area: f64 },
+    SliverDropped {
+        /// The piece's name (`id.1` or `id.2`).
+        polygon: String,
+        /// Its area in screen space (Newell's, of the piece as it lies in its plane).
+        area: f64,
+    },
     /// The bound on splits is reached: from here on P is painted where the order is unresolved.
-    SplitBoundReached { splits: usize },
+    SplitBoundReached {
+        /// How many splits were made.
+        splits: usize,
+    },
     /// No plane of the pair (nor of a swapped polygon) cuts either: P is painted as it is.
-    Unresolved { p: String, q: String },
+    Unresolved {
+        /// P, painted as it is.
+        p: String,
+        /// Q, the polygon it could not be ordered against.
+        q: String,
+    },
     /// Step 3a: every Q passed a test; P is scan-converted.
-    Paint { polygon: String },
+    Paint {
+        /// The polygon (or piece) painted.
+        polygon: String,
+    },
 }

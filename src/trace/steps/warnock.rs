@@ -36,16 +36,44 @@ pub enum Decision {
     PixelCentre,
 }
 
-/// Warnock's area subdivision (notes, Area Subdivision (Warnock)).
+/// Warnock's area subdivision (notes, Area Subdivision (Warnock)). Areas are in pixels,
+/// x to the right and y down from the viewport's top-left; polygons are named by their ids.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum WarnockStep {
     /// An area: pixels `x..x + width` by `y..y + height`, at recursion depth `level` (0: the
     /// whole viewport).
-    Area { x: u32, y: u32, width: u32, height: u32, level: u32 },
+    Area {
+        /// The column of the area's left pixel.
+        x: u32,
+        /// The row of its top pixel.
+        y: u32,
+        /// Its width, pixels.
+        width: u32,
+        /// Its height, pixels.
+        height: u32,
+        /// How many subdivisions led to it (0: the whole viewport).
+        level: u32,
+    },
     /// The relation of one polygon (still in play from the parent area) to this area.
-    Classify { polygon: String, relation: Relation },
+    Classify {
+        /// The polygon's id.
+        polygon: String,
+        /// How its projection lies with respect to the area.
+        relation: Relation,
+    },
     /// The decision for the area, and the polygon it shows (if one).
-    Decide { decision: Decision, polygon: Option<String> },
+    Decide {
+        /// Which of the notes' cases applies.
+        decision: Decision,
+        /// The polygon the area shows, if the case names one (none for the background or a
+        /// subdivision).
+        polygon: Option<String>,
+    },
     /// At one pixel: the depth of each polygon covering its centre (x + 0.5, y + 0.5).
-    CentreDepth { polygon: String, z: f64 },
+    CentreDepth {
+        /// The polygon's id.
+        polygon: String,
+        /// Its depth at the pixel's centre, by the scene's depth convention.
+        z: f64,
+    },
 }
