@@ -18,7 +18,7 @@ pub fn load_case(path: &Path) -> Result<Case, LoadError> {
 }
 
 /// Reads and parses one case file, keeping its text (to locate a refused input in it,
-/// [`refusal_position`]).
+/// `refusal_position`).
 pub fn load_case_text(path: &Path) -> Result<(Case, String), LoadError> {
     let text = read_text(path)?;
     Ok((parse_case(&text, path)?, text))

@@ -93,7 +93,7 @@ fn separated(a: &[DVec3], b: &[DVec3]) -> bool {
 /// Whether the projections of two polygons on the screen overlap (share interior points).
 ///
 /// Exact (up to rounding) for simple polygons, convex or not, of at most
-/// [`EXACT_OVERLAP_VERTICES`] vertices together (past it, `true` when the boxes overlap); for a polygon that crosses
+/// 256 vertices (`EXACT_OVERLAP_VERTICES`) together (past it, `true` when the boxes overlap); for a polygon that crosses
 /// itself it may answer `true` for disjoint projections (see the module docs), never `false`
 /// for overlapping ones. Polygons with fewer than three vertices or no projected area overlap
 /// nothing they only touch.

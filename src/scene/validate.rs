@@ -37,7 +37,7 @@ pub const MAX_LIGHT_POINTS: u64 = 16384;
 /// The one planarity rule: a polygon is planar when no vertex is further from its plane
 /// (Newell's normal through its first vertex) than this fraction of its bounding-box diagonal
 /// (and than this absolute distance for polygons smaller than 1). A planar polygon is then
-/// taken as that plane: each vertex's depth is moved onto it ([`onto_plane`]), so the
+/// taken as that plane: each vertex's depth is moved onto it (`onto_plane`), so the
 /// z-buffer, the painter's and Warnock see one polygon.
 pub const PLANARITY_TOLERANCE: f64 = 1e-6;
 

@@ -1,7 +1,7 @@
 //! The case reference (`chiaro schema [KIND]`, and docs/cases.md's reference, which is its
 //! output): per kind its fields with their types, defaults and meanings, its output's shape, and
 //! the steps it can emit. The types, allowed values, output shapes and steps are read from the
-//! types' own `Deserialize` ([`probe`]); the defaults and meanings are the table below, whose
+//! types' own `Deserialize` (`probe.rs`); the defaults and meanings are the table below, whose
 //! field names a test checks against the types', so neither can drift.
 
 mod defaults;
