@@ -7,6 +7,7 @@
 mod defaults;
 mod probe;
 mod render;
+mod step_docs;
 
 pub use defaults::defaults_used;
 pub use probe::{Shape, describe, describe_shape, shape_of};

@@ -4,6 +4,7 @@
 use std::fmt::Write;
 
 use super::probe::{Shape, describe, describe_shape, shape_of};
+use super::step_docs::{StepDoc, step_doc};
 use super::{Field, KINDS, Kind, MATERIAL_FIELDS, POLYGON_FIELDS, SCENE_FIELDS};
 use crate::corpus::Case;
 use crate::scene::SceneSpec;
@@ -89,7 +90,8 @@ pub fn render_scene() -> String {
     out
 }
 
-/// Every step of the given families (all when `None`), with its fields.
+/// Every step of the given families (all when `None`), with its fields and, from the steps'
+/// doc comments, what the step and each field mean.
 pub fn render_steps(families: Option<&[&str]>) -> String {
     let mut out = String::from("### Steps\n\n");
     let Shape::Enum(all) = shape_of::<Step>(&[]) else { return out };
@@ -108,16 +110,34 @@ pub fn render_steps(families: Option<&[&str]>) -> String {
                         Shape::Unit => String::new(),
                         other => format!("({})", describe_shape::<Step>(&other, &[family, step], 1)),
                     };
-                    let _ = writeln!(out, "- `{family}({step}{fields})`");
+                    let _ = write!(out, "- `{family}({step}{fields})`");
+                    meanings(&mut out, step_doc(family, step));
                 }
             }
             Shape::Struct(fields) => {
                 let each: Vec<String> =
                     fields.iter().map(|f| format!("{f}: {}", describe::<Step>(&[family, f], 1))).collect();
-                let _ = writeln!(out, "- `{family}({})`", each.join(", "));
+                let _ = write!(out, "- `{family}({})`", each.join(", "));
+                meanings(&mut out, step_doc("Step", family));
             }
             _ => {}
         }
     }
     out
+}
+
+/// After a step's line: what it is, then a line per field saying what it means.
+fn meanings(out: &mut String, doc: Option<&StepDoc>) {
+    let Some(doc) = doc else {
+        out.push('\n');
+        return;
+    };
+    if doc.meaning.is_empty() {
+        out.push('\n');
+    } else {
+        let _ = writeln!(out, ": {}", doc.meaning);
+    }
+    for (field, meaning) in &doc.fields {
+        let _ = writeln!(out, "  - `{field}`: {meaning}");
+    }
 }

@@ -3,6 +3,7 @@
 
 use std::collections::BTreeSet;
 
+use super::step_docs::step_doc;
 use super::*;
 use crate::corpus::{Case, discover, load_case};
 use crate::scene::SceneSpec;
@@ -64,5 +65,31 @@ fn the_reference_names_no_missing_path() {
     assert!(!text.contains("? ("), "{text}");
     for k in KINDS {
         assert!(text.contains(&format!("### `{}`:", k.name)), "{}", k.name);
+    }
+}
+
+#[test]
+fn every_step_and_every_field_has_its_meaning_from_the_doc_comments() {
+    let Shape::Enum(families) = shape_of::<Step>(&[]) else { panic!("a step is an enum") };
+    for family in families.iter().copied() {
+        let steps: Vec<(&str, &str)> = match shape_of::<Step>(&[family]) {
+            Shape::Enum(steps) => steps.iter().map(|s| (family, *s)).collect(),
+            _ => vec![("Step", family)],
+        };
+        for (family, step) in steps {
+            let doc =
+                step_doc(family, step).unwrap_or_else(|| panic!("{family}({step}): no doc comment read"));
+            assert!(!doc.meaning.is_empty(), "{family}({step}): no meaning");
+            let path: Vec<&str> = if family == "Step" { vec![step] } else { vec![family, step] };
+            let fields = match shape_of::<Step>(&path) {
+                Shape::Struct(fields) => fields.to_vec(),
+                _ => Vec::new(),
+            };
+            let read: Vec<&str> = doc.fields.iter().map(|(f, _)| f.as_str()).collect();
+            assert_eq!(read, fields, "{family}({step}): the fields read from its doc comments");
+            for (field, meaning) in &doc.fields {
+                assert!(!meaning.is_empty(), "{family}({step}).{field}: no meaning");
+            }
+        }
     }
 }

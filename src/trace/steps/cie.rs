@@ -25,7 +25,7 @@ pub enum CieStep {
     },
     /// The white point the construction starts from (Illuminant C unless told otherwise).
     WhitePoint {
-        /// Its chromaticity.
+        /// Its chromaticity (x, y): C is (0.3101, 0.3162).
         white: [f64; 2],
     },
     /// The colour is the white point itself: it has no dominant wavelength.
@@ -35,9 +35,9 @@ pub enum CieStep {
     },
     /// The ray drawn from the white point through the colour (or, `backwards`, away from it).
     Ray {
-        /// The white point.
+        /// Where the ray starts: the white point's (x, y).
         from: [f64; 2],
-        /// The colour.
+        /// The colour's (x, y), which the ray passes through.
         through: [f64; 2],
         /// Whether the ray runs from the colour through the white point and beyond.
         backwards: bool,
@@ -53,14 +53,14 @@ pub enum CieStep {
         t: f64,
         /// The wavelength there, `from_nm + t · (to_nm − from_nm)`.
         wavelength_nm: f64,
-        /// The crossing point.
+        /// The crossing point (x, y): the spectral colour of that wavelength.
         point: [f64; 2],
     },
     /// The ray crosses the purple line (not part of the spectrum), at `t` from its violet end.
     PurpleLineCrossed {
         /// Where along the line (0 at the violet end, 1 at the red end).
         t: f64,
-        /// The crossing point.
+        /// The crossing point (x, y) on the purple line.
         point: [f64; 2],
     },
     /// Excitation purity: the distance from white to the colour over the distance from white
@@ -70,7 +70,7 @@ pub enum CieStep {
         colour_distance: f64,
         /// |white → boundary|.
         boundary_distance: f64,
-        /// Their ratio.
+        /// colour_distance / boundary_distance: 0 at white, 1 on the boundary.
         purity: f64,
         /// Purity above 1: the colour lies outside the spectral locus (not a visible colour).
         outside_locus: bool,
@@ -78,7 +78,7 @@ pub enum CieStep {
     /// The complement of a colour through the white point, and the proportions (fractions of
     /// X + Y + Z) of the colour and its complement that mix to white.
     Complement {
-        /// The colour.
+        /// The colour's (x, y).
         colour: [f64; 2],
         /// Its complement on the boundary.
         complement: [f64; 2],
@@ -87,7 +87,7 @@ pub enum CieStep {
     },
     /// A point tested against the gamut triangle of three primaries: its barycentric weights.
     GamutTest {
-        /// The point.
+        /// The chromaticity (x, y) tested.
         point: [f64; 2],
         /// Its weights on the red, green and blue primaries (sum 1).
         weights: [f64; 3],
@@ -96,11 +96,11 @@ pub enum CieStep {
     },
     /// A point on the mixing line of two colours A and B, and its proportions.
     Mix {
-        /// Colour A.
+        /// Colour A's (x, y), one end of the mixing line.
         a: [f64; 2],
-        /// Colour B.
+        /// Colour B's (x, y), the other end.
         b: [f64; 2],
-        /// The mixture.
+        /// The mixture's (x, y), on the line between them.
         point: [f64; 2],
         /// The fractions of A and of B (of X + Y + Z) in the mixture.
         proportions: [f64; 2],

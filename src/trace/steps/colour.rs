@@ -16,11 +16,11 @@ pub enum ColourStep {
     Extremes {
         /// The component that is the largest.
         max: Channel,
-        /// Its value.
+        /// Its value, 0..1.
         max_value: f64,
         /// The component that is the smallest.
         min: Channel,
-        /// Its value.
+        /// Its value, 0..1.
         min_value: f64,
     },
     /// max = min (or S = 0 given): a grey on the achromatic axis, where the notes say the hue is
@@ -34,7 +34,7 @@ pub enum ColourStep {
     /// The saturation is not defined either: at black (V = 0 in HSV, L = 0 in HLS) or at white
     /// (L = 1 in HLS). chiaro answers 0.
     SaturationUndefined {
-        /// Which pole of the model.
+        /// Black (the bottom of the hexcone) or white (the top of HLS's double hexcone).
         at: Pole,
     },
     /// The hue's sector of the hexagon: 60° each, from red (sector 0) through yellow, green,
@@ -57,7 +57,7 @@ pub enum ColourStep {
     DoubleHexcone {
         /// The lightness L = (max + min) / 2.
         lightness: f64,
-        /// Which half.
+        /// The lower half (L ≤ 0.5) or the upper.
         half: Half,
         /// The largest component (m2).
         max: f64,
@@ -98,21 +98,21 @@ pub enum ColourStep {
     },
     /// YIQ = M · RGB with the named matrix.
     YiqFromRgb {
-        /// The matrix.
+        /// The matrix M: Foley's NTSC one or colour-science's.
         matrix: YiqMatrixName,
         /// The result (Y, I, Q).
         yiq: [f64; 3],
     },
     /// RGB = M⁻¹ · YIQ with the exact inverse of the named matrix.
     RgbFromYiq {
-        /// The matrix.
+        /// The matrix M whose inverse is applied.
         matrix: YiqMatrixName,
         /// The result (R, G, B), before any check against the cube.
         rgb: [f64; 3],
     },
     /// A component within round-off of the unit cube (1e-9) was clamped into it.
     Clamped {
-        /// The component.
+        /// The component clamped: R, G or B.
         channel: Channel,
         /// Its value before.
         from: f64,
@@ -121,7 +121,8 @@ pub enum ColourStep {
     },
     /// The complement of a colour (notes, Properties of Light and HSV).
     Complement {
-        /// How it was taken.
+        /// How it was taken: 1 − each component (RGB), the hue turned by 180° (HSV, HLS), or
+        /// white minus the colour (YIQ).
         rule: ComplementRule,
         /// The colour, in its model's letter order.
         of: [f64; 3],
@@ -142,7 +143,7 @@ pub enum ColourStep {
     },
     /// Where an HSV colour lies in the notes' vocabulary.
     Named {
-        /// The name.
+        /// The notes' word for it: black, white, grey, pure hue, tint, shade or tone.
         name: ColourName,
     },
 }

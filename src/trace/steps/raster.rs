@@ -20,11 +20,11 @@ pub enum RasterStep {
     /// One span of covered pixels on row `y`: pixels `x_first..=x_last` (clipped to the
     /// viewport), between the crossings `left` and `right` of the row's centre line.
     Span {
-        /// The row.
+        /// The row, from the top; its centre line is y + 0.5.
         y: u32,
-        /// The first covered pixel.
+        /// The first pixel whose centre is inside the polygon.
         x_first: u32,
-        /// The last covered pixel (inclusive).
+        /// The last such pixel (inclusive).
         x_last: u32,
         /// The crossing at the span's left end.
         left: SpanEnd,

@@ -6,34 +6,35 @@ pub enum SceneStep {
     /// `--method auto` ran one of its checks on the scene (see `hidden::auto`): which check,
     /// whether it passed, and why.
     AutoCheck {
-        /// The check.
+        /// Which check: a closed convex solid, or a total depth order.
         check: AutoCheck,
         /// Whether the scene passed it.
         passed: bool,
-        /// The reason for the outcome.
+        /// What decided it: the edge, vertex or pair that failed it, or what was counted when it passed.
         reason: AutoReason,
     },
     /// `--method auto` chose this method (the cheapest one whose check passed).
     AutoChose {
-        /// The method.
+        /// Back-face removal alone, the painter's sort without splitting, or the z-buffer.
         method: AutoMethod,
     },
     /// `--shading auto` ran one of its checks on a polygon (see `shade::auto`).
     ShadingCheck {
         /// The polygon's index in the scene.
         polygon: usize,
-        /// The check.
+        /// Which check: flat exact, or Gouraud within the tolerance of Phong.
         check: ShadingCheck,
         /// Whether the polygon passed it.
         passed: bool,
-        /// Why.
+        /// What decided it: what keeps flat from being exact, or Gouraud's largest difference
+        /// from Phong (and where it is beyond the tolerance).
         reason: ShadingReason,
     },
     /// `--shading auto` chose this method for a polygon (the cheapest one whose check passed).
     ShadingChose {
         /// The polygon's index in the scene.
         polygon: usize,
-        /// The method.
+        /// Flat, Gouraud or Phong.
         method: ShadingMethod,
     },
 }

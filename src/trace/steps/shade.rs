@@ -17,7 +17,7 @@ pub enum ShadeStep {
     },
     /// Flat shading: the model once per polygon, with the polygon's normal at its first vertex.
     Flat {
-        /// The polygon.
+        /// The polygon's index in the scene, from 0.
         polygon: usize,
         /// The normal used.
         normal: [f64; 3],
@@ -26,7 +26,7 @@ pub enum ShadeStep {
     },
     /// Gouraud's step 2: the model at a vertex.
     VertexIntensity {
-        /// The polygon.
+        /// The polygon's index in the scene, from 0.
         polygon: usize,
         /// The vertex's index in the polygon.
         vertex: usize,
@@ -39,7 +39,7 @@ pub enum ShadeStep {
     /// y = row + 0.5), `start` = (y − y2)/(y1 − y2)·v1 + (y1 − y)/(y1 − y2)·v2, then `+ step`
     /// per scan line. Gouraud walks intensities, Phong normals.
     Edge {
-        /// The polygon.
+        /// The polygon's index in the scene, from 0.
         polygon: usize,
         /// The edge's index (from vertex `edge` to vertex `edge + 1`).
         edge: usize,
@@ -54,7 +54,7 @@ pub enum ShadeStep {
     /// the gradient (B_s − A_s)/(B_x − A_x), and the value at the first pixel centre x_c,
     /// C_s = A_s + (x_c − A_x)·gradient; then `+ gradient` per pixel.
     Span {
-        /// The polygon.
+        /// The polygon's index in the scene, from 0.
         polygon: usize,
         /// The row.
         row: i64,
@@ -89,18 +89,18 @@ pub enum ShadeStep {
     },
     /// A pixel's shade.
     Pixel {
-        /// Column.
+        /// The pixel's column.
         x: i64,
-        /// Row.
+        /// The pixel's row.
         y: i64,
         /// The shade written.
         shade: [f64; 3],
     },
     /// Phong's step 3 at a pixel: the interpolated normal and the unit normal the model uses.
     PhongPixel {
-        /// Column.
+        /// The pixel's column.
         x: i64,
-        /// Row.
+        /// The pixel's row.
         y: i64,
         /// The interpolated normal (not unit in general).
         interpolated: [f64; 3],
