@@ -1,5 +1,9 @@
 //! The step enums: [`Step`] wraps one enum per family, and each family's file lists the named
 //! steps of its algorithms, in the order the algorithms take them.
+//!
+//! Each step and each of its fields has a doc comment saying what it is in the notes' words;
+//! `chiaro schema` prints them, read from these files as written: a variant's fields one per
+//! line, each after its doc comment (a test fails on a field it cannot find a meaning for).
 
 mod backface;
 mod cie;
