@@ -23,7 +23,7 @@ mod common;
 use common::Rng;
 
 /// `n` triangles in a `side` × `side` viewport with depth complexity about 2.
-pub fn scene(n: usize, side: u32) -> Scene {
+fn scene(n: usize, side: u32) -> Scene {
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15 ^ n as u64);
     let s = f64::from(side);
     // A triangle of legs r has area r²/2; n of them cover 2 s² when r = 2 s / sqrt(n).

@@ -52,6 +52,10 @@ pub fn ron_options() -> ron::Options {
 
 /// Parses RON text as a `T`, naming `path` in the error. A leading UTF-8 byte order mark is
 /// skipped (editors on Windows write one).
+///
+/// # Errors
+///
+/// [`LoadError`] with `path:line:col` and the message in the file's words when the text is not RON of a `T`.
 pub fn parse_ron<T: serde::de::DeserializeOwned>(text: &str, path: &Path) -> Result<T, LoadError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     ron_options().from_str(text).map_err(|e| {
@@ -164,6 +168,11 @@ fn line_col(text: &str, at: usize) -> (usize, usize) {
 
 /// Reads an input file whole: a regular file (not a folder, device or FIFO, which could block
 /// or never end) of at most [`MAX_INPUT_BYTES`], checked before it is read.
+///
+/// # Errors
+///
+/// [`LoadError`] naming the file: missing or unreadable, a folder, device or FIFO, or over
+/// [`MAX_INPUT_BYTES`].
 pub fn read_input(path: &Path) -> Result<Vec<u8>, LoadError> {
     let fail = |message: String| LoadError::new(path, message);
     let metadata = std::fs::metadata(path).map_err(|e| fail(format!("cannot read: {}", io_message(&e))))?;
@@ -191,6 +200,10 @@ pub fn read_input(path: &Path) -> Result<Vec<u8>, LoadError> {
 }
 
 /// Reads an input file as text (see [`read_input`]), naming it in the error.
+///
+/// # Errors
+///
+/// Those of [`read_input`], and a [`LoadError`] when the file is not UTF-8.
 pub fn read_text(path: &Path) -> Result<String, LoadError> {
     String::from_utf8(read_input(path)?).map_err(|e| {
         LoadError::new(

@@ -52,6 +52,10 @@ impl Cmy {
     }
 
     /// [`from_rgb`](Self::from_rgb) for a colour that must be in the cube.
+    ///
+    /// # Errors
+    ///
+    /// [`ColourError`] naming the first component that is not finite or not in [0, 1].
     pub fn try_from_rgb<T: Tracer>(c: Rgb, t: &mut T) -> Result<Cmy, ColourError> {
         Model::Rgb.check(c.to_array())?;
         Ok(Cmy::from_rgb(c, t))
@@ -66,6 +70,10 @@ impl Cmy {
     }
 
     /// [`to_rgb`](Self::to_rgb) for inks that must be in [0, 1].
+    ///
+    /// # Errors
+    ///
+    /// [`ColourError`] naming the first ink that is not finite or not in [0, 1].
     pub fn try_to_rgb<T: Tracer>(self, t: &mut T) -> Result<Rgb, ColourError> {
         Model::Cmy.check(self.to_array())?;
         Ok(self.to_rgb(t))

@@ -101,6 +101,10 @@ impl Hls {
     }
 
     /// [`from_rgb`](Self::from_rgb) for a colour that must be in the cube.
+    ///
+    /// # Errors
+    ///
+    /// [`ColourError`] naming the first component that is not finite or not in [0, 1].
     pub fn try_from_rgb<T: Tracer>(c: Rgb, origin: HueOrigin, t: &mut T) -> Result<Hls, ColourError> {
         Model::Rgb.check(c.to_array())?;
         Ok(Hls::from_rgb(c, origin, t))
@@ -132,6 +136,10 @@ impl Hls {
     }
 
     /// [`to_rgb`](Self::to_rgb) for a colour whose L and S must be in [0, 1] and H finite.
+    ///
+    /// # Errors
+    ///
+    /// [`ColourError`] naming the first component that fails: H not finite, L or S not in [0, 1].
     pub fn try_to_rgb<T: Tracer>(self, origin: HueOrigin, t: &mut T) -> Result<Rgb, ColourError> {
         Model::hls(origin).check(self.to_array())?;
         Ok(self.to_rgb(origin, t))

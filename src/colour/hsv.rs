@@ -66,6 +66,10 @@ impl Hsv {
     }
 
     /// [`from_rgb`](Self::from_rgb) for a colour that must be in the cube.
+    ///
+    /// # Errors
+    ///
+    /// [`ColourError`] naming the first component that is not finite or not in [0, 1].
     pub fn try_from_rgb<T: Tracer>(c: Rgb, t: &mut T) -> Result<Hsv, ColourError> {
         Model::Rgb.check(c.to_array())?;
         Ok(Hsv::from_rgb(c, t))
@@ -92,6 +96,10 @@ impl Hsv {
     }
 
     /// [`to_rgb`](Self::to_rgb) for a colour whose S and V must be in [0, 1] and H finite.
+    ///
+    /// # Errors
+    ///
+    /// [`ColourError`] naming the first component that fails: H not finite, S or V not in [0, 1].
     pub fn try_to_rgb<T: Tracer>(self, t: &mut T) -> Result<Rgb, ColourError> {
         Model::Hsv.check(self.to_array())?;
         Ok(self.to_rgb(t))

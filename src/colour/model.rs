@@ -155,6 +155,10 @@ impl Model {
 
     /// Checks a triple in this model: every component finite and in its range, a hue taken
     /// round the circle into [0, 360). The error names the first component that fails.
+    ///
+    /// # Errors
+    ///
+    /// [`ColourError::NotFinite`] or [`ColourError::OutOfRange`], naming the first component that fails.
     pub fn check(self, values: [f64; 3]) -> Result<[f64; 3], ColourError> {
         let mut out = values;
         for ((v, letter), range) in out.iter_mut().zip(self.letters()).zip(self.ranges()) {
@@ -195,6 +199,11 @@ impl Model {
     }
 
     /// A checked triple of this model to RGB: the result is in the cube.
+    ///
+    /// # Errors
+    ///
+    /// [`ColourError`] naming the component: not finite or out of its range ([`Model::check`]), or
+    /// a triple that maps outside the RGB cube beyond round-off (YIQ, XYZ, xyY).
     pub fn try_to_rgb<T: Tracer>(self, values: [f64; 3], t: &mut T) -> Result<Rgb, ColourError> {
         match self {
             Model::Rgb => self.check(values).map(Rgb::from_array),
@@ -227,6 +236,11 @@ impl Model {
 /// ([`Model::check`]: finite, in range, hue wrapped); the error names the component.
 ///
 /// `convert(Model::Hsv, Model::Rgb, [0.0, 1.0, 1.0], &mut NoTrace)` is `Ok([1.0, 0.0, 0.0])`.
+///
+/// # Errors
+///
+/// [`ColourError`] naming the component: a non-finite or out-of-range input, or a result outside the RGB cube
+/// (YIQ, XYZ and xyY can leave it).
 pub fn convert<T: Tracer>(
     from: Model,
     to: Model,
@@ -237,6 +251,10 @@ pub fn convert<T: Tracer>(
 }
 
 /// [`convert`], with XYZ and xyY taken through the RGB system `system` (NTSC or CIE RGB).
+///
+/// # Errors
+///
+/// As [`convert`].
 pub fn convert_in<T: Tracer>(
     from: Model,
     to: Model,

@@ -33,6 +33,10 @@ impl Rgb {
 
     /// A colour from its components, each finite and in [0, 1]; the error names the first
     /// that is not.
+    ///
+    /// # Errors
+    ///
+    /// [`ColourError`] naming the first component that is not finite or not in [0, 1].
     pub fn try_new(r: f64, g: f64, b: f64) -> Result<Rgb, ColourError> {
         Model::Rgb.check([r, g, b]).map(Rgb::from_array)
     }

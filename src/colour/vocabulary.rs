@@ -67,6 +67,10 @@ pub fn complement_hls<T: Tracer>(c: Hls, t: &mut T) -> Hls {
 /// 1 − c for RGB and CMY (the complement of cyan ink is red's inks, magenta and yellow),
 /// the hue turned by 180° for HSV and HLS, (1 − Y, −I, −Q) for YIQ (white minus the colour:
 /// the matrix is linear and takes white to (1, 0, 0)).
+///
+/// # Errors
+///
+/// [`ColourError`] naming the first component that fails [`Model::check`].
 pub fn complement<T: Tracer>(model: Model, values: [f64; 3], t: &mut T) -> Result<[f64; 3], ColourError> {
     let v = model.check(values)?;
     Ok(match model {

@@ -137,6 +137,10 @@ impl Yiq {
     }
 
     /// [`from_rgb`](Self::from_rgb) for a colour that must be in the cube.
+    ///
+    /// # Errors
+    ///
+    /// [`ColourError`] naming the first component that is not finite or not in [0, 1].
     pub fn try_from_rgb<T: Tracer>(c: Rgb, t: &mut T) -> Result<Yiq, ColourError> {
         Model::Rgb.check(c.to_array())?;
         Ok(Yiq::from_rgb(c, t))
@@ -162,12 +166,21 @@ impl Yiq {
     /// YIQ to RGB for a triple that must be finite, inside the NTSC box (Y in [0, 1], I in
     /// [−0.596, 0.596], Q in [−0.523, 0.523]) and map into the cube. A component within 1e-9
     /// of the cube is clamped into it (step `Clamped`); farther out is `OutOfGamut`.
+    ///
+    /// # Errors
+    ///
+    /// [`ColourError::NotFinite`] or [`ColourError::OutOfRange`] (outside the NTSC box), naming the
+    /// component; [`ColourError::OutOfGamut`] when the result is farther than 1e-9 outside the cube.
     pub fn try_to_rgb<T: Tracer>(self, t: &mut T) -> Result<Rgb, ColourError> {
         self.try_to_rgb_with(&YiqMatrix::NTSC_FOLEY, t)
     }
 
     /// [`try_to_rgb`](Self::try_to_rgb) with `matrix` (its box is that of
     /// [`YiqMatrix::chroma_range`]).
+    ///
+    /// # Errors
+    ///
+    /// As [`try_to_rgb`](Self::try_to_rgb), with `matrix`'s box.
     pub fn try_to_rgb_with<T: Tracer>(self, matrix: &YiqMatrix, t: &mut T) -> Result<Rgb, ColourError> {
         let model = Model::yiq(matrix.name);
         model.check(self.to_array())?;

@@ -8,17 +8,31 @@ use crate::ron_io::{LoadError, locate, parse_ron, read_text};
 use crate::scene::Scene;
 
 /// Parses the text of a case; `path` is used in errors only.
+///
+/// # Errors
+///
+/// [`LoadError`] with the line and column when the text is not RON of a case (an unknown kind or field, a
+/// missing field, a value of the wrong type).
 pub fn parse_case(text: &str, path: &Path) -> Result<Case, LoadError> {
     parse_ron(text, path)
 }
 
 /// Reads and parses one case file.
+///
+/// # Errors
+///
+/// [`LoadError`] when the file cannot be read ([`read_text`]) or is not a case
+/// ([`parse_case`]).
 pub fn load_case(path: &Path) -> Result<Case, LoadError> {
     Ok(load_case_text(path)?.0)
 }
 
 /// Reads and parses one case file, keeping its text (to locate a refused input in it,
 /// `refusal_position`).
+///
+/// # Errors
+///
+/// As [`load_case`].
 pub fn load_case_text(path: &Path) -> Result<(Case, String), LoadError> {
     let text = read_text(path)?;
     Ok((parse_case(&text, path)?, text))
@@ -39,6 +53,10 @@ fn refusal_position(case: &Case, text: &str) -> Option<(usize, usize)> {
 
 /// Every `.ron` file under `root` (or `root` itself if it is not a folder: loading it then says
 /// what it is), sorted by path. See [`discover_all`].
+///
+/// # Errors
+///
+/// The I/O error of a folder under `root` that cannot be read or resolved.
 pub fn discover(root: &Path) -> std::io::Result<Vec<PathBuf>> {
     discover_all(&[root.to_owned()])
 }
@@ -46,6 +64,11 @@ pub fn discover(root: &Path) -> std::io::Result<Vec<PathBuf>> {
 /// Every `.ron` file under each root, sorted by path, each case once: folders are visited once
 /// by their canonical path (so symbolic links that loop, `ln -s . d/a`, end), and a file
 /// reached by two paths (a link, or two roots) is kept by the first of them in order.
+///
+/// # Errors
+///
+/// The I/O error of a folder that cannot be read or resolved (a root that is not a folder is
+/// listed as it is, for loading to say what it is).
 pub fn discover_all(roots: &[PathBuf]) -> std::io::Result<Vec<PathBuf>> {
     let mut found = Vec::new();
     let mut seen_dirs = HashSet::new();

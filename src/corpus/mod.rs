@@ -88,6 +88,10 @@ macro_rules! cases {
 
             /// Runs the case with a recorder: its output as RON in the case's `expect` syntax,
             /// and its steps (for `chiaro show`, a draft to check by hand).
+            ///
+            /// # Errors
+            ///
+            /// [`RunError`] when the case's input is refused (the same error a replay reports).
             pub fn draft(&self) -> Result<(String, Vec<Step>), RunError> {
                 match *self {
                     $(Case::$variant(ref c) => {
@@ -102,6 +106,10 @@ macro_rules! cases {
 
             /// Runs the case with a recorder and returns its steps; a trace longer than the
             /// recorder's cap is an error, never a silently shortened trace.
+            ///
+            /// # Errors
+            ///
+            /// [`RunError`] when the case's input is refused, or the trace is longer than the recorder's cap.
             pub fn trace(&self) -> Result<Vec<Step>, RunError> {
                 let mut recorder = crate::trace::Recorder::new();
                 match *self {

@@ -87,6 +87,10 @@ pub trait Family {
     /// What the case expects.
     fn expect(&self) -> &Expect<Self::Output>;
     /// Runs the algorithm on the case's input.
+    ///
+    /// # Errors
+    ///
+    /// [`RunError`] when the input is one the algorithm refuses (the message names the field).
     fn run<T: Tracer>(&self, tracer: &mut T) -> Result<Self::Output, RunError>;
 }
 

@@ -85,6 +85,10 @@ pub struct Lights {
 /// A normal or direction from the input as a unit vector: a zero or non-finite one is an
 /// error naming `field`; one that is not of unit length is divided by its length, and the
 /// trace says so (`Light(Normalised(..))`).
+///
+/// # Errors
+///
+/// [`FieldError`] naming `field` when `v` is zero or not finite.
 pub fn unit<T: Tracer>(field: &str, v: DVec3, t: &mut T) -> Result<DVec3, FieldError> {
     let (unit, length) = direction(field, v)?;
     if (length - 1.0).abs() > 1e-12 {
@@ -98,6 +102,11 @@ pub fn unit<T: Tracer>(field: &str, v: DVec3, t: &mut T) -> Result<DVec3, FieldE
 impl Lights {
     /// Validates `lights` (errors name `lights[i].field`) and the viewer direction, and
     /// normalises directions (the trace notes each one that was not of unit length).
+    ///
+    /// # Errors
+    ///
+    /// [`FieldError`] naming `lights[i].field` for a light no model can use (see [`Light::validate`]), or the
+    /// viewer for a zero or non-finite one.
     pub fn new<T: Tracer>(
         lights: &[Light],
         viewer: DVec3,

@@ -216,6 +216,10 @@ impl Material {
     }
 
     /// Checks every coefficient: finite and not negative (`n` = 0 is allowed: cos^0 φ = 1).
+    ///
+    /// # Errors
+    ///
+    /// [`FieldError`] naming the first coefficient that is negative or not finite.
     pub fn validate(&self) -> Result<(), FieldError> {
         if let Some(ka) = self.ka {
             non_negative("ka", ka)?;
@@ -287,6 +291,10 @@ impl FieldError {
 }
 
 /// `v` must be finite and >= 0.
+///
+/// # Errors
+///
+/// [`FieldError`] naming `field` when `v` is NaN, infinite or negative.
 pub fn non_negative(field: &str, v: f64) -> Result<(), FieldError> {
     if !v.is_finite() {
         Err(FieldError::new(field, Problem::NonFinite))
@@ -298,6 +306,10 @@ pub fn non_negative(field: &str, v: f64) -> Result<(), FieldError> {
 }
 
 /// `v` must be finite.
+///
+/// # Errors
+///
+/// [`FieldError`] naming `field` when a component is NaN or infinite.
 pub fn finite(field: &str, v: DVec3) -> Result<(), FieldError> {
     if v.is_finite() { Ok(()) } else { Err(FieldError::new(field, Problem::NonFinite)) }
 }
@@ -305,6 +317,10 @@ pub fn finite(field: &str, v: DVec3) -> Result<(), FieldError> {
 /// `v` must be finite and not zero; returns the unit vector along it and its length (the
 /// length is `inf` for components near `f64::MAX`; the unit vector is exact all the same, as
 /// it is found from `v` scaled by its largest component).
+///
+/// # Errors
+///
+/// [`FieldError`] naming `field` when `v` is not finite or is zero.
 pub fn direction(field: &str, v: DVec3) -> Result<(DVec3, f64), FieldError> {
     finite(field, v)?;
     unit_and_length(v).ok_or_else(|| FieldError::new(field, Problem::Zero))
@@ -337,6 +353,12 @@ fn intensity(i: Intensity) -> Result<(), FieldError> {
 
 impl Light {
     /// Checks every field; `field` paths are relative to the light (`direction`, `cone`).
+    ///
+    /// # Errors
+    ///
+    /// [`FieldError`] naming the first field that is refused: a non-finite number, a zero
+    /// direction, a negative intensity, exponent or cone, flaps whose min is above max, or a
+    /// sample count of 0 or over [`MAX_SAMPLES`] in all.
     pub fn validate(&self) -> Result<(), FieldError> {
         match *self {
             Light::Ambient { intensity: i } => intensity(i),

@@ -150,6 +150,12 @@ pub struct Animation {
 
 impl Animation {
     /// Validates the spec for frames up to time `until` (at least the duration).
+    ///
+    /// # Errors
+    ///
+    /// [`AnimationError::Scene`] when the scene is not valid; [`AnimationError::Motion`] for a
+    /// duration not finite or not above 0, an object with no polygons, naming a polygon the
+    /// scene does not have or one another object has, or a rig the [`Rig::new`] checks refuse.
     pub fn from_spec(spec: AnimationSpec, until: f64) -> Result<Animation, AnimationError> {
         finite("duration", spec.duration)?;
         if spec.duration <= 0.0 {
@@ -199,12 +205,21 @@ impl Animation {
 
     /// Parses and validates RON text (`path` for errors only); an error in the file is given
     /// with its line and column.
+    ///
+    /// # Errors
+    ///
+    /// [`AnimationError::Load`] when the text is not RON of an animation, and the errors of
+    /// [`Animation::from_spec`], each with its line and column where the file writes the field.
     pub fn from_ron(text: &str, path: &Path, until: f64) -> Result<Animation, AnimationError> {
         let spec: AnimationSpec = parse_ron(text, path)?;
         Animation::from_spec(spec, until).map_err(|e| e.located(text, path))
     }
 
     /// Reads, parses and validates an animation file.
+    ///
+    /// # Errors
+    ///
+    /// [`AnimationError::Load`] when the file cannot be read, and those of [`Animation::from_ron`].
     pub fn load(path: &Path, until: f64) -> Result<Animation, AnimationError> {
         Animation::from_ron(&read_text(path)?, path, until)
     }
@@ -232,6 +247,11 @@ impl Animation {
     /// Frame `index` at time `t`: every object's pose, and the scene with each object's
     /// polygons moved (`position + R·(v − pivot)`, normals turned by `R`). Named steps: `Frame`,
     /// then the rig's (each object's method, then its `Pose`).
+    ///
+    /// # Errors
+    ///
+    /// [`AnimationError::Frame`] when the moved scene is not valid, [`AnimationError::Diverged`] when an
+    /// object's pose is beyond the coordinate limit.
     pub fn frame<T: Tracer>(
         &mut self,
         index: usize,

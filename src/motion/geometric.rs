@@ -79,6 +79,11 @@ pub struct KeySample {
 
 impl Keyframes {
     /// At least one key, finite values, times strictly increasing.
+    ///
+    /// # Errors
+    ///
+    /// [`FieldError`] naming the keys or the key at fault: none given, a non-finite value, or
+    /// times not strictly increasing.
     pub fn validate(&self, field: &str) -> Result<(), FieldError> {
         if self.keys.is_empty() {
             return Err(FieldError::invalid(format!("{field}.keys"), "needs at least one key"));

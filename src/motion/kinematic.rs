@@ -65,6 +65,10 @@ pub fn constant_acceleration(x0: DVec3, v0: DVec3, a: DVec3, t: f64) -> DVec3 {
 
 impl Kinematic {
     /// Every given vector finite.
+    ///
+    /// # Errors
+    ///
+    /// [`FieldError`] naming the first vector that is not finite.
     pub fn validate(&self, field: &str) -> Result<(), FieldError> {
         if let Some(p) = self.position {
             finite3(&format!("{field}.position"), p)?;

@@ -68,6 +68,10 @@ pub enum Motion {
 
 impl Motion {
     /// Checks every number and every constraint; `field` names the motion in errors.
+    ///
+    /// # Errors
+    ///
+    /// [`FieldError`] naming the first field of the motion that is refused.
     pub fn validate(&self, field: &str) -> Result<(), FieldError> {
         match self {
             Motion::Geometric(k) => k.validate(field),

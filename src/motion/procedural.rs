@@ -86,6 +86,11 @@ impl Rule {
 
     /// Finite numbers, delay, radius and distance ≥ 0, period ≠ 0. (That the target exists is
     /// the rig's check.)
+    ///
+    /// # Errors
+    ///
+    /// [`FieldError`] naming the first field refused: a non-finite number, a negative delay, radius or
+    /// distance, a zero period.
     pub fn validate(&self, field: &str) -> Result<(), FieldError> {
         let at = |name: &str| format!("{field}.{name}");
         let non_negative = |name: &str, x: f64| non_negative(&at(name), x);

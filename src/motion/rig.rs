@@ -67,6 +67,11 @@ pub struct Rig {
 impl Rig {
     /// Checks the objects (see the module docs) for evaluation up to time `until`; `field`
     /// names the list in errors (`objects` gives `objects[2].motion.mass`).
+    ///
+    /// # Errors
+    ///
+    /// [`FieldError`] naming `field[i]`: a duplicate or empty name, a motion refused, a rule naming an
+    /// unknown object or making a cycle, a run too long to reach `until`.
     pub fn new(objects: Vec<RigObject>, until: f64, field: &str) -> Result<Rig, FieldError> {
         let at = |i: usize, name: &str| format!("{field}[{i}].{name}");
         for (i, o) in objects.iter().enumerate() {

@@ -39,6 +39,12 @@ fn frame(cam: &Camera) -> Result<Frame, SceneError> {
 /// Projects every polygon of `scene` through `cam`, in place: `world` keeps the scene's
 /// coordinates, `vertices` become screen space and `plane` is recomputed. With a perspective
 /// camera, polygons are clipped at the near plane; a polygon entirely behind it is dropped.
+///
+/// # Errors
+///
+/// [`SceneError::Camera`] naming the camera's field when it cannot project: the eye at the
+/// look-at point, an up of zero length or along the view, an orthographic height not above 0,
+/// a field of view outside (0, 180), a near plane not above 0 or a far plane not beyond it.
 pub fn project(scene: &mut Scene, cam: &Camera) -> Result<(), SceneError> {
     let f = frame(cam)?;
     let (w, h) = (f64::from(scene.viewport.width), f64::from(scene.viewport.height));

@@ -146,12 +146,23 @@ pub enum SceneFileError {
 
 impl Scene {
     /// Validates a scene spec and projects it to screen space.
+    ///
+    /// # Errors
+    ///
+    /// [`SceneError`] naming the polygon and the field: see its variants (a viewport out of range, non-finite
+    /// or too large numbers, polygons that are degenerate, self-intersecting or not planar, duplicate ids,
+    /// wrong counts of colours or normals, bad lights, materials or camera).
     pub fn from_spec(spec: &SceneSpec) -> Result<Scene, SceneError> {
         validate::validate(spec)
     }
 
     /// Parses and validates RON scene text; `path` is used in errors only. A plainly written
     /// file is read directly (`plain.rs`), anything else, and every error, by `ron`.
+    ///
+    /// # Errors
+    ///
+    /// [`SceneFileError::Load`] when the text is not RON of a scene, [`SceneFileError::Invalid`] (with the
+    /// line and column of the field) when it is not valid ([`Scene::from_spec`]).
     pub fn from_ron(text: &str, path: &Path) -> Result<Scene, SceneFileError> {
         let spec = match read_plain(text) {
             Some(spec) => spec,
@@ -165,6 +176,11 @@ impl Scene {
     }
 
     /// Reads, parses and validates a scene file.
+    ///
+    /// # Errors
+    ///
+    /// [`SceneFileError::Load`] when the file cannot be read ([`read_text`]), and
+    /// those of [`Scene::from_ron`].
     pub fn load(path: &Path) -> Result<Scene, SceneFileError> {
         Scene::from_ron(&read_text(path)?, path)
     }

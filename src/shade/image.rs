@@ -88,6 +88,11 @@ impl GreyImage {
     ///
     /// Fails when the list is not `width * height` long or a value is non-finite or outside
     /// [0, 1]. A 0×N image is allowed (it has no pixels).
+    ///
+    /// # Errors
+    ///
+    /// [`ImageError::WrongLength`] when the list is not `width * height` long, [`ImageError::NotFinite`] or
+    /// [`ImageError::OutOfRange`] for a pixel, with its place.
     pub fn new(width: usize, height: usize, pixels: Vec<f64>) -> Result<Self, ImageError> {
         if width.checked_mul(height) != Some(pixels.len()) {
             return Err(ImageError::WrongLength { width, height, len: pixels.len() });
@@ -105,6 +110,10 @@ impl GreyImage {
     }
 
     /// Makes an image by asking `f(x, y)` for each pixel; values are checked as in [`new`](Self::new).
+    ///
+    /// # Errors
+    ///
+    /// As [`new`](Self::new): a pixel non-finite or outside [0, 1].
     pub fn from_fn(
         width: usize,
         height: usize,

@@ -40,6 +40,11 @@ struct LitPolygon {
 impl Shading {
     /// Validates the lights (errors name `lights[i].field`) and the materials
     /// (`polygons[i].material.field`), and finds every polygon's unit vertex normals.
+    ///
+    /// # Errors
+    ///
+    /// [`FieldError`] naming `lights[i].field` or `polygons[i].material.field` for a light or material
+    /// refused.
     pub fn new<T: Tracer>(
         scene: &Scene,
         method: Method,

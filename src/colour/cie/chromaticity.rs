@@ -42,6 +42,10 @@ impl Xyy {
 ///
 /// Any finite X, Y, Z with a non-zero sum has an answer; X + Y + Z = 0 is
 /// [`CieError::ZeroSum`] (black has no chromaticity), a non-finite value `NotFinite`.
+///
+/// # Errors
+///
+/// [`CieError::ZeroSum`] when X + Y + Z = 0, [`CieError::NotFinite`] for a NaN or infinite value.
 pub fn xyz_to_xyy<T: Tracer>(xyz: DVec3, t: &mut T) -> Result<Xyy, CieError> {
     finite("X", xyz.x)?;
     finite("Y", xyz.y)?;
@@ -73,6 +77,10 @@ fn power_of_two_near(m: f64) -> (f64, f64) {
 }
 
 /// The chromaticity (x, y) of a colour given by X, Y, Z (see [`xyz_to_xyy`]).
+///
+/// # Errors
+///
+/// As [`xyz_to_xyy`]: a zero sum or a non-finite value.
 pub fn chromaticity_of(xyz: DVec3) -> Result<DVec2, CieError> {
     xyz_to_xyy(xyz, &mut NoTrace).map(|c| c.xy())
 }
@@ -81,6 +89,11 @@ pub fn chromaticity_of(xyz: DVec3) -> Result<DVec2, CieError> {
 ///
 /// y = 0 is [`CieError::ZeroY`] (whatever Y is); a non-finite value `NotFinite`. x and y are
 /// not range-checked here (see [`check_chromaticity`] for input from a user).
+///
+/// # Errors
+///
+/// [`CieError::ZeroY`] when y = 0, [`CieError::NotFinite`] for a NaN or infinite value,
+/// [`CieError::Overflow`] when X or Z is beyond the largest double.
 pub fn xyy_to_xyz<T: Tracer>(c: Xyy, t: &mut T) -> Result<DVec3, CieError> {
     finite("x", c.x)?;
     finite("y", c.y)?;
@@ -109,6 +122,10 @@ pub fn xyy_to_xyz<T: Tracer>(c: Xyy, t: &mut T) -> Result<DVec3, CieError> {
 }
 
 /// The XYZ of chromaticity `xy` at luminance `luminance` (see [`xyy_to_xyz`]).
+///
+/// # Errors
+///
+/// As [`xyy_to_xyz`]: y = 0, a non-finite value, or an overflow.
 pub fn xy_to_xyz(xy: DVec2, luminance: f64) -> Result<DVec3, CieError> {
     xyy_to_xyz(Xyy { x: xy.x, y: xy.y, luminance }, &mut NoTrace)
 }
@@ -116,6 +133,11 @@ pub fn xy_to_xyz(xy: DVec2, luminance: f64) -> Result<DVec3, CieError> {
 /// Checks a chromaticity given by a user: x and y finite, each in [0, 1], and x + y ≤ 1
 /// (within 1e-12, so that a point of the tabulated locus, whose x + y rounds to just above 1,
 /// is accepted).
+///
+/// # Errors
+///
+/// [`CieError::NotFinite`], [`CieError::OutOfRange`] (x or y outside [0, 1]) or [`CieError::SumAboveOne`] (x
+/// + y > 1), naming the coordinate.
 pub fn check_chromaticity(x: f64, y: f64) -> Result<DVec2, CieError> {
     finite("x", x)?;
     finite("y", y)?;

@@ -35,6 +35,10 @@ pub const LAST_NM: f64 = 830.0;
 ///
 /// The embedded file is a constant of the build; a unit test parses it, so the `expect`
 /// below cannot fire in a tested build.
+///
+/// # Panics
+///
+/// Never in a tested build: the embedded table is parsed by a unit test (`expect` on a parse error).
 pub fn table() -> &'static [CmfRow] {
     static TABLE: OnceLock<Vec<CmfRow>> = OnceLock::new();
     TABLE.get_or_init(|| parse(CSV).expect("the embedded CIE 1931 table parses (tested)"))

@@ -166,6 +166,10 @@ impl Dominance {
 
 /// The dominant wavelength and excitation purity of chromaticity `xy` seen from `white`, by
 /// bisection (see [`dominant_wavelength_with`]).
+///
+/// # Errors
+///
+/// [`CieError::NotFinite`] for a NaN or infinite coordinate.
 pub fn dominant_wavelength<T: Tracer>(
     xy: DVec2,
     white: WhitePoint,
@@ -182,6 +186,10 @@ pub fn dominant_wavelength<T: Tracer>(
 /// locus gets its wavelength and a purity above 1 ([`Dominance::outside_locus`]). A
 /// non-finite coordinate is [`CieError::NotFinite`]. `Method::Bisection` falls back to
 /// `Linear` for a white around which the locus is not monotone.
+///
+/// # Errors
+///
+/// [`CieError::NotFinite`] for a NaN or infinite coordinate; every finite input has an answer.
 pub fn dominant_wavelength_with<T: Tracer>(
     xy: DVec2,
     white: WhitePoint,
@@ -265,6 +273,10 @@ pub struct Complement {
 /// The white itself has none: [`CieError::AtWhite`]. The complement of a spectral colour is
 /// spectral for most of the spectrum and on the purple line for the greens (roughly 495–565 nm
 /// seen from C).
+///
+/// # Errors
+///
+/// [`CieError::AtWhite`] for the white itself, [`CieError::NotFinite`] for a NaN or infinite coordinate.
 pub fn complement<T: Tracer>(xy: DVec2, white: WhitePoint, t: &mut T) -> Result<Complement, CieError> {
     finite("x", xy.x)?;
     finite("y", xy.y)?;

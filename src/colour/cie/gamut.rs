@@ -57,6 +57,11 @@ impl Gamut {
     };
 
     /// A gamut from any three finite primaries not on one line.
+    ///
+    /// # Errors
+    ///
+    /// [`CieError::NotFinite`] for a NaN or infinite coordinate, [`CieError::DegeneratePrimaries`] for
+    /// primaries on one line.
     pub fn new(red: DVec2, green: DVec2, blue: DVec2) -> Result<Gamut, CieError> {
         for (field, v) in [("red", red), ("green", green), ("blue", blue)] {
             finite(field, v.x)?;
@@ -130,6 +135,11 @@ pub fn mix(a: DVec2, b: DVec2, fraction: f64) -> DVec2 {
 ///
 /// Errors: `a = b` ([`CieError::SameColours`]); `p` more than 1e-9 from the segment
 /// ([`CieError::NotOnMixingLine`], with the distance); non-finite input.
+///
+/// # Errors
+///
+/// [`CieError::SameColours`] when `a = b`, [`CieError::NotOnMixingLine`] when `p` is more than 1e-9 from the
+/// segment, [`CieError::NotFinite`] for non-finite input.
 pub fn mixing_proportions<T: Tracer>(a: DVec2, b: DVec2, p: DVec2, t: &mut T) -> Result<Mixture, CieError> {
     for (field, v) in [("a", a), ("b", b), ("point", p)] {
         finite(field, v.x)?;

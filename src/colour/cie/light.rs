@@ -40,6 +40,10 @@ impl LightProperties {
 
 /// The properties of the colour X, Y, Z seen against `white`. Steps: `Normalise`, then those of
 /// [`dominant_wavelength`].
+///
+/// # Errors
+///
+/// As [`crate::colour::cie::xyz_to_xyy`] (a zero sum, a non-finite value) and [`dominant_wavelength`].
 pub fn properties_of_light<T: Tracer>(
     xyz: DVec3,
     white: WhitePoint,
@@ -52,6 +56,11 @@ pub fn properties_of_light<T: Tracer>(
 
 /// The properties of an RGB colour of a system, seen against the system's own white (so
 /// R = G = B gives no hue). Steps: those of [`properties_of_light`].
+///
+/// # Errors
+///
+/// A non-finite component, or those of [`properties_of_light`] and of the system's matrix
+/// ([`RgbSystem::rgb_to_xyz_matrix`]).
 pub fn properties_of_rgb<T: Tracer>(
     rgb: DVec3,
     system: RgbSystem,

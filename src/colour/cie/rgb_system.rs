@@ -51,6 +51,11 @@ impl RgbSystem {
     ///
     /// Errors: a primary with y = 0 ([`CieError::ZeroY`]: its column x/y is undefined), or
     /// primaries whose columns are dependent ([`CieError::DegeneratePrimaries`]).
+    ///
+    /// # Errors
+    ///
+    /// [`CieError::ZeroY`] for a primary with y = 0, [`CieError::DegeneratePrimaries`] for primaries whose
+    /// columns are dependent.
     pub fn rgb_to_xyz_matrix<T: Tracer>(&self, t: &mut T) -> Result<DMat3, CieError> {
         // A primary with x + y = 1 (NTSC's red, 0.67 + 0.33) has z = 0; rounding would make it
         // -5.6e-17 and put a negative Z in the matrix, so |z| < 1e-12 is taken as 0.
@@ -81,6 +86,10 @@ impl RgbSystem {
     }
 
     /// RGB → XYZ (any finite RGB; a matrix error as for [`RgbSystem::rgb_to_xyz_matrix`]).
+    ///
+    /// # Errors
+    ///
+    /// [`CieError::NotFinite`] naming R, G or B, or the matrix's error ([`RgbSystem::rgb_to_xyz_matrix`]).
     pub fn rgb_to_xyz(&self, rgb: DVec3) -> Result<DVec3, CieError> {
         for (field, v) in [("R", rgb.x), ("G", rgb.y), ("B", rgb.z)] {
             finite(field, v)?;
@@ -93,6 +102,11 @@ impl RgbSystem {
     /// A colour outside the system's gamut (some value below −1e-12) is
     /// [`CieError::OutOfGamut`] carrying the values found; values above 1 are returned (they
     /// are brighter than the system's white, not out of its gamut of chromaticities).
+    ///
+    /// # Errors
+    ///
+    /// [`CieError::OutOfGamut`] with the values found when one is below −1e-12, [`CieError::NotFinite`]
+    /// naming X, Y or Z, or the matrix's error.
     pub fn xyz_to_rgb<T: Tracer>(&self, xyz: DVec3, t: &mut T) -> Result<DVec3, CieError> {
         for (field, v) in [("X", xyz.x), ("Y", xyz.y), ("Z", xyz.z)] {
             finite(field, v)?;

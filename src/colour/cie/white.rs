@@ -37,6 +37,11 @@ impl WhitePoint {
 
     /// A white point at any chromaticity strictly inside the spectral locus (purity below
     /// 1 − 1e-9 seen from Illuminant C); anything else is an error.
+    ///
+    /// # Errors
+    ///
+    /// Those of [`check_chromaticity`], and
+    /// [`CieError::WhiteOutsideLocus`] for a point not strictly inside the locus.
     pub fn custom(x: f64, y: f64) -> Result<WhitePoint, CieError> {
         let xy = check_chromaticity(x, y)?;
         let seen_from_c =

@@ -48,6 +48,10 @@ pub struct PainterOutput {
 
 /// The picture of an id buffer: one character per pixel (the polygon's id, which must be one
 /// character), `.` for the background.
+///
+/// # Errors
+///
+/// [`RunError::Input`] when a polygon's id is not one character.
 pub fn picture(scene: &Scene, ids: &[Option<usize>]) -> Result<Vec<String>, RunError> {
     if let Some(p) = scene.polygons.iter().find(|p| p.id.chars().count() != 1) {
         return Err(RunError::Input(format!(

@@ -64,6 +64,10 @@ pub struct ZBufferCase {
 
 impl ZBufferCase {
     /// The validated scene and the options.
+    ///
+    /// # Errors
+    ///
+    /// [`RunError::Scene`] when the scene is not valid.
     pub fn setup(&self) -> Result<(Scene, Options), RunError> {
         Ok((Scene::from_spec(&self.scene)?, Options { cull_back_faces: self.cull_back_faces }))
     }

@@ -99,10 +99,8 @@ fn parse(file: &str, docs: &mut Docs) {
                     docs.variants.insert((ty.to_owned(), name), d);
                 }
             }
-        } else if let (Some((_, d)), 8) = (variant.as_mut(), indent) {
-            if let Some((field, _)) = text.split_once(':') {
-                d.fields.push((field.trim_start_matches("pub ").to_owned(), clean(&doc)));
-            }
+        } else if let (Some((_, d)), 8, Some((field, _))) = (variant.as_mut(), indent, text.split_once(':')) {
+            d.fields.push((field.to_owned(), clean(&doc)));
         }
         doc.clear();
     }

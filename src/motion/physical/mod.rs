@@ -178,6 +178,11 @@ pub const MAX_STEPS: f64 = 1e7;
 
 impl Physical {
     /// Mass > 0, step > 0, stiffness, rest length and drag ≥ 0, everything finite.
+    ///
+    /// # Errors
+    ///
+    /// [`FieldError`] naming the first field refused: a mass or step not above 0, a negative stiffness, rest
+    /// length or drag, a non-finite number.
     pub fn validate(&self, field: &str) -> Result<(), FieldError> {
         let at = |name: &str| format!("{field}.{name}");
         finite(&at("mass"), self.mass)?;
@@ -213,6 +218,10 @@ impl Physical {
     }
 
     /// Checks that reaching `until` takes no more than [`MAX_STEPS`] steps.
+    ///
+    /// # Errors
+    ///
+    /// [`FieldError`] naming `field.step` when the run would take more than [`MAX_STEPS`] steps.
     pub fn validate_horizon(&self, field: &str, until: f64) -> Result<(), FieldError> {
         if until / self.step > MAX_STEPS {
             return Err(FieldError::invalid(

@@ -59,6 +59,10 @@ pub fn step_line(step: &Step) -> String {
 }
 
 /// Writes a trace as RON lines: one step per line, numbered from 0.
+///
+/// # Errors
+///
+/// The writer's error.
 pub fn write_text(steps: &[Step], out: &mut impl fmt::Write) -> fmt::Result {
     let width = steps.len().max(1).to_string().len();
     for (i, step) in steps.iter().enumerate() {

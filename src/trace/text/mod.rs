@@ -89,6 +89,10 @@ pub fn sentences(steps: &[Step]) -> Vec<Sentence> {
 
 /// Writes a trace as sentences: one line per step, numbered from 0 (the numbers `--step N`
 /// takes), indented by nesting.
+///
+/// # Errors
+///
+/// The writer's error.
 pub fn write_sentences(steps: &[Step], out: &mut impl fmt::Write) -> fmt::Result {
     let width = steps.len().max(1).to_string().len();
     let mut narrator = Narrator::new();
