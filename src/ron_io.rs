@@ -276,7 +276,7 @@ pub fn keys(path: &str) -> Vec<Key<'_>> {
 
 /// The 1-based (line, column) where the value at `path` (see [`keys`]) starts in RON `text`,
 /// when the text writes it (a field left to its default has no position).
-pub fn locate(text: &str, path: &str) -> Option<(usize, usize)> {
+pub(crate) fn locate(text: &str, path: &str) -> Option<(usize, usize)> {
     let scan = Scan { b: text.as_bytes() };
     let mut at = scan.skip_blank(if text.starts_with('\u{feff}') { 3 } else { 0 });
     for key in keys(path) {

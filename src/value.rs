@@ -96,13 +96,13 @@ impl ser::Error for ValueError {
 struct ValueSerializer;
 
 /// Collects the items of a sequence-like value.
-pub struct SeqBuilder {
+pub(crate) struct SeqBuilder {
     items: Vec<Value>,
     variant: Option<&'static str>,
 }
 
 /// Collects the fields of a struct-like value.
-pub struct FieldsBuilder {
+pub(crate) struct FieldsBuilder {
     fields: Vec<(String, Value)>,
     variant: Option<&'static str>,
     key: Option<String>,

@@ -45,7 +45,5 @@ pub use hsv::Hsv;
 pub use hue::wrap_degrees;
 pub use model::{Model, Range, convert, convert_in};
 pub use rgb::Rgb;
-pub use vocabulary::{
-    complement, complement_hls, complement_hsv, complement_rgb, name_of, shade, tint, tone,
-};
+pub use vocabulary::{complement, complement_hsv, complement_rgb, name_of, shade, tint, tone};
 pub use yiq::{Yiq, YiqMatrix};

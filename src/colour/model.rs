@@ -145,7 +145,7 @@ impl Model {
     }
 
     /// The matrix of a YIQ model.
-    pub fn yiq_matrix(self) -> Option<&'static YiqMatrix> {
+    pub(crate) fn yiq_matrix(self) -> Option<&'static YiqMatrix> {
         match self {
             Model::Yiq => Some(&YiqMatrix::NTSC_FOLEY),
             Model::YiqColourScience => Some(&YiqMatrix::COLOUR_SCIENCE),

@@ -51,7 +51,7 @@ pub fn complement_hsv<T: Tracer>(c: Hsv, t: &mut T) -> Hsv {
 /// The complement in the double hexcone: the hue turned by 180°, L and S kept (in either hue
 /// origin, since both measure the same circle). Achromatic colours (S = 0, L = 0 or 1) are their
 /// own complement, with hue 0. Step: `Complement(rule: HuePlus180)`.
-pub fn complement_hls<T: Tracer>(c: Hls, t: &mut T) -> Hls {
+pub(crate) fn complement_hls<T: Tracer>(c: Hls, t: &mut T) -> Hls {
     let is = Hls::new(turn_half(c.h, c.s == 0.0 || c.l == 0.0 || c.l == 1.0), c.l, c.s);
     t.emit(|| {
         Step::Colour(ColourStep::Complement {

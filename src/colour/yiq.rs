@@ -181,7 +181,11 @@ impl Yiq {
     /// # Errors
     ///
     /// As [`try_to_rgb`](Self::try_to_rgb), with `matrix`'s box.
-    pub fn try_to_rgb_with<T: Tracer>(self, matrix: &YiqMatrix, t: &mut T) -> Result<Rgb, ColourError> {
+    pub(crate) fn try_to_rgb_with<T: Tracer>(
+        self,
+        matrix: &YiqMatrix,
+        t: &mut T,
+    ) -> Result<Rgb, ColourError> {
         let model = Model::yiq(matrix.name);
         model.check(self.to_array())?;
         let rgb = self.to_rgb_with(matrix, t);

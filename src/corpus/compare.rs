@@ -26,14 +26,14 @@ pub struct Tolerance {
 
 impl Tolerance {
     /// The default relative tolerance.
-    pub const DEFAULT_RTOL: f64 = 1e-9;
+    pub(crate) const DEFAULT_RTOL: f64 = 1e-9;
     /// The default absolute tolerance.
-    pub const DEFAULT_ATOL: f64 = 1e-15;
+    pub(crate) const DEFAULT_ATOL: f64 = 1e-15;
     /// No difference allowed at all.
-    pub const EXACT: Tolerance = Tolerance { rtol: 0.0, atol: 0.0 };
+    pub(crate) const EXACT: Tolerance = Tolerance { rtol: 0.0, atol: 0.0 };
 
     /// An absolute tolerance alone.
-    pub fn absolute(atol: f64) -> Tolerance {
+    pub(crate) fn absolute(atol: f64) -> Tolerance {
         Tolerance { rtol: 0.0, atol }
     }
 
@@ -43,7 +43,7 @@ impl Tolerance {
     }
 
     /// Whether the tolerance could not tell `expected` (non-zero) from 0: a vacuous check.
-    pub fn admits_zero_for(&self, expected: f64) -> bool {
+    pub(crate) fn admits_zero_for(&self, expected: f64) -> bool {
         expected != 0.0 && expected.is_finite() && self.allowed(expected) >= expected.abs()
     }
 }
@@ -155,7 +155,7 @@ impl fmt::Display for Difference {
 
 /// Whether two floats are equal within `tolerance`: the same infinity, or finite and no
 /// further apart than it allows. NaN equals nothing.
-pub fn floats_match(expected: f64, got: f64, tolerance: Tolerance) -> bool {
+pub(crate) fn floats_match(expected: f64, got: f64, tolerance: Tolerance) -> bool {
     if expected.is_infinite() || got.is_infinite() {
         return expected == got;
     }
@@ -163,7 +163,7 @@ pub fn floats_match(expected: f64, got: f64, tolerance: Tolerance) -> bool {
 }
 
 /// The first difference between `expected` and `got`, or `None` if they match.
-pub fn first_difference(expected: &Value, got: &Value, tolerance: Tolerance) -> Option<Difference> {
+pub(crate) fn first_difference(expected: &Value, got: &Value, tolerance: Tolerance) -> Option<Difference> {
     differences(expected, got, tolerance).into_iter().next()
 }
 

@@ -14,7 +14,7 @@ use crate::value::{Value, to_value};
 
 /// Compares steps with the expected ones as they arrive.
 #[derive(Debug)]
-pub struct StepMatcher<'a> {
+pub(crate) struct StepMatcher<'a> {
     expect: &'a ExpectSteps,
     want: Vec<(Value, StepKind)>,
     tol: Tolerance,

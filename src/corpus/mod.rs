@@ -19,7 +19,7 @@
 //! Every type is `#[serde(deny_unknown_fields)]`; a malformed file fails to load with
 //! `path:line:col: message`. Replay runs each case with `NoTrace` (the output must match) and
 //! traced (the same output, and the steps must match, compared as they come by a
-//! [`StepMatcher`] that keeps none); see [`replay`].
+//! `StepMatcher` (matcher.rs) that keeps none); see [`replay`].
 //!
 //! A family adds its case type in `cases/<family>.rs` (implementing [`Family`]) and one line
 //! to the `cases!` list below.
@@ -34,13 +34,9 @@ mod steps;
 
 pub use crate::ron_io::{LoadError, parse_ron, ron_options};
 pub use crate::value::{Value, to_value};
-pub use compare::{
-    Difference, Tolerance, differences, first_difference, floats_match, short, vacuous_expectations,
-};
+pub use compare::{Difference, Tolerance, differences, short, vacuous_expectations};
 pub use load::{discover, discover_all, load_case, load_case_text, parse_case, refusal};
-pub use matcher::StepMatcher;
 pub use replay::{Expect, ExpectSteps, Family, RunError, Verdict, replay};
-pub use steps::match_steps;
 
 use serde::{Deserialize, Serialize};
 

@@ -19,14 +19,14 @@ use crate::trace::{Step, kind_of, step_line};
 use crate::value::{Value, to_value};
 
 /// The largest expected × recorded steps aligned by edits.
-pub const ALIGN_LIMIT: usize = 250_000;
+pub(crate) const ALIGN_LIMIT: usize = 250_000;
 
 fn fields(ds: &[Difference]) -> String {
     ds.iter().map(|d| format!("\n      {d}")).collect()
 }
 
 /// Every way `got` fails to match `expect`, one report each (empty when they match).
-pub fn match_steps(expect: &ExpectSteps, got: &[Step], tol: Tolerance) -> Vec<String> {
+pub(crate) fn match_steps(expect: &ExpectSteps, got: &[Step], tol: Tolerance) -> Vec<String> {
     let want = expect.steps();
     let wv: Vec<Value> = want.iter().map(to_value).collect();
     let gv: Vec<Value> = got.iter().map(to_value).collect();

@@ -15,9 +15,10 @@ mod split;
 mod triangulate;
 
 pub use area::{AreaPolygon, PixelArea};
-pub use overlap::{Rect, Relation, is_convex_xy, projections_overlap};
+pub use overlap::{Rect, Relation, projections_overlap};
 pub use plane::{Plane, SIDE_EPS, newell_normal, side_tolerance};
 pub use polygon::{bounds, centroid, signed_area_xy, xy};
 pub use simple::{EdgesMeet, self_intersection};
-pub use split::{PieceVertex, Side, Split, split_by_plane, split_by_plane_within};
+pub use split::{PieceVertex, Side, Split};
+pub(crate) use split::{split_by_plane, split_by_plane_within};
 pub use triangulate::triangulate_xy;

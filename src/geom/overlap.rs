@@ -53,7 +53,7 @@ impl Rect {
 
 /// The most vertices of two polygons together for which [`projections_overlap`] is exact;
 /// past it, their boxes decide (conservatively).
-pub const EXACT_OVERLAP_VERTICES: usize = 256;
+pub(crate) const EXACT_OVERLAP_VERTICES: usize = 256;
 
 /// The interval of `points` projected on `axis`.
 #[inline]
@@ -128,7 +128,7 @@ pub fn projections_overlap(a: &[DVec3], b: &[DVec3]) -> bool {
 
 /// Whether a polygon's projection is convex (every turn the same way; collinear vertices and
 /// a zero-area projection count as convex only when some turn is non-zero).
-pub fn is_convex_xy(vertices: &[DVec3]) -> bool {
+pub(crate) fn is_convex_xy(vertices: &[DVec3]) -> bool {
     let n = vertices.len();
     let (mut pos, mut neg) = (false, false);
     for i in 0..n {

@@ -21,7 +21,7 @@ pub struct Plane {
 
 impl Plane {
     /// The plane through `point` with the given normal; `None` for a zero or non-finite normal.
-    pub fn from_point_normal(point: DVec3, normal: DVec3) -> Option<Plane> {
+    pub(crate) fn from_point_normal(point: DVec3, normal: DVec3) -> Option<Plane> {
         let n = normal.try_normalize()?;
         Some(Plane { normal: n, d: -n.dot(point) })
     }

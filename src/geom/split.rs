@@ -64,13 +64,13 @@ pub struct Split {
 /// Classifies `vertices` against `plane` and, when the plane cuts them, splits them. A vertex
 /// within `eps` of the plane counts as on it and belongs to both pieces, so no sliver thinner
 /// than `eps` is made at a vertex.
-pub fn split_by_plane(vertices: &[DVec3], plane: &Plane, eps: f64) -> Split {
+pub(crate) fn split_by_plane(vertices: &[DVec3], plane: &Plane, eps: f64) -> Split {
     split_by_plane_within(vertices, plane, |_| eps)
 }
 
 /// [`split_by_plane`] with a tolerance for each vertex (`eps(v)`: the rounding of its own
 /// distance, which grows with its coordinates).
-pub fn split_by_plane_within(vertices: &[DVec3], plane: &Plane, eps: impl Fn(DVec3) -> f64) -> Split {
+pub(crate) fn split_by_plane_within(vertices: &[DVec3], plane: &Plane, eps: impl Fn(DVec3) -> f64) -> Split {
     let side_of = |v: DVec3| {
         let (d, eps) = (plane.signed_distance(v), eps(v));
         if d > eps {

@@ -143,7 +143,7 @@ pub struct Flaps {
 impl Flaps {
     /// Whether `p` lies between the flaps of every limited axis (the planes themselves are inside).
     #[inline]
-    pub fn contain(&self, p: DVec3) -> bool {
+    pub(crate) fn contain(&self, p: DVec3) -> bool {
         let within = |pair: Option<(f64, f64)>, v: f64| pair.is_none_or(|(lo, hi)| lo <= v && v <= hi);
         within(self.x, p.x) && within(self.y, p.y) && within(self.z, p.z)
     }
@@ -295,7 +295,7 @@ impl FieldError {
 /// # Errors
 ///
 /// [`FieldError`] naming `field` when `v` is NaN, infinite or negative.
-pub fn non_negative(field: &str, v: f64) -> Result<(), FieldError> {
+pub(crate) fn non_negative(field: &str, v: f64) -> Result<(), FieldError> {
     if !v.is_finite() {
         Err(FieldError::new(field, Problem::NonFinite))
     } else if v < 0.0 {
@@ -330,7 +330,7 @@ pub fn direction(field: &str, v: DVec3) -> Result<(DVec3, f64), FieldError> {
 /// every finite non-zero `v`, however large or small (`(0, 0, 1e-320)` is (0, 0, 1), not a
 /// zero vector whose square underflowed), as it is found from `v` scaled by its largest
 /// component.
-pub fn unit_and_length(v: DVec3) -> Option<(DVec3, f64)> {
+pub(crate) fn unit_and_length(v: DVec3) -> Option<(DVec3, f64)> {
     let m = v.abs().max_element();
     if m == 0.0 || !m.is_finite() {
         return None;

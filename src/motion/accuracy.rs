@@ -37,7 +37,7 @@ pub const FLOOR: f64 = 1e-11;
 
 /// The largest step used to fit the order: the asymptotic range (ωh ≤ 0.31 on the spring);
 /// at 0.2 s (ωh = 1.26) neither method is in it yet.
-pub const FIT_MAX_STEP: f64 = 0.05;
+pub(crate) const FIT_MAX_STEP: f64 = 0.05;
 
 /// A projectile: unit mass thrown at (3, −10, 0) under g = (0, 9.81, 0) (screen y down), for 2 s.
 pub fn projectile() -> Problem {
@@ -104,7 +104,7 @@ pub struct ErrorSeries {
 }
 
 /// Runs `integrator` on `problem` at each step. `None` if the problem has no closed form.
-pub fn error_series(problem: &Problem, integrator: Integrator, steps: &[f64]) -> Option<ErrorSeries> {
+pub(crate) fn error_series(problem: &Problem, integrator: Integrator, steps: &[f64]) -> Option<ErrorSeries> {
     let (exact, _) = problem.physical.closed_form(DVec3::ZERO, problem.until)?;
     let points: Vec<ErrorPoint> = steps
         .iter()
@@ -140,7 +140,7 @@ pub fn error_table() -> Vec<ErrorSeries> {
 /// The least-squares slope of ln(error) against ln(h) over the points with error above
 /// [`FLOOR`] and step at most [`FIT_MAX_STEP`]; `None` with fewer than two such points or all
 /// at one step.
-pub fn fitted_order(points: &[ErrorPoint]) -> Option<f64> {
+pub(crate) fn fitted_order(points: &[ErrorPoint]) -> Option<f64> {
     let xy: Vec<(f64, f64)> = points
         .iter()
         .filter(|p| p.error > FLOOR && p.h > 0.0 && p.h <= FIT_MAX_STEP)

@@ -59,7 +59,7 @@ pub struct KinematicState {
 /// `x0 + v0·t + a·t²/2`: the constant-acceleration closed form, shared by positions and angles
 /// (and by the physical closed form when only gravity acts).
 #[inline]
-pub fn constant_acceleration(x0: DVec3, v0: DVec3, a: DVec3, t: f64) -> DVec3 {
+pub(crate) fn constant_acceleration(x0: DVec3, v0: DVec3, a: DVec3, t: f64) -> DVec3 {
     x0 + v0 * t + a * (0.5 * t * t)
 }
 

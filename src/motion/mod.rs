@@ -106,7 +106,7 @@ pub struct Pose {
 impl Pose {
     /// The pose of an object standing still at `pivot`.
     #[inline]
-    pub fn at_rest(pivot: DVec3) -> Self {
+    pub(crate) fn at_rest(pivot: DVec3) -> Self {
         Pose { position: pivot, rotation: DVec3::ZERO }
     }
 

@@ -45,7 +45,7 @@ fn frame(cam: &Camera) -> Result<Frame, SceneError> {
 /// [`SceneError::Camera`] naming the camera's field when it cannot project: the eye at the
 /// look-at point, an up of zero length or along the view, an orthographic height not above 0,
 /// a field of view outside (0, 180), a near plane not above 0 or a far plane not beyond it.
-pub fn project(scene: &mut Scene, cam: &Camera) -> Result<(), SceneError> {
+pub(crate) fn project(scene: &mut Scene, cam: &Camera) -> Result<(), SceneError> {
     let f = frame(cam)?;
     let (w, h) = (f64::from(scene.viewport.width), f64::from(scene.viewport.height));
     let to_screen: Box<dyn Fn(DVec3) -> DVec3> = match cam.projection {

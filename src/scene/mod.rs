@@ -16,7 +16,6 @@ use std::path::Path;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-pub use camera::project;
 pub use plain::read_plain;
 pub use spec::{Camera, PolygonSpec, Projection, SceneSpec, default_viewer};
 pub use validate::{

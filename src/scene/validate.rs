@@ -273,7 +273,7 @@ pub fn validate(spec: &SceneSpec) -> Result<Scene, SceneError> {
 /// [`validate`] for a spec the caller no longer needs (a file just parsed): its polygons'
 /// ids and vertices move into the scene instead of being copied. An error comes with its
 /// path in the file ([`SceneError::path_in`]).
-pub fn validate_owned(mut spec: SceneSpec) -> Result<Scene, (SceneError, Option<String>)> {
+pub(crate) fn validate_owned(mut spec: SceneSpec) -> Result<Scene, (SceneError, Option<String>)> {
     let located = |e: SceneError, spec: &SceneSpec| {
         let path = e.path_in(spec);
         (e, path)

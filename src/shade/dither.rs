@@ -26,13 +26,13 @@ use super::image::{BilevelImage, GreyImage};
 use crate::trace::{HalftoneStep, Step, Tracer};
 
 /// Bayer's 2×2 matrix, by row from the top.
-pub const BAYER_2: [[u8; 2]; 2] = [[0, 2], [3, 1]];
+pub(crate) const BAYER_2: [[u8; 2]; 2] = [[0, 2], [3, 1]];
 
 /// Bayer's 4×4 matrix, by row from the top.
-pub const BAYER_4: [[u8; 4]; 4] = [[0, 8, 2, 10], [12, 4, 14, 6], [3, 11, 1, 9], [15, 7, 13, 5]];
+pub(crate) const BAYER_4: [[u8; 4]; 4] = [[0, 8, 2, 10], [12, 4, 14, 6], [3, 11, 1, 9], [15, 7, 13, 5]];
 
 /// Bayer's 8×8 matrix, built from the 4×4 one by the recursion.
-pub const BAYER_8: [[u8; 8]; 8] = {
+pub(crate) const BAYER_8: [[u8; 8]; 8] = {
     let mut m = [[0u8; 8]; 8];
     let mut y = 0;
     while y < 8 {

@@ -156,7 +156,7 @@ pub fn is_on(cell: CellSize, level: usize, cx: usize, cy: usize) -> bool {
 }
 
 /// The pattern of a level as rows of text, `#` on and `.` off (levels above the top are the top).
-pub fn pattern_rows(cell: CellSize, level: usize) -> Vec<String> {
+pub(crate) fn pattern_rows(cell: CellSize, level: usize) -> Vec<String> {
     cropped_rows(cell, level, cell.n(), cell.n())
 }
 
@@ -207,7 +207,7 @@ pub struct Stripe {
 }
 
 /// The stripes of a flat area tiled with the n×n pattern `on(cx, cy)`, at most one per family.
-pub fn stripes_of(n: usize, on: impl Fn(usize, usize) -> bool) -> Vec<Stripe> {
+pub(crate) fn stripes_of(n: usize, on: impl Fn(usize, usize) -> bool) -> Vec<Stripe> {
     LineFamily::ALL
         .into_iter()
         .filter_map(|family| {

@@ -192,7 +192,7 @@ impl BilevelImage {
     }
 
     /// The image as grey intensities (on = 1, off = 0).
-    pub fn to_grey(&self) -> GreyImage {
+    pub(crate) fn to_grey(&self) -> GreyImage {
         PixelGrid {
             width: self.width,
             height: self.height,

@@ -23,7 +23,7 @@ pub struct Accuracy {
 }
 
 /// The grey image repeated `s` times along each side (each pixel becomes an s×s block).
-pub fn upsample(image: &GreyImage, s: usize) -> GreyImage {
+pub(crate) fn upsample(image: &GreyImage, s: usize) -> GreyImage {
     if s <= 1 {
         return image.clone();
     }
@@ -32,7 +32,7 @@ pub fn upsample(image: &GreyImage, s: usize) -> GreyImage {
 }
 
 /// A Gaussian blur of standard deviation `sigma` pixels; σ ≤ 0 (or NaN) returns a copy.
-pub fn gaussian_blur(image: &GreyImage, sigma: f64) -> GreyImage {
+pub(crate) fn gaussian_blur(image: &GreyImage, sigma: f64) -> GreyImage {
     let (w, h) = (image.width(), image.height());
     if sigma.is_nan() || sigma <= 0.0 || w == 0 || h == 0 {
         return image.clone();

@@ -27,9 +27,9 @@ pub struct CmfRow {
 }
 
 /// The first tabulated wavelength (nm).
-pub const FIRST_NM: f64 = 360.0;
+pub(crate) const FIRST_NM: f64 = 360.0;
 /// The last tabulated wavelength (nm).
-pub const LAST_NM: f64 = 830.0;
+pub(crate) const LAST_NM: f64 = 830.0;
 
 /// Every row of the table, 360 to 830 nm in 1 nm steps (471 rows).
 ///

@@ -116,7 +116,7 @@ impl Gamut {
 
 /// A point on the mixing line of two colours, with its proportions.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Mixture {
+pub(crate) struct Mixture {
     /// The mixture's chromaticity.
     pub point: DVec2,
     /// The fractions (of X + Y + Z) of the first and of the second colour.
@@ -140,7 +140,12 @@ pub fn mix(a: DVec2, b: DVec2, fraction: f64) -> DVec2 {
 ///
 /// [`CieError::SameColours`] when `a = b`, [`CieError::NotOnMixingLine`] when `p` is more than 1e-9 from the
 /// segment, [`CieError::NotFinite`] for non-finite input.
-pub fn mixing_proportions<T: Tracer>(a: DVec2, b: DVec2, p: DVec2, t: &mut T) -> Result<Mixture, CieError> {
+pub(crate) fn mixing_proportions<T: Tracer>(
+    a: DVec2,
+    b: DVec2,
+    p: DVec2,
+    t: &mut T,
+) -> Result<Mixture, CieError> {
     for (field, v) in [("a", a), ("b", b), ("point", p)] {
         finite(field, v.x)?;
         finite(field, v.y)?;

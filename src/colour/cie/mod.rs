@@ -34,7 +34,8 @@ pub use chromaticity::{Xyy, check_chromaticity, chromaticity_of, xy_to_xyz, xyy_
 pub use dominant::{
     Boundary, Complement, Dominance, Method, complement, dominant_wavelength, dominant_wavelength_with,
 };
-pub use gamut::{Gamut, Mixture, mix, mixing_proportions};
+pub(crate) use gamut::mixing_proportions;
+pub use gamut::{Gamut, mix};
 pub use light::{LightProperties, properties_of_light, properties_of_rgb};
 pub use locus::{LocusPoint, PurpleLine, is_visible, purple_line, spectral_locus, tabulated_chromaticities};
 pub use rgb_system::RgbSystem;

@@ -10,8 +10,7 @@ mod render;
 mod step_docs;
 
 pub use defaults::defaults_used;
-pub use probe::{Shape, describe, describe_shape, shape_of};
-pub use render::{reference, render_kind, render_scene, render_steps};
+pub use render::{reference, render_kind, render_scene};
 
 /// One field of a case (or of a scene).
 #[derive(Debug, Clone, Copy)]
@@ -428,7 +427,7 @@ pub const POLYGON_FIELDS: &[Field] = &[
 ];
 
 /// A material's fields (a polygon's `material`, an `Illuminate` case's).
-pub const MATERIAL_FIELDS: &[Field] = &[
+pub(crate) const MATERIAL_FIELDS: &[Field] = &[
     opt("ka", "kd, as in the notes' I = kd·Ia", "the ambient coefficient").physics(),
     opt("kd", "1", "the diffuse coefficient").physics(),
     opt("ks", "0", "the specular coefficient").physics(),

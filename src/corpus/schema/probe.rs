@@ -12,7 +12,7 @@ use serde::de::{
 
 /// What a type is, as its `Deserialize` asks for it.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Shape {
+pub(crate) enum Shape {
     /// A struct (or a struct variant) and its fields, in order.
     Struct(&'static [&'static str]),
     /// An enum and its variants.
@@ -43,7 +43,7 @@ pub enum Shape {
 
 /// The shape of the value of `T` at `path` (field names and variant names; lists, options
 /// and tuples are passed through).
-pub fn shape_of<'de, T: de::Deserialize<'de>>(path: &[&str]) -> Shape {
+pub(crate) fn shape_of<'de, T: de::Deserialize<'de>>(path: &[&str]) -> Shape {
     match T::deserialize(Prober { path }) {
         Ok(_) => Shape::Missing("a value was made".to_owned()),
         Err(Found(shape)) => shape,
@@ -189,7 +189,7 @@ fn into_struct<'de, V: Visitor<'de>>(
 }
 
 /// The names of a tuple's elements in a path: `["a", "1"]` is the second element of `a`.
-pub const ELEMENTS: [&str; 8] = ["0", "1", "2", "3", "4", "5", "6", "7"];
+pub(crate) const ELEMENTS: [&str; 8] = ["0", "1", "2", "3", "4", "5", "6", "7"];
 
 /// A list's first element, or a tuple's element the path names (the first if none), probed;
 /// the elements before it are filled with placeholder values.
@@ -345,12 +345,16 @@ impl<'de> VariantAccess<'de> for Prober<'_> {
 /// The shape at `path` in words, as a case writes it: `(number, number, number)`,
 /// `[(position: .., normal: ..), ..]`, `Hsv | Rgb | ..`; structs and variants are opened
 /// `depth` levels down.
-pub fn describe<'de, T: de::Deserialize<'de>>(path: &[&str], depth: usize) -> String {
+pub(crate) fn describe<'de, T: de::Deserialize<'de>>(path: &[&str], depth: usize) -> String {
     describe_shape::<T>(&shape_of::<T>(path), path, depth)
 }
 
 /// [`describe`] of a shape already found at `path`.
-pub fn describe_shape<'de, T: de::Deserialize<'de>>(shape: &Shape, path: &[&str], depth: usize) -> String {
+pub(crate) fn describe_shape<'de, T: de::Deserialize<'de>>(
+    shape: &Shape,
+    path: &[&str],
+    depth: usize,
+) -> String {
     words::<T>(shape, path, depth)
 }
 

@@ -92,7 +92,7 @@ pub fn render_scene() -> String {
 
 /// Every step of the given families (all when `None`), with its fields and, from the steps'
 /// doc comments, what the step and each field mean.
-pub fn render_steps(families: Option<&[&str]>) -> String {
+pub(crate) fn render_steps(families: Option<&[&str]>) -> String {
     let mut out = String::from("### Steps\n\n");
     let Shape::Enum(all) = shape_of::<Step>(&[]) else { return out };
     for family in all.iter().filter(|f| families.is_none_or(|only| only.contains(f))) {

@@ -26,7 +26,7 @@ const FILES: [&str; 13] = [
 
 /// One variant's doc comment and its fields' (name, doc comment), in the type's order.
 #[derive(Debug, Clone, Default, PartialEq)]
-pub struct StepDoc {
+pub(crate) struct StepDoc {
     /// What the step is.
     pub meaning: String,
     /// Each field's name and meaning.
@@ -42,7 +42,7 @@ struct Docs {
 
 /// The docs of step `step` of family `family` (`("Z", "DepthTest")`); `Step`'s own variants
 /// (`Truncated`) as family `Step`.
-pub fn step_doc(family: &str, step: &str) -> Option<&'static StepDoc> {
+pub(crate) fn step_doc(family: &str, step: &str) -> Option<&'static StepDoc> {
     let docs = docs();
     let ty = if family == "Step" { "Step" } else { docs.families.get(family)? };
     docs.variants.get(&(ty.to_owned(), step.to_owned()))

@@ -3,6 +3,7 @@
 
 use std::collections::BTreeSet;
 
+use super::probe::{Shape, shape_of};
 use super::step_docs::step_doc;
 use super::*;
 use crate::corpus::{Case, discover, load_case};

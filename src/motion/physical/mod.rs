@@ -100,7 +100,7 @@ impl Integrator {
     }
 
     /// Force evaluations per step (the cost measure of [`accuracy`](super::accuracy)).
-    pub fn evaluations_per_step(self) -> u64 {
+    pub(crate) fn evaluations_per_step(self) -> u64 {
         match self {
             Integrator::SemiImplicitEuler => 1,
             Integrator::Rk4 => 4,
@@ -161,7 +161,7 @@ pub struct Energy {
 impl Energy {
     /// Kinetic plus potential.
     #[inline]
-    pub fn mechanical(&self) -> f64 {
+    pub(crate) fn mechanical(&self) -> f64 {
         self.kinetic + self.potential
     }
 
@@ -222,7 +222,7 @@ impl Physical {
     /// # Errors
     ///
     /// [`FieldError`] naming `field.step` when the run would take more than [`MAX_STEPS`] steps.
-    pub fn validate_horizon(&self, field: &str, until: f64) -> Result<(), FieldError> {
+    pub(crate) fn validate_horizon(&self, field: &str, until: f64) -> Result<(), FieldError> {
         if until / self.step > MAX_STEPS {
             return Err(FieldError::invalid(
                 format!("{field}.step"),
