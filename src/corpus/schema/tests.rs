@@ -78,8 +78,9 @@ fn every_step_and_every_field_has_its_meaning_from_the_doc_comments() {
             _ => vec![("Step", family)],
         };
         for (family, step) in steps {
-            let doc =
-                step_doc(family, step).unwrap_or_else(|| panic!("{family}({step}): no doc comment read"));
+            let doc = step_doc(family, step).unwrap_or_else(|| {
+                panic!("{family}({step}): no doc comment read (is its file in step_docs.rs FILES?)")
+            });
             assert!(!doc.meaning.is_empty(), "{family}({step}): no meaning");
             let path: Vec<&str> = if family == "Step" { vec![step] } else { vec![family, step] };
             let fields = match shape_of::<Step>(&path) {
