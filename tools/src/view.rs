@@ -37,6 +37,7 @@ use chiaro::corpus::{Case, Expect, load_case_text, refusal};
 use chiaro::trace::Recorder;
 use chiaro::trace::{HalftoneStep, PainterStep, Sentence, ShadeStep, Step, WarnockStep, ZStep, sentences};
 
+use crate::draw::frame;
 use crate::figs;
 use crate::output::{Format, Pending, Plan, Written};
 
@@ -522,7 +523,7 @@ fn html(title: &str, source: &str, told: &[Sentence], frames: &Frames, no_figure
          <title>{t}: step by step</title>\n<style>{STYLE}</style>\n</head>\n<body>\n\
          <header><h1>{t}</h1><p class=\"source\">{s}</p></header>\n<main>\n<section class=\"stage\">\n",
         t = escape(title),
-        s = escape(source)
+        s = escape(&frame::attribution(&frame::section(source)))
     );
     match no_figure {
         Some(why) => {

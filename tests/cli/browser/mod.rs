@@ -161,6 +161,29 @@ const CHAPTERS: &[&str] = &[
     "Motion specification",
 ];
 
+/// Every section of the notes, in their order: each must be in the deck with a figure.
+const SECTIONS: &[&str] = &[
+    "Properties of light",
+    "CIE chromaticity diagram",
+    "RGB colour model",
+    "HSV colour model",
+    "HLS colour model",
+    "CMY colour model",
+    "YIQ colour model",
+    "Light sources, ambient light and diffuse reflection",
+    "Specular reflection and the Phong model",
+    "Combined diffuse and specular reflection, several light sources",
+    "The Warn model",
+    "Halftone shading",
+    "Gouraud shading",
+    "Phong shading",
+    "Back-face detection and removal",
+    "The depth buffer (z-buffer)",
+    "Depth sorts (the painter's algorithm)",
+    "Area subdivision (Warnock)",
+    "Geometric, kinematic, physical and procedural motion",
+];
+
 #[test]
 fn the_deck_loads_every_figure_in_the_notes_order_at_projector_and_phone_widths() {
     let dir = scratch("browser-deck");
@@ -190,6 +213,11 @@ fn the_deck_loads_every_figure_in_the_notes_order_at_projector_and_phone_widths(
         assert_eq!(chapters, CHAPTERS.iter().filter(|c| h2.iter().any(|h| h == *c)).collect::<Vec<_>>());
         assert!(chapters.len() >= 4, "{h2:?}");
         assert!(!h2.iter().any(|h| h == "Other figures"), "a figure the deck cannot place: {h2:?}");
+        let h3: Vec<String> =
+            serde_json::from_value(b.eval("[...document.querySelectorAll('h3')].map(h => h.textContent)"))
+                .unwrap();
+        let notes: Vec<&String> = h3.iter().filter(|h| SECTIONS.contains(&h.as_str())).collect();
+        assert_eq!(notes, SECTIONS, "every section of the notes, in their order: {h3:?}");
         let dead = b.eval("[...document.querySelectorAll('nav a')].filter(a => !document.getElementById(a.hash.slice(1))).length");
         assert_eq!(dead, json!(0), "every contents link has its heading");
         let titles: Vec<String> = serde_json::from_value(

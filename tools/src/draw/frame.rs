@@ -20,9 +20,7 @@ pub fn title(canvas: &mut Canvas, title: &str, section: &str) {
     // A long title or section line is set smaller rather than cut off at the edges.
     let room = canvas.width() as f32 - 40.0;
     canvas.text(title, cx, 62.0, Align::Centre, text::fitted(title, Style::new(TITLE, INK).bold(), room));
-    // A case's source that is not the notes says so ("Source: …", from [`section`]).
-    let line =
-        if section.starts_with("Source: ") { section.to_string() } else { format!("Notes: {section}") };
+    let line = attribution(section);
     // A source too long even so (one's own case) is cut, with an ellipsis.
     let style = text::fitted(&line, Style::new(SMALL + 2.0, MUTED), room);
     canvas.text(&text::cut(&line, style, room), cx, 106.0, Align::Centre, style);
@@ -38,6 +36,12 @@ pub fn section(source: &str) -> String {
         Some(i) if i > 0 => s[..i].to_string(),
         _ => s.to_string(),
     }
+}
+
+/// The line under a title: "Notes: <section>", or a source that is not the notes as
+/// [`section`] gives it ("Source: …").
+pub fn attribution(section: &str) -> String {
+    if section.starts_with("Source: ") { section.to_string() } else { format!("Notes: {section}") }
 }
 
 /// A note in muted text `size` pixels high, its baseline at `y`.

@@ -12,6 +12,7 @@ pub mod colour;
 pub mod colour_case;
 pub mod halftone;
 pub mod illumination;
+pub mod light_properties;
 pub mod light_terms;
 pub mod lit_sphere;
 pub mod motion_case;
@@ -69,6 +70,13 @@ impl Figure {
 pub fn builtin() -> Vec<Figure> {
     use colour::Cube;
     vec![
+        Figure {
+            file: "light-properties.png",
+            title: "The properties of light",
+            section: "Properties of Light (dominant frequency, brightness, purity; complementary colours)",
+            caption: "White light holds every visible frequency; an object reflects some of them, and the combination of reflected frequencies is its colour. A red object reflects mostly the lower frequencies (the longer wavelengths). Its dominant frequency is the hue, its purity the saturation and its intensity the brightness, each worked out from the spectrum with the CIE colour-matching functions. Adding white light makes a pastel: the same hue, less pure. Halving the power keeps the chromaticity and halves the brightness. Red & cyan, green & magenta, blue & yellow are complementary: each pair adds to white.",
+            draw: light_properties::draw,
+        },
         Figure {
             file: "cie-colour-matching-functions.png",
             title: "The CIE colour-matching functions",

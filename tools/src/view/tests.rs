@@ -159,3 +159,17 @@ fn base64_is_rfc_4648() {
         assert_eq!(s, want);
     }
 }
+
+#[test]
+fn the_page_names_the_notes_section_as_a_figure_does() {
+    // A case's source names the notes' section and where its arithmetic is; the page says
+    // only the section, as the figure's own line under its title does.
+    let case = case("hidden/painter/swap.ron");
+    let steps = case.trace().unwrap();
+    let html = page("t", "notes, Depth Sorts, step 3b; hand calculation in the comment", &steps, Some(&case))
+        .unwrap();
+    assert!(html.contains("<p class=\"source\">Notes: Depth Sorts, step 3b</p>"), "{}", &html[..600]);
+    assert!(!html.contains("hand calculation"));
+    let own = page("t", "my own arithmetic", &steps, Some(&case)).unwrap();
+    assert!(own.contains("<p class=\"source\">Source: my own arithmetic</p>"));
+}
