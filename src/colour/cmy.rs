@@ -15,11 +15,11 @@ use super::rgb::Rgb;
 /// A colour as amounts of cyan, magenta and yellow ink, each in [0, 1].
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Cmy {
-    /// Cyan.
+    /// Cyan ink, 0..1 (it removes red).
     pub c: f64,
-    /// Magenta.
+    /// Magenta ink, 0..1 (it removes green).
     pub m: f64,
-    /// Yellow.
+    /// Yellow ink, 0..1 (it removes blue).
     pub y: f64,
 }
 

@@ -46,9 +46,9 @@ impl HueOrigin {
 pub struct Hls {
     /// Hue, degrees.
     pub h: f64,
-    /// Lightness.
+    /// Lightness, 0..1: 0 black, 0.5 the pure hues, 1 white.
     pub l: f64,
-    /// Saturation.
+    /// Saturation, 0..1: 0 grey, 1 the most the lightness allows.
     pub s: f64,
 }
 

@@ -21,9 +21,9 @@ use super::rgb::Rgb;
 pub struct Hsv {
     /// Hue, degrees.
     pub h: f64,
-    /// Saturation.
+    /// Saturation, 0..1: 0 grey, 1 no white in it.
     pub s: f64,
-    /// Value.
+    /// Value, 0..1: 0 black, 1 the brightest of that hue (the hexcone's top).
     pub v: f64,
 }
 

@@ -11,11 +11,11 @@ use super::model::Model;
 /// cube is representable (YIQ's inverse can produce one) and refused by the `try_` forms.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Rgb {
-    /// Red.
+    /// Red, 0..1 (0 none, 1 the full primary).
     pub r: f64,
-    /// Green.
+    /// Green, 0..1.
     pub g: f64,
-    /// Blue.
+    /// Blue, 0..1.
     pub b: f64,
 }
 

@@ -35,7 +35,7 @@ use super::rgb::Rgb;
 /// A colour as luminance Y and chrominance I, Q.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Yiq {
-    /// Luminance.
+    /// Luminance, 0..1 (what a black-and-white set shows).
     pub y: f64,
     /// In-phase chrominance.
     pub i: f64,
