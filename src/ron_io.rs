@@ -17,7 +17,7 @@ pub const MAX_INPUT_BYTES: u64 = 64 << 20;
 /// A file that could not be loaded.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct LoadError {
-    /// The file.
+    /// The file, as its path was given.
     pub path: PathBuf,
     /// Where in it (1-based line and column), when the parser knows.
     pub position: Option<(usize, usize)>,

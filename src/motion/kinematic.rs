@@ -50,7 +50,7 @@ pub struct Kinematic {
 pub struct KinematicState {
     /// Position of the pivot.
     pub position: DVec3,
-    /// Velocity.
+    /// Velocity of the pivot, units per second.
     pub velocity: DVec3,
     /// Rotation angles, degrees.
     pub rotation: DVec3,

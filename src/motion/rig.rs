@@ -36,7 +36,7 @@ pub struct RigObject {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct NamedPose {
-    /// The object.
+    /// The object's name, as the file gives it.
     pub object: String,
     /// Where its pivot is.
     pub position: DVec3,
@@ -48,7 +48,7 @@ pub struct NamedPose {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RigFrame {
-    /// The time.
+    /// The frame's time, seconds.
     pub t: f64,
     /// One pose per object, in the rig's order.
     pub poses: Vec<NamedPose>,

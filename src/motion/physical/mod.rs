@@ -135,7 +135,7 @@ pub struct Physical {
 /// The state of a physical motion.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PhysicalState {
-    /// The time.
+    /// The time, seconds.
     pub t: f64,
     /// The number of grid steps taken (the state is on the grid when `t == n·h`).
     pub n: u64,
