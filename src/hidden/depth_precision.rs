@@ -97,8 +97,9 @@ pub fn resolvable_distance(bits: u32, d: f64, near: f64, far: f64) -> f64 {
 /// camera above both, looking down the floor.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FightScene {
-    /// Image size (pixels).
+    /// Image width (pixels).
     pub width: u32,
+    /// Image height (pixels).
     pub height: u32,
     /// The camera's height above the floor (world units).
     pub eye_height: f64,
@@ -106,7 +107,9 @@ pub struct FightScene {
     pub gap: f64,
     /// The floor's extent: x in [−half_width, half_width], distance ahead from `from` to `to`.
     pub half_width: f64,
+    /// The floor's near end: its distance ahead of the camera (world units).
     pub from: f64,
+    /// Its far end, as far ahead.
     pub to: f64,
     /// The far plane (the near plane is the variable).
     pub far: f64,

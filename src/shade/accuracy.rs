@@ -294,8 +294,11 @@ pub struct Unrenormalised {
 /// The three known failures, measured.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct KnownFailures {
+    /// Gouraud missing a highlight inside a large polygon.
     pub highlight: Highlight,
+    /// Mach bands: the steps in slope at polygon edges.
     pub mach_bands: MachBands,
+    /// Phong without renormalising the interpolated normal.
     pub unrenormalised: Unrenormalised,
 }
 

@@ -19,10 +19,15 @@ use crate::trace::{NoTrace, PainterStep, PieceStep, Step, Tracer};
 /// line where two planes meet) never both take a centre on it, whatever the rounding.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Cut {
+    /// The line's coefficient of x (pixels).
     pub a: f64,
+    /// Its coefficient of y (pixels, down).
     pub b: f64,
+    /// Its constant term.
     pub c: f64,
+    /// How far from 0 a x + b y + c may be and still count as on the line (rounding's bound).
     pub tol: f64,
+    /// Whether the piece keeps the other side, a x + b y + c < 0.
     pub negative: bool,
 }
 

@@ -153,12 +153,16 @@ pub struct PainterStats {
     pub tests_passed: [usize; 6],
     /// Reversed tests (d), (e) run.
     pub reversed_run: usize,
+    /// Times Q was moved ahead of P in the list (step 3b).
     pub swaps: usize,
+    /// Polygons (or pieces) divided by another's plane.
     pub splits: usize,
+    /// Pieces of splits dropped as slivers (below the sliver area, owning no pixel centre).
     pub slivers_dropped: usize,
     /// Pairs no test, swap or split could order (no plane of either cuts the other): one was
     /// painted as it was, so the picture may be wrong there; `chiaro render` refuses it.
     pub unresolved: usize,
+    /// Whether the bound on splits was reached (the rest painted as unresolved).
     pub split_bound_reached: bool,
     /// Pieces painted (polygons plus the extra pieces of splits, minus slivers).
     pub painted: usize,
