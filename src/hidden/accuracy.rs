@@ -113,6 +113,10 @@ impl CubeScene {
 
     /// The scene; an error only for a viewport the scene format refuses (`size` 0 or above
     /// [`crate::scene::MAX_VIEWPORT`]).
+    ///
+    /// # Errors
+    ///
+    /// [`SceneError::Viewport`] when `size` is 0 or above [`crate::scene::MAX_VIEWPORT`].
     pub fn scene(&self) -> Result<Scene, SceneError> {
         Scene::from_spec(&self.spec(1))
     }
@@ -121,6 +125,10 @@ impl CubeScene {
 /// The reference id buffer of the scene `cubes` (see the module docs): a `factor` × `factor`
 /// supersampled z-buffer (`factor` at least 1), each pixel the majority id of its subsamples.
 /// An error when the scaled viewport is one the scene format refuses.
+///
+/// # Errors
+///
+/// [`SceneError::Viewport`] when the scaled viewport is 0 or above [`crate::scene::MAX_VIEWPORT`].
 pub fn reference_ids(cubes: &CubeScene, factor: u32) -> Result<Vec<u32>, SceneError> {
     let factor = factor.max(1);
     let big = Scene::from_spec(&cubes.spec(factor))?;

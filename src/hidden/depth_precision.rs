@@ -137,6 +137,11 @@ impl FightScene {
     /// projected to screen space (z = window depth). An error (naming the field) when the
     /// camera or the scene is not valid: `near` not in (0, far), a size the format refuses, a
     /// non-finite number.
+    ///
+    /// # Errors
+    ///
+    /// [`SceneError`] naming the field: a camera that cannot project (`near` not in (0, far)), a size the
+    /// format refuses, a non-finite number.
     pub fn scene(&self, near: f64) -> Result<Scene, SceneError> {
         // Counter-clockwise seen from above (y up, the camera looks towards −z).
         let quad = |y: f64| {
@@ -186,6 +191,10 @@ impl Fight {
 /// whose stored decal depth is not smaller is one whose picture flips with the draw order.
 /// A near plane that leaves no pixel covered by both gives `both == 0`; an invalid one (not in
 /// (0, far)) is an error.
+///
+/// # Errors
+///
+/// As [`FightScene::scene`]: a near plane not in (0, far), or a scene the format refuses.
 pub fn z_fighting(scene: &FightScene, near: f64, format: DepthFormat) -> Result<Fight, SceneError> {
     Ok(z_fighting_in(&scene.scene(near)?, format))
 }

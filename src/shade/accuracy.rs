@@ -310,6 +310,10 @@ fn peak(image: &Image) -> f64 {
 /// Measures the known failures on `scene`'s sphere (512 triangles for the Mach bands, 32 for
 /// the renormalisation) and on a large square lit
 /// by a point light in front of its centre (ks = 0.5, n = 50).
+///
+/// # Panics
+///
+/// Never: the study's one point light in front of the square is valid (`expect` on the lights).
 pub fn known_failures(scene: &SphereScene) -> KnownFailures {
     let size = scene.size as f64;
     // A square of side 0.75·size centred in the viewport, facing the viewer, constant normal;

@@ -75,6 +75,11 @@ pub struct Choice {
 /// Prepares `scene` for shading with a method per polygon chosen as the module docs say
 /// (traced: the checks and the choice of each polygon), and the choices. `tolerance` must be
 /// finite and >= 0 ([`AutoShadingError::Tolerance`] otherwise).
+///
+/// # Errors
+///
+/// [`AutoShadingError::Tolerance`] when `tolerance` is negative or not finite;
+/// [`AutoShadingError::Field`] for a light or material refused, as by [`Shading::new`].
 pub fn choose_methods<T: Tracer>(
     scene: &Scene,
     overflow: Overflow,

@@ -22,6 +22,11 @@ const HEIGHT: u32 = 72;
 
 /// Twenty overlapping, some interpenetrating, triangles over the viewport, each vertex moved
 /// by `eps` (a fraction of the viewport's diagonal) in a fixed pseudo-random direction.
+///
+/// # Panics
+///
+/// Never for a finite `eps` small enough to keep the triangles valid (the table's values); the scene is
+/// validated with `expect`.
 pub fn jitter_scene(eps: f64) -> Scene {
     let mut shape = Lcg(7);
     let mut jitter = Lcg(99);
@@ -194,6 +199,10 @@ pub fn vertex_jitter() -> Table {
 /// Three sticks in a cycle (each over the next at one end and under the previous at the
 /// other, none piercing another), their depth changing by `tilt` per pixel along each stick.
 /// An error (naming the field) for a tilt that makes a depth non-finite.
+///
+/// # Errors
+///
+/// [`SceneError`] naming the field when a tilt makes a depth non-finite or too large.
 pub fn cyclic_sticks(tilt: f64) -> Result<Scene, SceneError> {
     let c = DVec2::new(f64::from(WIDTH) / 2.0, f64::from(HEIGHT) / 2.0);
     let corner = |k: usize| {
@@ -217,6 +226,10 @@ pub fn cyclic_sticks(tilt: f64) -> Result<Scene, SceneError> {
 
 /// Two triangles that pierce each other along the line x = 48, their planes sloping by
 /// ±`slope` per pixel. An error for a slope that makes a depth non-finite.
+///
+/// # Errors
+///
+/// [`SceneError`] naming the field when a slope makes a depth non-finite or too large.
 pub fn piercing_pair(slope: f64) -> Result<Scene, SceneError> {
     let tri = |s: f64, y0: f64| {
         [(16.0, y0), (80.0, y0 + 8.0), (40.0, y0 + 40.0)]
@@ -320,6 +333,10 @@ pub fn painter_cycles() -> Table {
 /// `n` small triangles of circumradius `size` pixels at random places, rotations and depths
 /// (each vertex its own depth in 1 … 10), from a fixed seed. An error for a size that gives
 /// triangles the scene format refuses (zero, or not finite).
+///
+/// # Errors
+///
+/// [`SceneError`] when `size` gives triangles the scene format refuses (zero, or not finite).
 pub fn small_polygons(n: usize, size: f64, seed: u64) -> Result<Scene, SceneError> {
     let mut rng = Lcg(seed);
     let (w, h) = (f64::from(WIDTH), f64::from(HEIGHT));

@@ -13,7 +13,7 @@
 //!    the side tolerance, do not overlap: the two pieces of a cut share their cut vertices only
 //!    up to rounding), (d) P on the far side of Q's
 //!    plane, (e) Q on the viewer's side of P's plane, (f) the projections do not overlap (exact,
-//!    [`projections_overlap`]) and no pixel centre is painted by both (touching outlines can
+//!    [`projections_overlap`](crate::geom::projections_overlap)) and no pixel centre is painted by both (touching outlines can
 //!    share one on their boundary).
 //!    - a) every Q passes: **paint** P (`Paint`).
 //!    - b) every test fails for some Q: can Q go before P? (d) and (e) with the roles swapped
@@ -53,7 +53,7 @@
 //! listed after Q. The initial sort breaks equal depths the same way.
 //!
 //! **What is painted.** A piece is painted as the pixels of its *source* polygon (the
-//! rasteriser's [`Outline`], the same coverage as the z-buffer) that lie on the piece's side of
+//! rasteriser's [`Outline`](crate::raster::Outline), the same coverage as the z-buffer) that lie on the piece's side of
 //! every cut, each cut an exact half-plane test at the pixel centre. So the pieces of a polygon
 //! partition its pixels exactly (no pixel lost or doubled along a cut), and colours and normals
 //! need no interpolation across the cut: shading reads the source polygon. (Rejected: painting
