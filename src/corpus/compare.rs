@@ -20,7 +20,7 @@ use crate::value::Value;
 pub struct Tolerance {
     /// Relative to the expected value's magnitude.
     pub rtol: f64,
-    /// Absolute.
+    /// Absolute: what is allowed on its own, for expected values near 0.
     pub atol: f64,
 }
 

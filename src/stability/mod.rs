@@ -23,7 +23,7 @@ pub use light::{grazing_light, grazing_terms, highlight_half_width, large_expone
 /// One measured table.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
-    /// A heading.
+    /// The table's heading in STABILITY.md.
     pub title: String,
     /// What was measured and what to read in it.
     pub notes: String,

@@ -85,7 +85,7 @@ pub struct ChromaticityCase {
     /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
     #[serde(default)]
     pub tolerance: Tolerance,
-    /// The colour.
+    /// The colour: its tristimulus values (X, Y, Z), or its chromaticity and luminance (x, y, Y).
     pub colour: Tristimulus,
     /// (x, y, Y) for an `Xyz` input, (X, Y, Z) for an `Xyy` one.
     pub expect: Expect<[f64; 3]>,
@@ -177,7 +177,7 @@ pub struct DominantCase {
     /// The white point (default C).
     #[serde(default)]
     pub white: White,
-    /// The answer.
+    /// The dominant (or complementary) wavelength in nm and the excitation purity.
     pub expect: Expect<DominantOutput>,
 }
 
@@ -320,9 +320,9 @@ pub struct MixCase {
     /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
     #[serde(default)]
     pub tolerance: Tolerance,
-    /// Colour A.
+    /// Colour A's chromaticity (x, y), one end of the mixing line.
     pub a: DVec2,
-    /// Colour B.
+    /// Colour B's chromaticity (x, y), the other end.
     pub b: DVec2,
     /// The mixture, on the segment from A to B.
     pub point: DVec2,
@@ -372,7 +372,7 @@ pub struct RgbSystemCase {
     /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
     #[serde(default)]
     pub tolerance: Tolerance,
-    /// The system.
+    /// The RGB system: NTSC's primaries with Illuminant C, or CIE RGB's with white E.
     pub system: System,
     /// XYZ colours to take into RGB.
     #[serde(default)]

@@ -127,7 +127,7 @@ pub struct NameCase {
     pub model: Model,
     /// The colour, in the model's letter order.
     pub values: [f64; 3],
-    /// Its name.
+    /// The notes' word for it (black, white, grey, pure hue, tint, shade or tone).
     pub expect: Expect<ColourName>,
 }
 

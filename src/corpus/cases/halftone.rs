@@ -48,7 +48,7 @@ pub struct HalftoneCase {
     /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
     #[serde(default)]
     pub tolerance: Tolerance,
-    /// The method.
+    /// How grey is made of on and off pixels: the notes' patterns, ordered dither or error diffusion.
     pub method: BilevelMethod,
     /// The layout of the patterns (ignored by dither and error diffusion).
     #[serde(default)]

@@ -65,7 +65,7 @@ pub struct PeriodCase {
     /// The float tolerance (`Tolerance`: rtol 1e-9 and atol 1e-15 unless given).
     #[serde(default)]
     pub tolerance: Tolerance,
-    /// The motion.
+    /// The physical motion: mass, start, forces, integrator and time step.
     pub motion: Physical,
     /// The rest pivot (the start when `motion.position` is not given; default the origin).
     #[serde(default)]
