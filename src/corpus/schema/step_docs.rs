@@ -61,7 +61,7 @@ fn docs() -> &'static Docs {
 
 /// Reads the enums of one file: a `///` line adds to the doc of what follows; a line at four
 /// spaces names a variant (`Name {`, `Name,` or, in `Step`, `Family(Type),`), one at eight a
-/// field (`name: Type,`); attributes are passed over.
+/// field (`name: Type,`); attributes and plain comments are passed over.
 fn parse(file: &str, docs: &mut Docs) {
     let mut ty: Option<&str> = None;
     let mut variant: Option<(String, StepDoc)> = None;
@@ -73,7 +73,7 @@ fn parse(file: &str, docs: &mut Docs) {
             doc.push(d.trim());
             continue;
         }
-        if text.starts_with("#[") {
+        if text.starts_with("#[") || text.starts_with("//") {
             continue;
         }
         if let Some(name) = text.strip_prefix("pub enum ").and_then(|r| r.strip_suffix(" {")) {
