@@ -35,7 +35,7 @@ pub mod scene;
 pub mod shade;
 pub mod stability;
 pub mod trace;
-pub mod value;
+pub(crate) mod value;
 
 pub use colour::{Model, convert};
 pub use hidden::painter::painter;
