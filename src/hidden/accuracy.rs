@@ -23,12 +23,13 @@
 //! say what most of the pixel shows); a grid of cubes that never overlap (every method would
 //! agree, and back-face removal alone would look as good as the depth buffer).
 
-use glam::{DQuat, DVec3};
+use glam::{DQuat, DVec2, DVec3};
 
 use crate::geom::{centroid, newell_normal};
 use crate::hidden::auto::{self, Analysis};
 use crate::hidden::zbuffer::{self, BACKGROUND, Frame, OwnColour, Stats};
 use crate::random::Lcg;
+use crate::raster::DepthPlane;
 use crate::scene::{DepthConvention, Scene, SceneError, SceneSpec};
 use crate::trace::{AutoMethod, AutoReason, NoTrace};
 
@@ -166,6 +167,51 @@ pub fn agreement(ids: &[u32], reference: &[u32]) -> f64 {
     ids.iter().zip(reference).filter(|(a, b)| a == b).count() as f64 / reference.len() as f64
 }
 
+/// How far a pixel centre may lie from the line where two polygons' planes meet for the
+/// two to tie there: one step of the 1/256-pixel grid that coverage is decided on. Coverage is
+/// exact on the snapped vertices, depth is the unsnapped plane's, so within a step of where
+/// two planes cross, snapping can put the centre on either side of the crossing. At a
+/// silhouette edge, a front face and the back face behind it then both cover a centre where
+/// the back face's plane is the nearer one: the z-buffer shows the back face there, the
+/// painter's (which orders whole polygons, and rightly puts the front face last) the front.
+pub const GRID_STEP: f64 = 1.0 / 256.0;
+
+/// Whether polygons `a` and `b` tie at the point (x, y) of the screen: their planes cross
+/// within [`GRID_STEP`] of it. Their depth difference is linear in x and y, so that is
+/// |z_a − z_b| ≤ GRID_STEP · |∇z_a − ∇z_b|. False if either is edge-on (it has no depth).
+pub fn grid_tie(scene: &Scene, a: usize, b: usize, x: f64, y: f64) -> bool {
+    let plane = |i: usize| scene.polygons.get(i).and_then(|p| DepthPlane::from_vertices(&p.vertices));
+    let (Some(pa), Some(pb)) = (plane(a), plane(b)) else { return false };
+    let gradient = DVec2::new(pa.dz_dx - pb.dz_dx, pa.dz_dy - pb.dz_dy).length();
+    (pa.at(x, y) - pb.at(x, y)).abs() <= GRID_STEP * gradient
+}
+
+/// The pixels where a method's `ids` differ from the z-buffer's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Differences {
+    /// Where both show a polygon and the two tie ([`grid_tie`]): either may show.
+    pub ties: usize,
+    /// Every other difference: a wrong picture.
+    pub wrong: usize,
+}
+
+/// How `ids` differ from `zbuffer`, the z-buffer's ids of the same scene.
+pub fn differences(scene: &Scene, ids: &[u32], zbuffer: &[u32]) -> Differences {
+    let w = scene.viewport.width as usize;
+    let mut d = Differences::default();
+    for (at, (&got, &want)) in ids.iter().zip(zbuffer).enumerate() {
+        if got == want {
+            continue;
+        }
+        let (x, y) = ((at % w) as f64 + 0.5, (at / w) as f64 + 0.5);
+        let tie =
+            got != BACKGROUND && want != BACKGROUND && grid_tie(scene, got as usize, want as usize, x, y);
+        if tie { d.ties += 1 } else { d.wrong += 1 }
+    }
+    d.wrong += ids.len().abs_diff(zbuffer.len());
+    d
+}
+
 /// An id buffer of `Option<usize>` (the painter's and Warnock's) as the z-buffer's `u32`s.
 pub fn ids_u32(ids: &[Option<usize>]) -> Vec<u32> {
     ids.iter().map(|i| i.map_or(BACKGROUND, |i| i as u32)).collect()
@@ -210,6 +256,47 @@ mod tests {
         assert_eq!(majority(&mut [BACKGROUND, BACKGROUND, 7, 7]), 7);
         assert_eq!(majority(&mut [BACKGROUND, BACKGROUND, BACKGROUND, 7]), BACKGROUND);
         assert_eq!(majority(&mut []), BACKGROUND);
+    }
+
+    #[test]
+    fn the_painter_differs_from_the_z_buffer_only_by_ties_at_a_silhouette_edge() {
+        // Triangles 79 and 80 of the chart's 32-cube scene: two faces of one cube that share an
+        // edge, one facing the viewer and one facing away, so both cover the pixels beside the
+        // edge. By hand from their vertices: the centre (44.5, 116.5) lies about 0.0005 px from
+        // the shared edge (36.090, 75.210)–(45.108, 119.487), on the side where the back face's
+        // plane is nearer (100.5487 against 100.5501); the back face is nearly edge-on, so its
+        // depth changes by several units a pixel. Test (d) finds the back face behind the front
+        // face's plane, so the painter paints the front face last; the z-buffer keeps the back
+        // face there. The difference is a tie on the 1/256-pixel grid, not a wrong picture.
+        let mut scene = CubeScene { cubes: 32, size: 256, seed: 42 }.scene().unwrap();
+        scene.polygons = vec![scene.polygons[79].clone(), scene.polygons[80].clone()];
+        let z = crate::render::ids(&scene, crate::render::Method::ZBuffer);
+        let request =
+            crate::render::Request::new(crate::render::Method::Painter(Default::default())).ids_only();
+        let painter = crate::render::render(&scene, &request, &mut NoTrace).ids.unwrap();
+        let at = 116 * 256 + 44;
+        assert_eq!((z[at], painter[at]), (0, 1));
+        assert!(grid_tie(&scene, 0, 1, 44.5, 116.5));
+        assert_eq!(differences(&scene, &painter, &z), Differences { ties: 1, wrong: 0 });
+        // The same pair's order at a centre well away from the shared edge is no tie.
+        assert!(!grid_tie(&scene, 0, 1, 30.5, 100.5));
+    }
+
+    #[test]
+    fn a_difference_away_from_where_two_planes_meet_is_wrong() {
+        // Two parallel squares at depths 1 and 5 (their planes never meet): a picture showing
+        // the far one where both cover is wrong at every such pixel.
+        let scene = Scene::from_ron(
+            "(viewport: (width: 4, height: 4), polygons: [(id: \"A\", vertices: [(0,0,1),(4,0,1),(4,4,1),(0,4,1)]), \
+             (id: \"B\", vertices: [(0,0,5),(4,0,5),(4,4,5),(0,4,5)])])",
+            std::path::Path::new("two-squares.ron"),
+        )
+        .unwrap();
+        let z = vec![0; 16];
+        let mut far = z.clone();
+        far[5] = 1;
+        far[6] = BACKGROUND;
+        assert_eq!(differences(&scene, &far, &z), Differences { ties: 0, wrong: 2 });
     }
 
     #[test]

@@ -3,8 +3,7 @@
 
 use super::common::*;
 
-const HIDDEN: &str =
-    "method,cubes,polygons,ms_per_frame,agreement_with_reference,agreement_with_zbuffer,splits";
+const HIDDEN: &str = "method,cubes,polygons,ms_per_frame,agreement_with_reference,agreement_with_zbuffer,ties_with_zbuffer,wrong_pixels,splits";
 
 const CHARTS: [(&str, &str); 7] = [
     ("shading", "method,triangles,rmse,max_error,pixels,ms_per_frame,pareto"),

@@ -4,9 +4,10 @@
 //! reference that trusts none of them: at each pixel centre, the nearest polygon covering it
 //! (the rasteriser's coverage, the plane's depth), the first listed at equal depth.
 //!
-//! The one permitted difference is a tie up to rounding: where the centre's point on the
-//! polygon shown lies within the painter's side tolerance of the other polygon's plane (the
-//! two meet there), either may show. The painter may also refuse, at its split bound or with a
+//! The one permitted difference is a tie: where the centre's point on the polygon shown lies
+//! within the painter's side tolerance of the other polygon's plane (the two meet there), or
+//! the two planes cross within one 1/256-pixel grid step of the centre (a silhouette edge,
+//! where coverage on snapped vertices puts the centre in both faces), either may show. The painter may also refuse, at its split bound or with a
 //! pair of pieces it could not order (the command line then exits 2); a refusal is counted, not
 //! a failure.
 //!
@@ -114,7 +115,17 @@ fn check(spec: &SceneSpec, refusals: &Cell<u64>) -> Result<(), TestCaseError> {
             }
             _ => false,
         };
-        depths[at][g].is_some() && depths[at][r].is_some() && (near(g, r) || near(r, g))
+        // Or the two planes cross within one 1/256-pixel grid step of the centre (their depth
+        // difference is linear: |Δz| <= step·|∇Δz|), where coverage on snapped vertices can
+        // put the centre in both faces of a silhouette edge.
+        let crossing = match (depths[at][g], depths[at][r], planes[g], planes[r]) {
+            (Some(zg), Some(zr), Some(pg), Some(pr)) if pg.normal.z != 0.0 && pr.normal.z != 0.0 => {
+                let slope = |p: Plane| DVec3::new(-p.normal.x / p.normal.z, -p.normal.y / p.normal.z, 0.0);
+                (zg - zr).abs() <= (slope(pg) - slope(pr)).length() / 256.0
+            }
+            _ => false,
+        };
+        depths[at][g].is_some() && depths[at][r].is_some() && (near(g, r) || near(r, g) || crossing)
     };
     let compare = |method: &str, got: &[Option<usize>]| -> Result<(), TestCaseError> {
         for (at, (g, r)) in got.iter().zip(&want).enumerate() {

@@ -194,6 +194,38 @@ fn legend_at(c: &mut Canvas, chart: &Chart, entries: &[Entry], fx: f32, fy: f32)
     legend::draw(c, entries, x, y, size);
 }
 
+/// The legend at the corner or edge of the plot area where it hides the least of `lines`
+/// (each a polyline in data coordinates, sampled every few pixels), the top right first.
+fn legend_clear(c: &mut Canvas, chart: &Chart, entries: &[Entry], lines: &[Vec<(f64, f64)>]) {
+    let size = LABEL * 0.9;
+    let (w, h) = legend::measure(entries, size);
+    let mut samples = Vec::new();
+    for line in lines {
+        let pts: Vec<(f32, f32)> = line.iter().filter_map(|&(x, y)| chart.map(x, y)).collect();
+        samples.extend(pts.first().copied());
+        for pair in pts.windows(2) {
+            let ((x0, y0), (x1, y1)) = (pair[0], pair[1]);
+            let n = ((x1 - x0).hypot(y1 - y0) / 4.0).ceil().max(1.0) as usize;
+            samples.extend((1..=n).map(|k| {
+                let t = k as f32 / n as f32;
+                (x0 + t * (x1 - x0), y0 + t * (y1 - y0))
+            }));
+        }
+    }
+    let places =
+        [(1.0, 0.0), (0.0, 0.0), (1.0, 1.0), (0.0, 1.0), (0.5, 0.0), (1.0, 0.5), (0.5, 1.0), (0.0, 0.5)];
+    let hidden = |&(fx, fy): &(f32, f32)| {
+        let x = chart.left + 16.0 + fx * (chart.width - w - 32.0);
+        let y = chart.top + 16.0 + fy * (chart.height - h - 32.0);
+        samples
+            .iter()
+            .filter(|&&(px, py)| px >= x - 8.0 && px <= x + w + 8.0 && py >= y - 8.0 && py <= y + h + 8.0)
+            .count()
+    };
+    let best = places.iter().min_by_key(|p| hidden(p)).copied().unwrap_or((1.0, 0.0));
+    legend_at(c, chart, entries, best.0, best.1);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Shading
 

@@ -4,32 +4,31 @@
 
 use anyhow::Result;
 use chiaro::hidden::accuracy::{
-    CubeScene, agreement, back_faces_alone, back_faces_alone_fast, reference_ids,
+    CubeScene, Differences, agreement, back_faces_alone, back_faces_alone_fast, differences, reference_ids,
 };
 use chiaro::render::{self, Path, Report, Request};
 use chiaro::trace::NoTrace;
 
-use super::{area, canvas, decades, legend_at, median_secs_within, point_label};
+use super::{area, canvas, decades, legend_at, legend_clear, median_secs_within, point_label};
 use crate::draw::Canvas;
 use crate::draw::frame::SMALL;
 use crate::draw::legend::{Entry, Swatch};
 use crate::draw::palette::{INK, series};
-use crate::draw::text::{Align, Style};
+use crate::draw::text::{self, Align, Style};
 
 /// The CSV header of both hidden-surface charts.
-pub const HEADER: &str =
-    "method,cubes,polygons,ms_per_frame,agreement_with_reference,agreement_with_zbuffer,splits";
+pub const HEADER: &str = "method,cubes,polygons,ms_per_frame,agreement_with_reference,agreement_with_zbuffer,ties_with_zbuffer,wrong_pixels,splits";
 
 /// The viewport's side.
 const SIZE: u32 = 256;
 /// The methods, as the CSV names them, with their legend labels.
 const METHODS: [(&str, &str); 6] = [
-    ("backfaces", "back faces alone (reference path)"),
-    ("zbuffer", "z-buffer (reference path)"),
-    ("zbuffer-fast", "z-buffer (fast path)"),
+    ("backfaces", "back faces alone (traced implementation)"),
+    ("zbuffer", "z-buffer (traced implementation)"),
+    ("zbuffer-fast", "z-buffer (fast implementation)"),
     ("painter", "painter's depth sort"),
     ("warnock", "Warnock's subdivision"),
-    ("backfaces-fast", "back faces alone (fast path)"),
+    ("backfaces-fast", "back faces alone (fast implementation)"),
 ];
 
 /// One method on one scene.
@@ -40,6 +39,8 @@ pub struct Point {
     ms: f64,
     agreement: f64,
     with_zbuffer: f64,
+    /// The pixels where it differs from the z-buffer: ties on the grid, and the rest.
+    against_zbuffer: Differences,
     splits: usize,
 }
 
@@ -93,6 +94,7 @@ pub fn measure(repeat: usize, largest: usize, threads: usize) -> Result<Vec<Poin
                 ms: secs * 1e3,
                 agreement: agreement(&ids, &reference),
                 with_zbuffer: agreement(&ids, &z),
+                against_zbuffer: differences(&scene, &ids, &z),
                 splits: if *name == "painter" { splits } else { 0 },
             });
         }
@@ -105,8 +107,16 @@ pub fn csv(points: &[Point]) -> String {
     let mut csv = format!("{HEADER}\n");
     for p in points {
         csv.push_str(&format!(
-            "{},{},{},{:e},{},{},{}\n",
-            METHODS[p.method].0, p.cubes, p.polygons, p.ms, p.agreement, p.with_zbuffer, p.splits
+            "{},{},{},{:e},{},{},{},{},{}\n",
+            METHODS[p.method].0,
+            p.cubes,
+            p.polygons,
+            p.ms,
+            p.agreement,
+            p.with_zbuffer,
+            p.against_zbuffer.ties,
+            p.against_zbuffer.wrong,
+            p.splits
         ));
     }
     csv
@@ -156,14 +166,15 @@ pub fn accuracy_chart(points: &[Point], repeat: usize) -> Canvas {
         ),
     );
     let wrong = |p: &Point| (1.0 - p.agreement).max(1e-5);
-    // A decade below the data, for the legend.
+    // Two decades below the data, for the legend.
     let mut y = decades(
         points.iter().map(wrong),
         "pixels that differ from the 4×4 reference (fraction = 1 − correctness, log)",
     );
-    y.min /= 10.0;
+    y.min /= 100.0;
     let chart = area(decades(points.iter().map(|p| p.ms), "time per frame (ms, log)"), y);
     chart.axes(&mut c);
+    let mut lines = Vec::new();
     let mut entries = Vec::new();
     for (k, (_, label)) in METHODS.iter().enumerate() {
         let mine: Vec<&Point> = points.iter().filter(|p| p.method == k).collect();
@@ -179,22 +190,45 @@ pub fn accuracy_chart(points: &[Point], repeat: usize) -> Canvas {
             if dash.is_some() { Swatch::Dashed } else { Swatch::Line },
             *label,
         ));
+        lines.push(pts);
     }
-    legend_at(&mut c, &chart, &entries, 1.0, 1.0);
-    // What the lines show, measured: whether the exact methods (every one but back faces
-    // alone) agree with the z-buffer at every pixel of every scene.
-    let exact: Vec<&Point> = points.iter().filter(|p| (1..=4).contains(&p.method)).collect();
-    let note = if !exact.is_empty() && exact.iter().all(|p| p.with_zbuffer == 1.0) {
-        "The z-buffer, the painter's and Warnock's give the same polygon at every pixel of every scene: \
-         they differ from the 4×4 reference only by aliasing, at pixels that edges cross."
-            .to_string()
-    } else {
-        let worst = exact.iter().map(|p| 1.0 - p.with_zbuffer).fold(0.0, f64::max);
-        format!(
-            "The exact methods disagree with the z-buffer on up to {:.2}% of the pixels of a scene.",
-            worst * 100.0
-        )
-    };
-    c.text(&note, 800.0, 952.0, Align::Centre, Style::new(SMALL * 0.8, INK));
+    legend_clear(&mut c, &chart, &entries, &lines);
+    for (k, line) in exact_note(points).iter().enumerate() {
+        let style = text::fitted(line, Style::new(SMALL * 0.8, INK), 1560.0);
+        c.text(line, 800.0, 925.0 + 26.0 * k as f32, Align::Centre, style);
+    }
     c
+}
+
+/// What the lines show, measured: whether the exact methods (every one but back faces alone)
+/// give the z-buffer's polygon at every pixel of every scene, but for ties on the grid.
+fn exact_note(points: &[Point]) -> Vec<String> {
+    let exact: Vec<&Point> = points.iter().filter(|p| (1..=4).contains(&p.method)).collect();
+    let wrong: usize = exact.iter().map(|p| p.against_zbuffer.wrong).sum();
+    let ties =
+        |k: usize| -> usize { exact.iter().filter(|p| p.method == k).map(|p| p.against_zbuffer.ties).sum() };
+    if wrong > 0 {
+        let worst = exact.iter().max_by_key(|p| p.against_zbuffer.wrong).expect("a point");
+        return vec![format!(
+            "WRONG: {} shows another polygon than the z-buffer at {} pixels of the {}-cube scene, not at a tie.",
+            METHODS[worst.method].1, worst.against_zbuffer.wrong, worst.cubes
+        )];
+    }
+    let tied: Vec<String> =
+        (1..=4).filter(|&k| ties(k) > 0).map(|k| format!("{} at {} pixels", METHODS[k].1, ties(k))).collect();
+    let same =
+        "The exact methods give the z-buffer's polygon at every pixel of every scene, and differ from \
+                the 4×4 reference only by aliasing, where edges cross a pixel"
+            .to_string();
+    if tied.is_empty() {
+        vec![format!("{same}.")]
+    } else {
+        vec![
+            format!("{same},"),
+            format!(
+                "but at ties ({}): centres within 1/256 px of where two faces' planes meet, either face may show.",
+                tied.join(", ")
+            ),
+        ]
+    }
 }
