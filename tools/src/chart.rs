@@ -33,6 +33,7 @@ use crate::draw::chart::{Axis, Chart};
 use crate::draw::frame::{self, LABEL, SMALL, TOP};
 use crate::draw::legend::{self, Entry, Swatch};
 use crate::draw::palette::{MUTED, Rgb, series};
+use crate::draw::place::Bounds;
 use crate::draw::text::{Align, Style};
 use crate::output::{Format, Pending, Plan, Target, Written};
 
@@ -177,11 +178,12 @@ fn area(x: Axis, y: Axis) -> Chart {
     Chart { left: 190.0, top: TOP + 70.0, width: 1330.0, height: 610.0, x, y }
 }
 
-/// A small label beside a point: above it, or below it with `below` (neighbours apart).
-fn point_label(c: &mut Canvas, chart: &Chart, (x, y): (f64, f64), text: &str, colour: Rgb, below: bool) {
-    if let Some((px, py)) = chart.map(x, y) {
-        let dy = if below { 30.0 } else { -10.0 };
-        c.text(text, px + 10.0, py + dy, Align::Left, Style::new(SMALL * 0.8, colour));
+/// A small label beside a point.
+fn point_label(c: &mut Canvas, chart: &Chart, (x, y): (f64, f64), text: &str, colour: Rgb) {
+    if let Some(at) = chart.map(x, y) {
+        // Beside the point, inside the plot area and clear of the labels before it.
+        let area = Bounds::new(chart.left, chart.top, chart.left + chart.width, chart.top + chart.height);
+        c.label_near(text, at, Style::new(SMALL * 0.8, colour), &area);
     }
 }
 
@@ -301,9 +303,9 @@ fn shading(repeat: usize) -> (Canvas, String) {
         chart.line(&mut c, &pts, series(k), 3.5, None);
         chart.markers(&mut c, &pts, series(k), 7.0);
         for p in points.iter().filter(|p| p.method == *name && (p.triangles == 8 || p.triangles == 1024)) {
-            point_label(&mut c, &chart, (p.ms, p.rmse), &p.triangles.to_string(), series(k), false);
+            point_label(&mut c, &chart, (p.ms, p.rmse), &p.triangles.to_string(), series(k));
         }
-        entries.push(Entry::new(series(k), Swatch::Line, *name));
+        entries.push(Entry::new(series(k), Swatch::Line, ["flat", "Gouraud", "Phong"][k]));
     }
     entries.push(Entry::new(MUTED, Swatch::Dashed, "Pareto front"));
     chart.legend(&mut c, &entries);
@@ -363,12 +365,18 @@ fn halftone(repeat: usize) -> (Canvas, String) {
     );
     chart.axes(&mut c);
     let mut entries = Vec::new();
+    let mut dots = Vec::new();
     for (k, (name, speed, err)) in means.iter().enumerate() {
+        let label = chiaro::shade::BilevelMethod::ALL
+            .iter()
+            .find(|m| m.name() == *name)
+            .map_or(*name, |m| crate::figs::halftone::ramp::method_label(*m));
         chart.markers(&mut c, &[(*speed, *err)], series(k), 11.0);
-        point_label(&mut c, &chart, (*speed, *err), name, series(k), k % 2 == 1);
-        entries.push(Entry::new(series(k), Swatch::Dot, *name));
+        point_label(&mut c, &chart, (*speed, *err), label, series(k));
+        entries.push(Entry::new(series(k), Swatch::Dot, label));
+        dots.push(vec![(*speed, *err)]);
     }
-    legend_at(&mut c, &chart, &entries, 0.0, 0.0);
+    legend_clear(&mut c, &chart, &entries, &dots);
     (c, csv)
 }
 
@@ -397,19 +405,21 @@ fn motion() -> (Canvas, String) {
     );
     chart.axes(&mut c);
     let mut entries = Vec::new();
+    let mut lines = Vec::new();
     for (k, s) in table.iter().enumerate() {
         let pts: Vec<(f64, f64)> = s.points.iter().map(|p| (p.h, p.error.max(floor))).collect();
         let dash = (s.integrator == chiaro::motion::physical::Integrator::Rk4).then_some(12.0);
         chart.line(&mut c, &pts, series(k), 3.5, dash);
         chart.markers(&mut c, &pts, series(k), 7.0);
-        let order = s.order.map_or("no fit".to_string(), |o| format!("order {o:.2}"));
+        let order = s.order.map_or("exact to round-off".to_string(), |o| format!("order {o:.2}"));
         let swatch = if dash.is_some() { Swatch::Dashed } else { Swatch::Line };
-        entries.push(Entry::new(
-            series(k),
-            swatch,
-            format!("{} {}: {order}", s.problem, s.integrator.name()),
-        ));
+        let integrator = match s.integrator {
+            chiaro::motion::physical::Integrator::SemiImplicitEuler => "semi-implicit Euler",
+            chiaro::motion::physical::Integrator::Rk4 => "Runge–Kutta 4",
+        };
+        entries.push(Entry::new(series(k), swatch, format!("{}, {integrator}: {order}", s.problem)));
+        lines.push(pts);
     }
-    legend_at(&mut c, &chart, &entries, 1.0, 0.72);
+    legend_clear(&mut c, &chart, &entries, &lines);
     (c, csv)
 }

@@ -183,7 +183,7 @@ pub fn accuracy_chart(points: &[Point], repeat: usize) -> Canvas {
         chart.line(&mut c, &pts, series(k), 3.5, dash);
         chart.markers(&mut c, &pts, series(k), 7.0);
         if let Some(p) = mine.last() {
-            point_label(&mut c, &chart, (p.ms, wrong(p)), &p.cubes.to_string(), series(k), k % 2 == 1);
+            point_label(&mut c, &chart, (p.ms, wrong(p)), &p.cubes.to_string(), series(k));
         }
         entries.push(Entry::new(
             series(k),
