@@ -3,7 +3,7 @@
 //! slivers and many vertices, on small viewports and both depth conventions.
 //!
 //! Coordinates are on the quarter-pixel grid where a shape allows it (exact in binary, so
-//! ties are ties); tilted planes and near-planar vertices are not, on purpose.
+//! ties are ties); tilted planes, near-planar vertices and rotated cubes are not, on purpose.
 
 use chiaro::scene::{DepthConvention, PLANARITY_TOLERANCE, SceneSpec};
 use glam::DVec3;
@@ -93,12 +93,14 @@ fn polygon(w: i32, h: i32) -> impl Strategy<Value = Vec<DVec3>> {
 pub fn spec(w: u32, h: u32, depth: DepthConvention, polygons: Vec<Vec<DVec3>>) -> SceneSpec {
     let mut spec = SceneSpec::from_polygons(w, h, depth, polygons);
     for (i, p) in spec.polygons.iter_mut().enumerate() {
-        p.id = char::from(b'A' + (i % 26) as u8).to_string();
+        let letter = char::from(b'A' + (i % 26) as u8);
+        p.id = if i < 26 { letter.to_string() } else { format!("{letter}{}", i / 26) };
     }
     spec
 }
 
-/// A hostile scene: up to six polygons of any kind, or a pinwheel with extra polygons.
+/// A hostile scene: up to six polygons of any kind, a pinwheel with extra polygons, or a few
+/// rotated cubes.
 pub fn scene() -> impl Strategy<Value = SceneSpec> {
     let depth = prop_oneof![3 => Just(DepthConvention::NearIsSmall), 1 => Just(DepthConvention::NearIsLarge)];
     let random = (4u32..=20, 4u32..=20, depth.clone())
@@ -112,7 +114,15 @@ pub fn scene() -> impl Strategy<Value = SceneSpec> {
             spec(6, 6, d, ps)
         },
     );
-    prop_oneof![4 => random, 1 => cyclic]
+    // Off the grid: one to four randomly rotated cubes of 12 triangles, every coordinate an
+    // arbitrary double, as the chart's scenes: silhouette edges (a front face and the back
+    // face behind it share an edge) and solids that pass through each other.
+    let solids = (6u32..=24, 1usize..=4, any::<u64>()).prop_map(|(size, cubes, seed)| {
+        let cube = chiaro::hidden::accuracy::CubeScene { cubes, size, seed }.spec(1);
+        let polygons = cube.polygons.into_iter().map(|p| p.vertices).collect();
+        spec(size, size, DepthConvention::NearIsSmall, polygons)
+    });
+    prop_oneof![4 => random, 1 => cyclic, 1 => solids]
 }
 
 /// A scene as the scene format writes it: only the fields these scenes use, every number
