@@ -42,7 +42,7 @@
 //! the run-time choice of a compiled copy (the only `unsafe` of the crate) and the tile loop;
 //! `tile.rs` a tile's buffers and its block-skipping spans; `edge_functions.rs` the small
 //! triangles; `lanes.rs` the vector depth test. The triangles' integer edge walk is
-//! [`crate::raster::triangle`], beside the general [`Outline`] and tested against it.
+//! `raster/triangle.rs`, beside the general [`Outline`] and tested against it.
 
 mod dispatch;
 mod edge_functions;
