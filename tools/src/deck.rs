@@ -10,6 +10,7 @@
 
 use std::fmt::Write as _;
 
+use crate::draw::frame;
 use crate::view::escape;
 
 /// One figure on the page.
@@ -76,6 +77,17 @@ pub const NOTES: &[Chapter] = &[
     ),
     ("Motion specification", &[("Geometric, kinematic, physical and procedural motion", &["motion-"])]),
 ];
+
+/// Where a figure comes from, as its caption ends: "Notes: <section>" for a built-in figure's
+/// section or a case's source in the notes (without its "notes, " and its "; hand calculation
+/// in the comment": the arithmetic is the case file's), "Source: …" for any other source.
+fn attribution(section: &str) -> String {
+    match section.strip_prefix("notes, ").or_else(|| section.strip_prefix("Notes, ")) {
+        Some(rest) => frame::attribution(&frame::section(&format!("notes, {rest}"))),
+        None if section.starts_with("Source: ") => section.to_string(),
+        None => format!("Notes: {section}"),
+    }
+}
 
 /// The chapter and section of a figure file: the longest matching start.
 pub fn place(file: &str) -> Option<(usize, usize)> {
@@ -179,11 +191,7 @@ pub fn page(figures: &[Entry]) -> String {
             h.push_str("<div class=\"figures\">\n");
         }
         last = Some((c, s));
-        let notes = f
-            .section
-            .strip_prefix("notes, ")
-            .or_else(|| f.section.strip_prefix("Notes, "))
-            .unwrap_or(&f.section);
+        let notes = attribution(&f.section);
         let steps = match &f.steps {
             Some(p) => format!(" <a class=\"steps\" href=\"{}\">Step through ▶</a>", escape(p)),
             None => String::new(),
@@ -191,7 +199,7 @@ pub fn page(figures: &[Entry]) -> String {
         let _ = write!(
             h,
             "<figure id=\"{id}\">\n<a href=\"{file}\"><img src=\"{file}\" alt=\"{title}\" width=\"1600\" height=\"1000\"></a>\n\
-             <figcaption><strong>{title}.</strong> {caption} <span class=\"notes\">(Notes: {notes}.)</span>{steps}</figcaption>\n</figure>\n",
+             <figcaption><strong>{title}.</strong> {caption} <span class=\"notes\">({notes}.)</span>{steps}</figcaption>\n</figure>\n",
             id = escape(f.file.trim_end_matches(".png")),
             file = escape(&f.file),
             title = escape(&f.title),
@@ -249,5 +257,15 @@ mod tests {
         assert!(html.contains("<a class=\"steps\" href=\"a.html\">"));
         assert!(html.contains("<meta name=\"viewport\""));
         assert!(!html.contains("max-width:1000px"));
+    }
+
+    #[test]
+    fn a_caption_names_the_notes_section_without_where_its_arithmetic_is() {
+        assert_eq!(
+            attribution("notes, Phong Shading; hand calculation in the comment"),
+            "Notes: Phong Shading"
+        );
+        assert_eq!(attribution("Properties of Light"), "Notes: Properties of Light");
+        assert_eq!(attribution("Source: my own arithmetic"), "Source: my own arithmetic");
     }
 }

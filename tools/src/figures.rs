@@ -165,9 +165,7 @@ pub fn write_cases(cases: &Path, dir: &Path) -> Result<()> {
     let mut written = Vec::new();
     for (file, title, source, canvas) in drawn {
         files.push(plan.file("-o", &dir.join(&file), Format::PNG)?.bytes(&canvas.png()?)?);
-        let section = crate::draw::frame::section(&source);
-        let section = section.strip_prefix("Source: ").unwrap_or(&section).to_string();
-        written.push(Written { file, title, section, caption: source });
+        written.push(Written { file, title, section: source.clone(), caption: source });
     }
     let index = dir.join("index.html");
     files.push(plan.file("-o", &index, Format::HTML)?.bytes(index_html(&written, &[]).as_bytes())?);

@@ -218,6 +218,11 @@ fn the_deck_loads_every_figure_in_the_notes_order_at_projector_and_phone_widths(
                 .unwrap();
         let notes: Vec<&String> = h3.iter().filter(|h| SECTIONS.contains(&h.as_str())).collect();
         assert_eq!(notes, SECTIONS, "every section of the notes, in their order: {h3:?}");
+        // Captions for the audience: no file paths, no pointers into the case files.
+        let text = b.eval("document.body.innerText").as_str().unwrap_or_default().to_string();
+        for inside in ["hand calculation in the comment", ".ron", ".md", "DESIGN"] {
+            assert!(!text.contains(inside), "the deck's text says {inside:?}");
+        }
         let dead = b.eval("[...document.querySelectorAll('nav a')].filter(a => !document.getElementById(a.hash.slice(1))).length");
         assert_eq!(dead, json!(0), "every contents link has its heading");
         let titles: Vec<String> = serde_json::from_value(
