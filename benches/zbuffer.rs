@@ -24,7 +24,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use chiaro::hidden::zbuffer::{Frame, Options, OwnColour, Rgba8, fast, initial_depth, render};
+use chiaro::hidden::zbuffer::{Frame, Options, OwnColour, Rgba8, Stats, fast, initial_depth, render};
 use chiaro::raster::{DepthPlane, Outline, for_each_span};
 use chiaro::render::{self, Method, Outputs, Request};
 use chiaro::scene::Scene;
@@ -61,10 +61,10 @@ fn terrain(n_points: usize, seed: u64) -> Vec<[DVec3; 3]> {
 
 /// `hidden::zbuffer::render` of `src/hidden/zbuffer.rs` copied without the tracer (and
 /// without culling, which these scenes do not ask for).
-fn render_untraced(scene: &Scene) -> Frame {
+fn render_untraced(scene: &Scene) -> Frame<DVec3, Stats> {
     let (width, height) = (scene.viewport.width, scene.viewport.height);
     let init = initial_depth(scene.depth);
-    let mut frame = Frame::new(width, height, scene.background, init);
+    let mut frame: Frame<DVec3, Stats> = Frame::new(width, height, scene.background, init);
     for (index, polygon) in scene.polygons.iter().enumerate() {
         let Some(plane) = DepthPlane::from_vertices(&polygon.vertices) else { continue };
         let outline = Outline::new(&polygon.vertices);
@@ -75,9 +75,9 @@ fn render_untraced(scene: &Scene) -> Frame {
             for (x, z) in plane.incremental(span) {
                 let at = row + x as usize;
                 let stored = frame.depth[at];
-                frame.stats.depth_tests += 1;
+                frame.report.depth_tests += 1;
                 if z < stored {
-                    frame.stats.pixels_written += 1;
+                    frame.report.replacements += 1;
                     frame.depth[at] = z;
                     frame.ids[at] = index as u32;
                     frame.colour[at] = polygon.colours[0];
@@ -107,18 +107,18 @@ fn bench_scene(c: &mut Criterion, name: &str, tris: &[[DVec3; 3]], reference: bo
     let prepared = fast::TiledScene::new(&scene, &options);
     let probe = prepared.render();
     eprintln!(
-        "{name}: {} triangles, {} pixels covered ({:.1} per triangle), {} written",
+        "{name}: {} triangles, {} pixels covered ({:.1} per triangle), {} replaced",
         tris.len(),
-        probe.stats.depth_tests,
-        probe.stats.depth_tests as f64 / tris.len() as f64,
-        probe.stats.pixels_written
+        probe.report.depth_tests,
+        probe.report.depth_tests as f64 / tris.len() as f64,
+        probe.report.replacements
     );
     let paths = tiny_skia_paths(tris);
     let mut g = c.benchmark_group(name);
     g.sample_size(10);
     g.throughput(Throughput::Elements(tris.len() as u64));
     let mut frame = prepared.render();
-    let mut frame8: Frame<Rgba8> = Frame::new(0, 0, [0; 4], 0.0);
+    let mut frame8: Frame<Rgba8, Stats> = Frame::new(0, 0, [0; 4], 0.0);
     // What `chiaro render --method zbuffer -o OUT.png` runs: the library's pipeline asked for
     // the RGBA8 image alone (preparation and the frame's buffers included), on 1 and 2 threads.
     let image =
@@ -226,7 +226,7 @@ fn zbuffer(c: &mut Criterion) {
     .expect("a valid scene");
     let prepared = fast::TiledScene::new(&tiny, &Options::default());
     let mut frame = prepared.render();
-    let mut frame8: Frame<Rgba8> = Frame::new(0, 0, [0; 4], 0.0);
+    let mut frame8: Frame<Rgba8, Stats> = Frame::new(0, 0, [0; 4], 0.0);
     c.bench_function("frame only, RGBA8", |b| {
         b.iter(|| {
             prepared.render_into(&mut frame8);

@@ -27,7 +27,8 @@ use glam::{DQuat, DVec3};
 
 use crate::geom::{centroid, newell_normal};
 use crate::hidden::auto::{self, Analysis};
-use crate::hidden::zbuffer::{self, BACKGROUND, Frame, OwnColour, Stats};
+use crate::hidden::frame::PolygonCounts;
+use crate::hidden::zbuffer::{self, BACKGROUND, Frame, OwnColour};
 use crate::random::Lcg;
 use crate::scene::{DepthConvention, Scene, SceneError, SceneSpec};
 use crate::trace::{AutoMethod, AutoReason, NoTrace};
@@ -166,11 +167,6 @@ pub fn agreement(ids: &[u32], reference: &[u32]) -> f64 {
     ids.iter().zip(reference).filter(|(a, b)| a == b).count() as f64 / reference.len() as f64
 }
 
-/// An id buffer of `Option<usize>` (the painter's and Warnock's) as the z-buffer's `u32`s.
-pub fn ids_u32(ids: &[Option<usize>]) -> Vec<u32> {
-    ids.iter().map(|i| i.map_or(BACKGROUND, |i| i as u32)).collect()
-}
-
 /// Back-face removal alone: the front faces painted in scene order, each pixel keeping the
 /// first face painted there, no depth at all. Exact for one convex solid (what
 /// `--method auto` checks before it takes this path); on other scenes it shows what depth
@@ -184,7 +180,7 @@ pub fn back_faces_alone(scene: &Scene) -> Frame {
         method: AutoMethod::BackFaces,
         reason: AutoReason::ClosedConvex { edges: 0 },
         order,
-        stats: Stats { polygons: scene.polygons.len() as u64, culled, ..Stats::default() },
+        counts: PolygonCounts { polygons: scene.polygons.len() as u64, culled, ..PolygonCounts::default() },
     };
     auto::paint(scene, &analysis, &mut OwnColour, &mut NoTrace)
 }

@@ -37,11 +37,11 @@
 use glam::DVec3;
 
 use crate::geom::Plane;
-use crate::hidden::backface;
-use crate::hidden::zbuffer::{self, Frame, Options, Shader, Stats};
+use crate::hidden::frame::{BACKGROUND, Frame, PolygonCounts, drawn};
+use crate::hidden::zbuffer::{self, Options, Shader, ZFrame};
 use crate::raster::{DepthPlane, Outline, walk};
 use crate::scene::Scene;
-use crate::trace::{AutoCheck, AutoMethod, AutoReason, Facing, SceneStep, Step, Tracer};
+use crate::trace::{AutoCheck, AutoMethod, AutoReason, SceneStep, Step, Tracer};
 
 /// What the analysis found: the method and the polygons to paint, in painting order.
 #[derive(Debug, Clone, PartialEq)]
@@ -53,8 +53,8 @@ pub struct Analysis {
     /// The drawn polygons (not culled, not edge-on) in painting order: scene order for
     /// `BackFaces` and `ZBuffer`, farthest first for `Painter`.
     pub order: Vec<usize>,
-    /// The counts of the render: polygons, culled, edge-on (the rest are filled by painting).
-    pub stats: Stats,
+    /// The counts of the render: polygons, culled, edge-on.
+    pub counts: PolygonCounts,
 }
 
 /// A drawn polygon's screen box and depth extent (widened as the module docs say).
@@ -67,17 +67,7 @@ struct Extent {
 
 /// Analyses the scene (traced: one `Scene(AutoCheck)` per check run, then `Scene(AutoChose)`).
 pub fn analyse<T: Tracer>(scene: &Scene, options: &Options, t: &mut T) -> Analysis {
-    let mut stats = Stats { polygons: scene.polygons.len() as u64, ..Stats::default() };
-    let mut drawn = Vec::with_capacity(scene.polygons.len());
-    for (i, p) in scene.polygons.iter().enumerate() {
-        if options.cull_back_faces && backface::facing(scene, i, &mut crate::trace::NoTrace) == Facing::Back {
-            stats.culled += 1;
-        } else if DepthPlane::from_vertices(&p.vertices).is_none() {
-            stats.edge_on += 1;
-        } else {
-            drawn.push(i);
-        }
-    }
+    let (mut drawn, counts) = drawn(scene, options.cull_back_faces, &mut crate::trace::NoTrace);
 
     let (convex, reason) = convex_solid(scene, options);
     t.emit(|| {
@@ -103,7 +93,7 @@ pub fn analyse<T: Tracer>(scene: &Scene, options: &Options, t: &mut T) -> Analys
         }
     };
     t.emit(|| Step::Scene(SceneStep::AutoChose { method }));
-    Analysis { method, reason, order: drawn, stats }
+    Analysis { method, reason, order: drawn, counts }
 }
 
 /// Check 1: back faces culled, one closed, consistently oriented, convex solid.
@@ -211,28 +201,20 @@ fn depth_order(scene: &Scene, drawn: &[usize]) -> (Option<Vec<usize>>, AutoReaso
 /// a pixel (front faces do not overlap; where a centre were claimed twice, the first listed
 /// wins, the tie rule). The frame's `depth` is empty. Not for `ZBuffer` (use [`render`]).
 pub fn paint<S: Shader, T: Tracer>(scene: &Scene, analysis: &Analysis, shader: &mut S, t: &mut T) -> Frame {
-    let (width, height) = (scene.viewport.width, scene.viewport.height);
-    let n = width as usize * height as usize;
-    let mut frame = Frame {
-        width,
-        height,
-        colour: vec![scene.background; n],
-        ids: vec![zbuffer::BACKGROUND; n],
-        depth: Vec::new(),
-        stats: analysis.stats,
-    };
+    let width = scene.viewport.width;
+    let mut frame: Frame = Frame::blank(width, scene.viewport.height, None, Some(scene.background));
+    frame.counts = analysis.counts;
     let keep_first = analysis.method == AutoMethod::BackFaces;
     for &index in &analysis.order {
         let polygon = &scene.polygons[index];
         let Some(plane) = DepthPlane::from_vertices(&polygon.vertices) else { continue };
         let outline = Outline::new(&polygon.vertices);
-        let Frame { colour, ids, stats, .. } = &mut frame;
+        let Frame { colour, ids, .. } = &mut frame;
         walk(scene, index, &outline, &plane, true, Some((&mut *shader, colour)), t, |x, y, _, _| {
             let at = y as usize * width as usize + x as usize;
-            if keep_first && ids[at] != zbuffer::BACKGROUND {
+            if keep_first && ids[at] != BACKGROUND {
                 return None;
             }
-            stats.pixels_written += 1;
             ids[at] = index as u32;
             Some(at)
         });
@@ -241,17 +223,20 @@ pub fn paint<S: Shader, T: Tracer>(scene: &Scene, analysis: &Analysis, shader: &
 }
 
 /// Analyses the scene and renders it by the method chosen (the z-buffer's traced reference
-/// path when it is the z-buffer). The id buffer equals the z-buffer's with the same options.
+/// path when it is the z-buffer; painted, its report counts no depth test). The id buffer
+/// equals the z-buffer's with the same options.
 pub fn render<S: Shader, T: Tracer>(
     scene: &Scene,
     options: &Options,
     shader: &mut S,
     t: &mut T,
-) -> (Frame, Analysis) {
+) -> (ZFrame, Analysis) {
     let analysis = analyse(scene, options, t);
     let frame = match analysis.method {
         AutoMethod::ZBuffer => zbuffer::render(scene, options, shader, t),
-        AutoMethod::BackFaces | AutoMethod::Painter => paint(scene, &analysis, shader, t),
+        AutoMethod::BackFaces | AutoMethod::Painter => {
+            paint(scene, &analysis, shader, t).map_report(|()| zbuffer::Stats::default())
+        }
     };
     (frame, analysis)
 }

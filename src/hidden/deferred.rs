@@ -14,26 +14,27 @@
 
 use glam::DVec3;
 
+use crate::hidden::frame::BACKGROUND;
 use crate::raster::{DepthPlane, Outline, Shader, walk};
 use crate::scene::Scene;
 use crate::trace::Tracer;
 
 /// The colour of every pixel (row-major from the top row) for the id buffer `ids` (the
-/// visible polygon's index, `None` for the background, which keeps the scene's background
-/// colour), each fragment's depth the polygon's plane at the pixel centre (the depth every
+/// visible polygon's index, [`BACKGROUND`] for the background, which keeps the scene's
+/// background colour), each fragment's depth the polygon's plane at the pixel centre (the depth every
 /// method stores). Each polygon that shows at least one pixel is begun once; pixels are shaded
 /// once each.
 pub fn shade_visible<S: Shader, T: Tracer>(
     scene: &Scene,
-    ids: &[Option<usize>],
+    ids: &[u32],
     shader: &mut S,
     t: &mut T,
 ) -> Vec<DVec3> {
     let w = scene.viewport.width;
     let mut colour = vec![scene.background; ids.len()];
     let mut shows = vec![false; scene.polygons.len()];
-    for i in ids.iter().flatten() {
-        shows[*i] = true;
+    for &i in ids.iter().filter(|&&i| i != BACKGROUND) {
+        shows[i as usize] = true;
     }
     for (index, polygon) in scene.polygons.iter().enumerate() {
         if !shows[index] {
@@ -45,7 +46,7 @@ pub fn shade_visible<S: Shader, T: Tracer>(
         // plane's at the centre, as Warnock stored it.)
         walk(scene, index, &outline, &plane, false, Some((&mut *shader, &mut colour)), t, |x, y, _, _| {
             let at = y as usize * w as usize + x as usize;
-            (ids[at] == Some(index)).then_some(at)
+            (ids[at] == index as u32).then_some(at)
         });
     }
     colour

@@ -40,9 +40,11 @@
 //! a triangle "intersecting" every area its hypotenuse passes by and subdivides them all to
 //! pixels.)
 
+use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 use crate::geom::{AreaPolygon, PixelArea, Rect, Relation};
+use crate::hidden::frame::Frame;
 use crate::raster::Shader;
 use crate::raster::{DepthPlane, Outline, for_each_span_in};
 use crate::scene::Scene;
@@ -58,16 +60,6 @@ pub struct WarnockStats {
     pub decisions: [usize; 6],
     /// Polygon-against-area classifications made.
     pub classifications: usize,
-}
-
-/// Warnock's picture: the visible polygon (scene index) at each pixel, row-major from the top,
-/// and its depth at the pixel centre (+∞ for `NearIsSmall`, −∞ for `NearIsLarge` where the
-/// background shows).
-#[derive(Debug, Clone, PartialEq)]
-pub struct WarnockFrame {
-    pub ids: Vec<Option<usize>>,
-    pub depth: Vec<f64>,
-    pub stats: WarnockStats,
 }
 
 /// Past this many edges a polygon is classified in each area by the edges that crossed the
@@ -98,14 +90,17 @@ struct Area {
     level: u32,
 }
 
-/// Warnock's algorithm on a scene.
-pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> WarnockFrame {
+/// Warnock's algorithm on a scene: the frame's ids are the visible polygon (scene index) at
+/// each pixel, its depth that polygon's at the pixel centre (+∞ for `NearIsSmall`, −∞ for
+/// `NearIsLarge` where the background shows); it holds no colour.
+pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> Frame<DVec3, WarnockStats> {
     warnock_of(scene, &(0..scene.polygons.len()).collect::<Vec<_>>(), t)
 }
 
 /// Warnock's algorithm on the polygons `drawn` only (scene indices, in scene order): the
-/// others, back faces removed before hidden-surface removal, are never classified.
-pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> WarnockFrame {
+/// others, back faces removed before hidden-surface removal, are never classified. The frame's
+/// counts are left to the caller, who chose `drawn`.
+pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Frame<DVec3, WarnockStats> {
     let convention = scene.depth;
     let key = move |z: f64| convention.far_key(z);
     let background = convention.farthest();
@@ -125,11 +120,7 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Warno
         })
         .collect();
     let (vw, vh) = (scene.viewport.width, scene.viewport.height);
-    let mut frame = WarnockFrame {
-        ids: vec![None; scene.pixel_count()],
-        depth: vec![background; scene.pixel_count()],
-        stats: WarnockStats::default(),
-    };
+    let mut frame: Frame<DVec3, WarnockStats> = Frame::blank(vw, vh, Some(background), None);
     let name = |i: usize| scene.polygons[i].id.clone();
     let root = Area { x: 0, y: 0, w: vw, h: vh, level: 0 };
     // Each area with its candidates: each with its relation to the enclosing area and, for a
@@ -143,7 +134,7 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Warno
         // Step 1: the area.
         let Area { x, y, w, h, level } = area;
         t.emit(|| Step::Warnock(WarnockStep::Area { x, y, width: w, height: h, level }));
-        let stats = &mut frame.stats;
+        let stats = &mut frame.report;
         if stats.areas_by_level.len() <= level as usize {
             stats.areas_by_level.resize(level as usize + 1, 0);
         }
@@ -169,12 +160,12 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Warno
             }
         }
         // Step 3: decide.
-        let fill = |frame: &mut WarnockFrame, i: usize, only_covered: bool| {
+        let fill = |frame: &mut Frame<DVec3, WarnockStats>, i: usize, only_covered: bool| {
             let p = &prepared[i];
             let Some(dp) = p.depth else { return };
             let mut set = |k: u32, j: u32| {
                 let at = j as usize * vw as usize + k as usize;
-                frame.ids[at] = Some(i);
+                frame.ids[at] = i as u32;
                 frame.depth[at] = dp.at_pixel(k, j);
             };
             if only_covered {
@@ -214,14 +205,14 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Warno
             }
             if let Some((i, z)) = best {
                 let at = y as usize * vw as usize + x as usize;
-                frame.ids[at] = Some(i);
+                frame.ids[at] = i as u32;
                 frame.depth[at] = z;
             }
             (Decision::PixelCentre, best.map(|b| b.0))
         } else {
             (Decision::Subdivide, None)
         };
-        frame.stats.decisions[decision.0 as usize] += 1;
+        frame.report.decisions[decision.0 as usize] += 1;
         t.emit(|| Step::Warnock(WarnockStep::Decide { decision: decision.0, polygon: decision.1.map(name) }));
         if decision.0 == Decision::Subdivide {
             let ids: Vec<Candidate> =
@@ -244,16 +235,15 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Warno
 
 /// Warnock's algorithm with a colour stage (shading, `crate::shade::StageShader`): the
 /// subdivision decides the visible polygon of every pixel, then each filled pixel is shaded
-/// from its polygon ([`crate::hidden::deferred::shade_visible`]). The colours are row-major
-/// from the top row.
+/// from its polygon ([`crate::hidden::deferred::shade_visible`]) into the frame's colours.
 pub fn warnock_shaded<S: Shader, T: Tracer>(
     scene: &Scene,
     shader: &mut S,
     t: &mut T,
-) -> (WarnockFrame, Vec<glam::DVec3>) {
-    let frame = warnock(scene, t);
-    let colour = crate::hidden::deferred::shade_visible(scene, &frame.ids, shader, t);
-    (frame, colour)
+) -> Frame<DVec3, WarnockStats> {
+    let mut frame = warnock(scene, t);
+    frame.colour = crate::hidden::deferred::shade_visible(scene, &frame.ids, shader, t);
+    frame
 }
 
 /// The surrounding polygon nearest at the area's corners, if it is in front of every other

@@ -12,9 +12,11 @@
 //!    ([`zbuffer::fast`]) on `threads` bands, and auto's painting choices the same rasteriser
 //!    without a depth buffer; traced or shaded, the reference paths. Both paths give the same
 //!    ids, depths and colours bit for bit (a tested invariant), so which one ran never shows.
-//! 3. **The buffers asked for**: ids, depth (the visible polygon's plane at the pixel centre,
-//!    computed from the plane where a method kept no depth buffer), f64 colour, or the 8-bit
-//!    image; the fast path writes the 8-bit image directly when no f64 colour is wanted.
+//! 3. **The buffers asked for**, from the one [`Frame`] every method writes: ids, depth (the
+//!    visible polygon's plane at the pixel centre, computed from the plane where a method kept
+//!    no depth buffer), f64 colour (each polygon's own where an unshaded painting kept none),
+//!    or the 8-bit image; the fast path writes the 8-bit image directly when no f64 colour is
+//!    wanted.
 //!
 //! Counts every method reports alike ([`Counts`]): the polygons, those culled, those edge-on,
 //! and the pixels that show a polygon in the finished picture (`visible`).
@@ -26,16 +28,17 @@ pub use halftone::{halftone, luminance};
 use glam::DVec3;
 
 use crate::hidden::auto::Analysis;
+use crate::hidden::frame::{PolygonCounts, drawn};
 use crate::hidden::painter::{PainterOptions, PainterStats};
 use crate::hidden::warnock::WarnockStats;
 use crate::hidden::zbuffer::{
     self, BACKGROUND, Fragment, Frame, Options, OwnColour, Rgba8, Shader, fast, rgba8,
 };
-use crate::hidden::{auto, backface, deferred, painter, warnock};
+use crate::hidden::{auto, deferred, painter, warnock};
 use crate::raster::{DepthPlane, Span};
 use crate::scene::Scene;
 use crate::shade::{Shading, StageShader};
-use crate::trace::{AutoMethod, Facing, Tracer};
+use crate::trace::{AutoMethod, Tracer};
 
 /// The hidden-surface method of a render, with its options.
 #[derive(Debug, Clone, Copy)]
@@ -215,51 +218,55 @@ pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Ans
     let options = Options { cull_back_faces: request.cull_back_faces };
     let shaded = matches!(request.colouring, Colouring::Shaded(_));
     let fast = takes_fast_path(request.path, t.enabled(), shaded);
-    let (frame, report) = match request.method {
-        Method::ZBuffer if fast => return fast_zbuffer(scene, &options, request, None),
+    let outputs = request.outputs;
+    match request.method {
+        Method::ZBuffer if fast => fast_zbuffer(scene, &options, request, None),
         Method::ZBuffer => {
             let frame = zbuffer::render(scene, &options, &mut Stage::of(scene, request.colouring), t);
-            let report = Report::ZBuffer {
-                depth_tests: frame.stats.depth_tests,
-                replacements: frame.stats.pixels_written,
-            };
-            (frame, report)
+            answer(scene, frame, outputs, |s| Report::ZBuffer {
+                depth_tests: s.depth_tests,
+                replacements: s.replacements,
+            })
         }
         Method::Auto(a) if a.method == AutoMethod::ZBuffer && fast => {
-            return fast_zbuffer(scene, &options, request, Some(a.method));
+            fast_zbuffer(scene, &options, request, Some(a.method))
         }
         Method::Auto(a) => {
-            let frame = if a.method == AutoMethod::ZBuffer {
-                zbuffer::render(scene, &options, &mut Stage::of(scene, request.colouring), t)
-            } else if fast {
-                let mut frame = Frame::new(0, 0, scene.background, 0.0);
-                fast::TiledScene::ordered(scene, &a.order, a.stats)
-                    .paint_into(a.method == AutoMethod::BackFaces, &mut frame);
-                frame
+            let chosen = a.method;
+            if chosen == AutoMethod::ZBuffer {
+                let frame = zbuffer::render(scene, &options, &mut Stage::of(scene, request.colouring), t);
+                answer(scene, frame, outputs, |s| Report::Auto { chosen, depth_tests: s.depth_tests })
             } else {
-                auto::paint(scene, a, &mut Stage::of(scene, request.colouring), t)
-            };
-            let depth_tests = frame.stats.depth_tests;
-            (frame, Report::Auto { chosen: a.method, depth_tests })
+                let frame = if fast {
+                    let mut frame = Frame::new(0, 0, scene.background, 0.0);
+                    fast::TiledScene::ordered(scene, &a.order, a.counts)
+                        .paint_into(chosen == AutoMethod::BackFaces, &mut frame);
+                    frame
+                } else {
+                    auto::paint(scene, a, &mut Stage::of(scene, request.colouring), t)
+                };
+                answer(scene, frame, outputs, |()| Report::Auto { chosen, depth_tests: 0 })
+            }
         }
         Method::Painter(popts) => {
             let (drawn, counts) = drawn(scene, request.cull_back_faces, t);
             let mut stage = Stage::of(scene, request.colouring);
-            let shader = matches!(stage, Stage::Shaded(_)).then_some(&mut stage);
-            let (f, colour) = painter::painter_of(scene, &popts, &drawn, shader, t);
-            (visible_frame(scene, &f.ids, &f.depth, colour, counts), Report::Painter(f.stats))
+            let shader = shaded.then_some(&mut stage);
+            let mut frame = painter::painter_of(scene, &popts, &drawn, shader, t);
+            frame.counts = counts;
+            answer(scene, frame, outputs, |r| Report::Painter(r.stats))
         }
         Method::Warnock => {
             let (drawn, counts) = drawn(scene, request.cull_back_faces, t);
-            let f = warnock::warnock_of(scene, &drawn, t);
-            let colour = match &mut Stage::of(scene, request.colouring) {
-                Stage::Own(_) => Vec::new(),
-                stage => deferred::shade_visible(scene, &f.ids, stage, t),
-            };
-            (visible_frame(scene, &f.ids, &f.depth, colour, counts), Report::Warnock(f.stats))
+            let mut frame = warnock::warnock_of(scene, &drawn, t);
+            frame.counts = counts;
+            if shaded {
+                let stage = &mut Stage::of(scene, request.colouring);
+                frame.colour = deferred::shade_visible(scene, &frame.ids, stage, t);
+            }
+            answer(scene, frame, outputs, Report::Warnock)
         }
-    };
-    answer(scene, frame, request.outputs, report)
+    }
 }
 
 /// Whether a render runs the untraced fast paths (the z-buffer's tiles, auto's painting without
@@ -270,46 +277,40 @@ fn takes_fast_path(path: Path, traced: bool, shaded: bool) -> bool {
 }
 
 /// The most bytes per pixel a render of `kind` allocates (shaded or not, with `outputs`, on
-/// `path`, traced or not), from the types of the buffers each path allocates, at the moment
-/// most of them are held at once: a painting method's own ids, depths and shaded colours
-/// while the frame is built from them, or the frame while the answer's 8-bit image or depth
-/// is made from it. For a memory
-/// budget checked before any of them is allocated. (What grows with the polygons, or with a
-/// trace, is not per pixel and not counted.)
+/// `path`, traced or not), from the types of the buffers each path allocates: the method's
+/// [`Frame`] (ids, and the depth and colour it keeps) and what the answer adds to it while it
+/// is held (a depth computed from the planes, the own colours of an unshaded painting, the
+/// 8-bit image). For a memory budget checked before any of them is allocated. (What grows
+/// with the polygons, or with a trace, is not per pixel and not counted.)
 pub fn bytes_per_pixel(kind: MethodKind, shaded: bool, outputs: Outputs, path: Path, traced: bool) -> u64 {
     let size = |bytes: usize, wanted: bool| if wanted { bytes as u64 } else { 0 };
-    let f64_frame = Frame::<DVec3>::BYTES_PER_PIXEL;
+    let (id, depth, colour) = (size_of::<u32>(), size_of::<f64>(), size_of::<DVec3>());
     // `answer`'s 8-bit image from an f64 frame.
-    let image = size(std::mem::size_of::<Rgba8>(), outputs.image);
+    let image = size(size_of::<Rgba8>(), outputs.image);
     let fast = takes_fast_path(path, traced, shaded);
     let zbuffer = if fast && !outputs.colour {
         // Straight into 8-bit colour.
         Frame::<Rgba8>::BYTES_PER_PIXEL
     } else {
-        f64_frame + image
+        Frame::<DVec3>::BYTES_PER_PIXEL + image
     };
-    // A painting method's ids and depths (`PainterFrame`, `WarnockFrame`) and the colours shaded
-    // into a buffer of their own, held while `visible_frame` builds the frame from them (and
-    // dropped before `answer` makes the image).
-    let own = (std::mem::size_of::<Option<usize>>() + std::mem::size_of::<f64>()) as u64
-        + size(std::mem::size_of::<DVec3>(), shaded);
-    let painted = (own + f64_frame).max(f64_frame + image);
+    // Ids and depths; colours when shaded, or made from the ids when asked in f64 (the image
+    // of an unshaded painting comes from the ids directly).
+    let painted = size(id + depth, true) + size(colour, shaded || outputs.colour) + image;
     match kind {
         MethodKind::ZBuffer => zbuffer,
         MethodKind::Painter | MethodKind::Warnock => painted,
-        // The z-buffer, or painted without a depth buffer into a frame whose depths `answer`
-        // computes from the planes when asked.
-        MethodKind::Auto => zbuffer.max(f64_frame + size(std::mem::size_of::<f64>(), outputs.depth) + image),
+        // The z-buffer, or painted without a depth buffer into ids and colours, the depths
+        // computed from the planes when asked.
+        MethodKind::Auto => zbuffer.max(size(id + colour, true) + size(depth, outputs.depth) + image),
     }
 }
 
-/// The types [`bytes_per_pixel`] counts for the painting methods' buffers: a change to them
-/// stops the build here instead of leaving the estimate behind.
+/// The types [`bytes_per_pixel`] counts for every method's buffers: a change to them stops
+/// the build here instead of leaving the estimate behind.
 #[allow(clippy::type_complexity)]
-const _PAINTED_BUFFERS: for<'a> fn(
-    &'a painter::PainterFrame,
-    &'a warnock::WarnockFrame,
-) -> [(&'a Vec<Option<usize>>, &'a Vec<f64>); 2] = |p, w| [(&p.ids, &p.depth), (&w.ids, &w.depth)];
+const _FRAME_BUFFERS: for<'a> fn(&'a Frame) -> (&'a Vec<u32>, &'a Vec<f64>, &'a Vec<DVec3>) =
+    |f| (&f.ids, &f.depth, &f.colour);
 
 /// The request's colour stage: the polygons' own colours or the shading stage.
 #[allow(clippy::large_enum_variant)] // one per render, on the stack: boxing would only add a pointer chase
@@ -349,99 +350,57 @@ impl Shader for Stage<'_> {
     }
 }
 
-/// The polygons the painter's and Warnock's algorithms draw: not removed as back faces (each
-/// test traced, as the z-buffer traces it), not edge-on; and the counts so far.
-fn drawn<T: Tracer>(scene: &Scene, cull_back_faces: bool, t: &mut T) -> (Vec<usize>, Counts) {
-    let mut counts = Counts { polygons: scene.polygons.len() as u64, ..Counts::default() };
-    let mut drawn = Vec::with_capacity(scene.polygons.len());
-    for (i, p) in scene.polygons.iter().enumerate() {
-        if cull_back_faces && backface::facing(scene, i, t) == Facing::Back {
-            counts.culled += 1;
-        } else if DepthPlane::from_vertices(&p.vertices).is_none() {
-            counts.edge_on += 1;
-        } else {
-            drawn.push(i);
-        }
-    }
-    (drawn, counts)
-}
-
-/// A z-buffer frame from a painting method's visible polygons and depths: the shaded colours
-/// when given, else each polygon's own colour; its stats the counts so far.
-fn visible_frame(
-    scene: &Scene,
-    ids: &[Option<usize>],
-    depth: &[f64],
-    colour: Vec<DVec3>,
-    counts: Counts,
-) -> Frame {
-    let (w, h) = (scene.viewport.width, scene.viewport.height);
-    let mut frame = Frame::new(w, h, scene.background, zbuffer::initial_depth(scene.depth));
-    for (i, id) in ids.iter().enumerate() {
-        if let Some(p) = *id {
-            frame.ids[i] = p as u32;
-            frame.depth[i] = depth[i];
-            frame.colour[i] = scene.polygons[p].colours[0];
-        }
-    }
-    if !colour.is_empty() {
-        frame.colour = colour;
-    }
-    frame.stats.polygons = counts.polygons;
-    frame.stats.culled = counts.culled;
-    frame.stats.edge_on = counts.edge_on;
-    frame
-}
-
 /// The z-buffer's fast path (or auto's choice of it): straight into 8-bit colour when no f64
 /// colour is wanted, on the request's threads.
 fn fast_zbuffer(scene: &Scene, options: &Options, request: &Request<'_>, auto: Option<AutoMethod>) -> Answer {
     let prepared = fast::TiledScene::new(scene, options);
     let report = |s: zbuffer::Stats| match auto {
         Some(chosen) => Report::Auto { chosen, depth_tests: s.depth_tests },
-        None => Report::ZBuffer { depth_tests: s.depth_tests, replacements: s.pixels_written },
+        None => Report::ZBuffer { depth_tests: s.depth_tests, replacements: s.replacements },
     };
     if request.outputs.colour {
         let mut frame = Frame::new(0, 0, scene.background, 0.0);
         prepared.render_bands_into(request.threads, &mut frame);
-        let r = report(frame.stats);
-        answer(scene, frame, request.outputs, r)
+        answer(scene, frame, request.outputs, report)
     } else {
-        let mut frame: Frame<Rgba8> = Frame::new(0, 0, rgba8(scene.background), 0.0);
+        let mut frame: Frame<Rgba8, zbuffer::Stats> = Frame::new(0, 0, rgba8(scene.background), 0.0);
         prepared.render_bands_into(request.threads, &mut frame);
-        let r = report(frame.stats);
-        let Frame { width, height, colour, ids, depth, stats } = frame;
+        let Frame { width, height, colour, ids, depth, counts, report: stats } = frame;
         let outputs = request.outputs;
         Answer {
             width,
             height,
-            counts: counts_of(&stats, &ids),
+            counts: Counts::of(counts, &ids),
             ids: outputs.ids.then_some(ids),
             depth: outputs.depth.then_some(depth),
             colour: None,
             image: outputs.image.then_some(colour),
-            report: r,
+            report: report(stats),
         }
     }
 }
 
-/// The shared counts of a frame: its stats' polygons, culled and edge-on, and the pixels its
-/// ids show a polygon at.
-fn counts_of(stats: &zbuffer::Stats, ids: &[u32]) -> Counts {
-    Counts {
-        polygons: stats.polygons,
-        culled: stats.culled,
-        edge_on: stats.edge_on,
-        visible: ids.iter().filter(|&&i| i != BACKGROUND).count() as u64,
+impl Counts {
+    /// The shared counts of a frame: its polygons, culled and edge-on, and the pixels its ids
+    /// show a polygon at.
+    fn of(counts: PolygonCounts, ids: &[u32]) -> Counts {
+        let PolygonCounts { polygons, culled, edge_on } = counts;
+        Counts { polygons, culled, edge_on, visible: ids.iter().filter(|&&i| i != BACKGROUND).count() as u64 }
     }
 }
 
-/// The answer holding the buffers `outputs` asks for, from a finished f64 frame; a depth the
-/// method kept no buffer of (auto's painting) comes from the visible polygon's plane at the
-/// pixel centre.
-fn answer(scene: &Scene, frame: Frame, outputs: Outputs, report: Report) -> Answer {
-    let counts = counts_of(&frame.stats, &frame.ids);
-    let Frame { width, height, colour, ids, depth, .. } = frame;
+/// The answer holding the buffers `outputs` asks for, from a method's finished f64 frame and
+/// its report in the pipeline's terms. What the method kept no buffer of is made here: a depth
+/// (auto's painting) from the visible polygon's plane at the pixel centre, a colour (the
+/// painter's and Warnock's unshaded) from each polygon's own colour.
+fn answer<R>(
+    scene: &Scene,
+    frame: Frame<DVec3, R>,
+    outputs: Outputs,
+    report: impl FnOnce(R) -> Report,
+) -> Answer {
+    let Frame { width, height, ids, depth, colour, counts, report: own } = frame;
+    let counts = Counts::of(counts, &ids);
     let depth = outputs.depth.then(|| {
         if depth.len() == ids.len() {
             return depth;
@@ -459,16 +418,28 @@ fn answer(scene: &Scene, frame: Frame, outputs: Outputs, report: Report) -> Answ
             })
             .collect()
     });
-    let image = outputs.image.then(|| colour.iter().map(|&c| rgba8(c)).collect());
+    let own_colour =
+        |id: u32| if id == BACKGROUND { scene.background } else { scene.polygons[id as usize].colours[0] };
+    let (colour, image) = if colour.len() == ids.len() {
+        let image = outputs.image.then(|| colour.iter().map(|&c| rgba8(c)).collect());
+        (outputs.colour.then_some(colour), image)
+    } else {
+        let colour: Option<Vec<DVec3>> = outputs.colour.then(|| ids.iter().map(|&i| own_colour(i)).collect());
+        let image = outputs.image.then(|| match &colour {
+            Some(colour) => colour.iter().map(|&c| rgba8(c)).collect(),
+            None => ids.iter().map(|&i| rgba8(own_colour(i))).collect(),
+        });
+        (colour, image)
+    };
     Answer {
         width,
         height,
         ids: outputs.ids.then_some(ids),
         depth,
-        colour: outputs.colour.then_some(colour),
+        colour,
         image,
         counts,
-        report,
+        report: report(own),
     }
 }
 
@@ -519,9 +490,12 @@ mod tests {
         let image = Outputs { image: true, ..Outputs::default() };
         assert_eq!(bytes_per_pixel(MethodKind::ZBuffer, false, image, Path::Fastest, false), 4 + 4 + 8);
         assert_eq!(bytes_per_pixel(MethodKind::ZBuffer, true, image, Path::Fastest, false), 24 + 4 + 8 + 4);
-        // The painter's ids (16), depths (8) and shaded colours (24) beside the frame (36); then
-        // the frame and its image (4).
-        assert_eq!(bytes_per_pixel(MethodKind::Painter, true, image, Path::Fastest, false), 16 + 8 + 24 + 36);
+        // The painter's frame: ids (4), depths (8) and shaded colours (24); then its image (4).
+        assert_eq!(bytes_per_pixel(MethodKind::Painter, true, image, Path::Fastest, false), 4 + 8 + 24 + 4);
+        // Unshaded, no f64 colour: the image straight from the ids.
+        assert_eq!(bytes_per_pixel(MethodKind::Warnock, false, image, Path::Fastest, false), 4 + 8 + 4);
+        // Auto paints ids and colours (28), or takes the z-buffer's fast path (16).
+        assert_eq!(bytes_per_pixel(MethodKind::Auto, false, image, Path::Fastest, false), 4 + 24 + 4);
         assert_eq!(bytes_per_pixel(MethodKind::ZBuffer, false, image, Path::Reference, false), 36 + 4);
     }
 }

@@ -8,7 +8,6 @@ use glam::{DVec2, DVec3};
 
 use super::{Table, sci};
 // The same deterministic generator as the hidden-surface chart, so the tables are the same on every run.
-use crate::hidden::accuracy::ids_u32;
 use crate::hidden::zbuffer::BACKGROUND;
 use crate::hidden::{painter, warnock};
 use crate::random::Lcg;
@@ -251,10 +250,10 @@ pub struct PainterRun {
 pub fn painter_run(scene: &Scene) -> PainterRun {
     let frame = painter::painter(scene, &mut NoTrace);
     let z = render::ids(scene, render::Method::ZBuffer);
-    let differ = ids_u32(&frame.ids).iter().zip(&z).filter(|(a, b)| a != b).count();
+    let differ = frame.ids.iter().zip(&z).filter(|(a, b)| a != b).count();
     PainterRun {
         polygons: scene.polygons.len(),
-        stats: frame.stats,
+        stats: frame.report.stats,
         bound: painter::split_bound(scene.polygons.len()),
         differ,
     }
@@ -359,11 +358,11 @@ pub fn warnock_run(scene: &Scene) -> WarnockRun {
     let z = render::ids(scene, render::Method::ZBuffer);
     let side = scene.viewport.width.max(scene.viewport.height);
     WarnockRun {
-        deepest: frame.stats.areas_by_level.len().saturating_sub(1),
+        deepest: frame.report.areas_by_level.len().saturating_sub(1),
         bound: side.next_power_of_two().trailing_zeros() as usize,
-        areas: frame.stats.areas_by_level.iter().sum(),
-        pixel_centres: frame.stats.decisions[Decision::PixelCentre as usize],
-        differ: ids_u32(&frame.ids).iter().zip(&z).filter(|(a, b)| a != b).count(),
+        areas: frame.report.areas_by_level.iter().sum(),
+        pixel_centres: frame.report.decisions[Decision::PixelCentre as usize],
+        differ: frame.ids.iter().zip(&z).filter(|(a, b)| a != b).count(),
     }
 }
 

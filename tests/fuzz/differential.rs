@@ -134,20 +134,23 @@ fn check(spec: &SceneSpec, refusals: &Cell<u64>) -> Result<(), TestCaseError> {
         }
         Ok(())
     };
-    let ids = |f: &zbuffer::Frame| {
-        (0..f.ids.len()).map(|i| f.id_at((i % w) as u32, (i / w) as u32)).collect::<Vec<_>>()
+    let ids = |ids: &[u32]| {
+        ids.iter().map(|&i| (i != zbuffer::BACKGROUND).then_some(i as usize)).collect::<Vec<_>>()
     };
     let options = zbuffer::Options::default();
-    compare("the z-buffer (fast)", &ids(&fast::render(&scene, &options)))?;
-    compare("the z-buffer (traced)", &ids(&zbuffer::render(&scene, &options, &mut OwnColour, &mut NoTrace)))?;
-    compare("Warnock", &warnock(&scene, &mut NoTrace).ids)?;
-    compare("auto", &ids(&auto::render(&scene, &options, &mut OwnColour, &mut NoTrace).0))?;
+    compare("the z-buffer (fast)", &ids(&fast::render(&scene, &options).ids))?;
+    compare(
+        "the z-buffer (traced)",
+        &ids(&zbuffer::render(&scene, &options, &mut OwnColour, &mut NoTrace).ids),
+    )?;
+    compare("Warnock", &ids(&warnock(&scene, &mut NoTrace).ids))?;
+    compare("auto", &ids(&auto::render(&scene, &options, &mut OwnColour, &mut NoTrace).0.ids))?;
     let pf = painter(&scene, &mut NoTrace);
     // At its split bound, or with a pair it could not order, the command line refuses it.
-    if pf.stats.split_bound_reached || pf.stats.unresolved > 0 {
+    if pf.report.stats.split_bound_reached || pf.report.stats.unresolved > 0 {
         refusals.set(refusals.get() + 1);
     } else {
-        compare("the painter", &pf.ids)?;
+        compare("the painter", &ids(&pf.ids))?;
     }
     Ok(())
 }

@@ -22,20 +22,17 @@ fn v(x: f64, y: f64, z: f64) -> DVec3 {
     DVec3::new(x, y, z)
 }
 
-/// Each method's id buffer, as scene indices (None: the background).
-fn pictures(scene: &Scene) -> [(&'static str, Vec<Option<usize>>); 3] {
-    let z = fast::render(scene, &Default::default());
-    let w = scene.viewport.width;
-    let zb = (0..z.ids.len()).map(|i| z.id_at(i as u32 % w, i as u32 / w)).collect();
+/// Each method's id buffer, as scene indices (`BACKGROUND`: the background).
+fn pictures(scene: &Scene) -> [(&'static str, Vec<u32>); 3] {
     [
-        ("z-buffer", zb),
+        ("z-buffer", fast::render(scene, &Default::default()).ids),
         ("painter", painter(scene, &mut NoTrace).ids),
         ("Warnock", warnock(scene, &mut NoTrace).ids),
     ]
 }
 
-fn count(ids: &[Option<usize>], polygon: usize) -> usize {
-    ids.iter().filter(|&&i| i == Some(polygon)).count()
+fn count(ids: &[u32], polygon: u32) -> usize {
+    ids.iter().filter(|&&i| i == polygon).count()
 }
 
 /// Issue 16, finding 13: a triangle far off the screen no longer makes the painter's tolerance
@@ -152,11 +149,11 @@ fn circle_scene(n: usize, size: u32) -> Scene {
 /// with as many classifications as with few (the areas follow the edges on the screen).
 #[test]
 fn warnock_on_a_circle_of_many_vertices_is_the_z_buffers_picture() {
-    let few = warnock(&circle_scene(64, 48), &mut NoTrace).stats.classifications;
+    let few = warnock(&circle_scene(64, 48), &mut NoTrace).report.classifications;
     let scene = circle_scene(3000, 48);
     let [(_, want), _, (_, got)] = pictures(&scene);
     assert_eq!(got, want);
-    let many = warnock(&scene, &mut NoTrace).stats.classifications;
+    let many = warnock(&scene, &mut NoTrace).report.classifications;
     assert!(many <= 2 * few, "{many} classifications with 3000 vertices, {few} with 64");
 }
 
@@ -192,7 +189,7 @@ fn the_painter_gives_the_z_buffers_picture_on_piercing_triangles() {
     for seed in 0..3 {
         let scene = piercing(16, 24.0, false, seed);
         let [(_, want), (_, got), _] = pictures(&scene);
-        let stats = painter(&scene, &mut NoTrace).stats;
+        let stats = painter(&scene, &mut NoTrace).report.stats;
         assert!(!stats.split_bound_reached && stats.splits > 0, "{stats:?}");
         let differ = got.iter().zip(&want).filter(|(a, b)| a != b).count();
         assert_eq!(differ, 0, "seed {seed}: {stats:?}");
@@ -214,13 +211,13 @@ fn painter_splits_grow_with_n() {
             let frame = painter_with(&scene, &PainterOptions { max_splits: Some(usize::MAX) }, &mut NoTrace);
             let [(_, want), ..] = pictures(&scene);
             let differ = frame.ids.iter().zip(&want).filter(|(a, b)| a != b).count();
-            let s = frame.stats.splits;
+            let s = frame.report.stats.splits;
             println!(
                 "| {n} | {} | {s} | {:.3} | {} | {} | {differ} |",
                 if large { "large" } else { "random" },
                 s as f64 / (n * n) as f64,
                 split_bound(n),
-                frame.stats.painted
+                frame.report.stats.painted
             );
         }
     }
@@ -231,7 +228,7 @@ fn painter_splits_grow_with_n() {
 #[test]
 fn the_command_line_refuses_the_painter_past_its_split_bound() {
     let scene = piercing(REFUSED_N, 64.0, true, 7);
-    assert!(painter(&scene, &mut NoTrace).stats.split_bound_reached, "the scene reaches the bound");
+    assert!(painter(&scene, &mut NoTrace).report.stats.split_bound_reached, "the scene reaches the bound");
     let dir = std::env::temp_dir().join(format!("chiaro-fuzz-bound-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("piercing.ron");

@@ -92,20 +92,17 @@ fn agree(scene: &Scene, method: Method, same_ids: bool) -> Result<(), TestCaseEr
     let shading = Shading::new(scene, method, Overflow::Clamp, &mut NoTrace).expect("valid lights");
     let stage = || StageShader::new(scene, &shading);
     let z = render(scene, &Options::default(), &mut stage(), &mut NoTrace);
-    let zids: Vec<Option<usize>> =
-        (0..z.ids.len()).map(|i| z.id_at((i % W as usize) as u32, (i / W as usize) as u32)).collect();
-    let (pf, pc) = painter::painter_shaded(scene, &mut stage(), &mut NoTrace);
-    let (wf, wc) = warnock::warnock_shaded(scene, &mut stage(), &mut NoTrace);
+    let pf = painter::painter_shaded(scene, &mut stage(), &mut NoTrace);
+    let wf = warnock::warnock_shaded(scene, &mut stage(), &mut NoTrace);
     let (af, _) = auto::render(scene, &Options::default(), &mut stage(), &mut NoTrace);
-    let aids: Vec<Option<usize>> = af.ids.iter().map(|&i| (i != u32::MAX).then_some(i as usize)).collect();
     for (name, ids, colour) in
-        [("painter", &pf.ids, &pc), ("warnock", &wf.ids, &wc), ("auto", &aids, &af.colour)]
+        [("painter", &pf.ids, &pf.colour), ("warnock", &wf.ids, &wf.colour), ("auto", &af.ids, &af.colour)]
     {
         if same_ids {
-            prop_assert_eq!(ids, &zids, "{} ids", name);
+            prop_assert_eq!(ids, &z.ids, "{} ids", name);
         }
-        for i in 0..zids.len() {
-            if ids[i] == zids[i] {
+        for i in 0..z.ids.len() {
+            if ids[i] == z.ids[i] {
                 prop_assert_eq!(colour[i], z.colour[i], "{} {:?} at pixel {}", name, method, i);
             }
         }

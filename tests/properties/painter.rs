@@ -102,14 +102,14 @@ proptest! {
         }
 
         let wn = warnock(&scene, &mut NoTrace);
-        for (i, (got, want)) in wn.ids.iter().zip(&want).enumerate() {
-            prop_assert_eq!(got, want, "Warnock at pixel ({}, {}); the scene as RON:\n{}", i % w, i / w, as_ron(&spec));
+        for (i, (got, want)) in wn.visible_polygons().zip(&want).enumerate() {
+            prop_assert_eq!(got, *want, "Warnock at pixel ({}, {}); the scene as RON:\n{}", i % w, i / w, as_ron(&spec));
         }
 
         let pf = painter(&scene, &mut NoTrace);
-        prop_assert!(!pf.stats.split_bound_reached, "split bound reached; the scene:\n{}", as_ron(&spec));
-        for (i, (got, want)) in pf.ids.iter().zip(&want).enumerate() {
-            prop_assert!(got == want || tie(i, got, want), "painter at pixel ({}, {}): {:?}, the z-buffer's rule: {:?}; the scene as RON:\n{}",
+        prop_assert!(!pf.report.stats.split_bound_reached, "split bound reached; the scene:\n{}", as_ron(&spec));
+        for (i, (got, want)) in pf.visible_polygons().zip(&want).enumerate() {
+            prop_assert!(got == *want || tie(i, &got, want), "painter at pixel ({}, {}): {:?}, the z-buffer's rule: {:?}; the scene as RON:\n{}",
                 i % w, i / w, got.map(|g| &scene.polygons[g].id), want.map(|r| &scene.polygons[r].id), as_ron(&spec));
         }
     }
@@ -118,14 +118,14 @@ proptest! {
     fn the_painter_terminates_and_its_pieces_partition_each_polygon(spec in scene()) {
         let scene = Scene::from_spec(&spec).unwrap();
         let pf = painter(&scene, &mut NoTrace);
-        prop_assert!(pf.stats.splits <= chiaro::hidden::painter::split_bound(scene.polygons.len()));
+        prop_assert!(pf.report.stats.splits <= chiaro::hidden::painter::split_bound(scene.polygons.len()));
         // Every pixel a polygon covers is painted by exactly one of its pieces, but where a
         // sliver was dropped: a piece under 1e-9 square pixels is thinner than 1e-9 px across
         // the viewport, so only a centre on (within 1e-6 px of) a cut of the polygon's pieces
         // may be painted by none; no pixel is ever painted twice.
         for (s, p) in scene.polygons.iter().enumerate() {
             let on_a_cut = |xc: f64, yc: f64| {
-                pf.order.iter().filter(|piece| piece.source == s).flat_map(|piece| &piece.cuts).any(|c| {
+                pf.report.order.iter().filter(|piece| piece.source == s).flat_map(|piece| &piece.cuts).any(|c| {
                     let norm = c.a.hypot(c.b);
                     norm > 0.0 && (c.a * xc + c.b * yc + c.c).abs() <= 1e-6 * norm
                 })
@@ -136,8 +136,8 @@ proptest! {
                         continue;
                     }
                     let (xc, yc) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
-                    let n = pf.order.iter().filter(|piece| piece.source == s && piece.cuts.iter().all(|c| c.keeps(xc, yc))).count();
-                    let sliver = n == 0 && pf.stats.slivers_dropped > 0 && on_a_cut(xc, yc);
+                    let n = pf.report.order.iter().filter(|piece| piece.source == s && piece.cuts.iter().all(|c| c.keeps(xc, yc))).count();
+                    let sliver = n == 0 && pf.report.stats.slivers_dropped > 0 && on_a_cut(xc, yc);
                     prop_assert!(n == 1 || sliver, "polygon {} pixel ({x}, {y}) in {n} pieces; scene:\n{}", p.id, as_ron(&spec));
                 }
             }

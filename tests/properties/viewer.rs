@@ -117,7 +117,6 @@ fn lit(tris: Vec<Vec<DVec3>>, normals: bool, to_light: DVec3, point: DVec3) -> S
 fn pictures(scene: &Scene, shading: Option<Method>) -> Vec<(String, Vec<u32>, Vec<DVec3>)> {
     let prepared =
         shading.map(|m| Shading::new(scene, m, Overflow::Clamp, &mut NoTrace).expect("valid lights"));
-    let ids = |f: &[Option<usize>]| f.iter().map(|i| i.map_or(u32::MAX, |i| i as u32)).collect::<Vec<_>>();
     let mut out = Vec::new();
     for cull in [false, true] {
         let options = Options { cull_back_faces: cull };
@@ -136,14 +135,14 @@ fn pictures(scene: &Scene, shading: Option<Method>) -> Vec<(String, Vec<u32>, Ve
     }
     match &prepared {
         Some(s) => {
-            let (p, pc) = painter::painter_shaded(scene, &mut StageShader::new(scene, s), &mut NoTrace);
-            let (w, wc) = warnock::warnock_shaded(scene, &mut StageShader::new(scene, s), &mut NoTrace);
-            out.push(("painter".into(), ids(&p.ids), pc));
-            out.push(("warnock".into(), ids(&w.ids), wc));
+            let p = painter::painter_shaded(scene, &mut StageShader::new(scene, s), &mut NoTrace);
+            let w = warnock::warnock_shaded(scene, &mut StageShader::new(scene, s), &mut NoTrace);
+            out.push(("painter".into(), p.ids, p.colour));
+            out.push(("warnock".into(), w.ids, w.colour));
         }
         None => {
-            out.push(("painter".into(), ids(&painter::painter(scene, &mut NoTrace).ids), Vec::new()));
-            out.push(("warnock".into(), ids(&warnock::warnock(scene, &mut NoTrace).ids), Vec::new()));
+            out.push(("painter".into(), painter::painter(scene, &mut NoTrace).ids, Vec::new()));
+            out.push(("warnock".into(), warnock::warnock(scene, &mut NoTrace).ids, Vec::new()));
         }
     }
     out

@@ -3,7 +3,7 @@
 //! on mirrored depths; the fast path gives the reference path's id buffer.
 
 use chiaro::corpus::{Case, discover, load_case};
-use chiaro::hidden::zbuffer::{Frame, Options, OwnColour, Rgba8, fast, render, rgba8};
+use chiaro::hidden::zbuffer::{Frame, Options, OwnColour, Rgba8, Stats, fast, render, rgba8};
 use chiaro::scene::{DepthConvention, Scene, SceneSpec};
 use chiaro::trace::{DepthVerdict, NoTrace, Recorder, Step, ZStep};
 use glam::{DMat3, DVec3};
@@ -36,12 +36,16 @@ fn polygon() -> impl Strategy<Value = Vec<DVec3>> {
 
 /// The fast path's frame, checked against the traced reference's: the same ids, colours,
 /// counts and depths, bit for bit (both evaluate the plane at each pixel centre).
-fn fast_matches_the_reference(scene: &Scene, options: &Options) -> Result<Frame, TestCaseError> {
+fn fast_matches_the_reference(
+    scene: &Scene,
+    options: &Options,
+) -> Result<Frame<DVec3, Stats>, TestCaseError> {
     let reference = render(scene, options, &mut OwnColour, &mut NoTrace);
     let fast = fast::render(scene, options);
     prop_assert_eq!(&reference.ids, &fast.ids);
     prop_assert_eq!(&reference.colour, &fast.colour);
-    prop_assert_eq!(reference.stats, fast.stats);
+    prop_assert_eq!(reference.counts, fast.counts);
+    prop_assert_eq!(reference.report, fast.report);
     let bits = |d: &[f64]| d.iter().map(|z| z.to_bits()).collect::<Vec<_>>();
     prop_assert_eq!(bits(&reference.depth), bits(&fast.depth));
     Ok(fast)
@@ -166,13 +170,13 @@ proptest! {
         let prepared = fast::TiledScene::new(&scene, &options);
         let bands = prepared.render_bands(3);
         prop_assert_eq!(&fast.ids, &bands.ids);
-        prop_assert_eq!(fast.stats, bands.stats);
+        prop_assert_eq!((fast.counts, fast.report), (bands.counts, bands.report));
         // The 8-bit frame: the same ids and depths, each colour the f64 one stored in 8 bits.
-        let mut eight: Frame<Rgba8> = Frame::new(0, 0, [0; 4], 0.0);
+        let mut eight: Frame<Rgba8, Stats> = Frame::new(0, 0, [0; 4], 0.0);
         prepared.render_bands_into(2, &mut eight);
         prop_assert_eq!(&fast.ids, &eight.ids);
         prop_assert_eq!(&fast.depth, &eight.depth);
-        prop_assert_eq!(fast.stats, eight.stats);
+        prop_assert_eq!((fast.counts, fast.report), (eight.counts, eight.report));
         let stored: Vec<Rgba8> = fast.colour.iter().map(|&c| rgba8(c)).collect();
         prop_assert_eq!(stored, eight.colour);
     }
@@ -192,7 +196,7 @@ fn the_fast_path_gives_the_reference_ids_on_every_corpus_case() {
         let reference = render(&scene, &options, &mut OwnColour, &mut NoTrace);
         let fast = fast::render(&scene, &options);
         assert_eq!(reference.ids, fast.ids, "{}", file.display());
-        assert_eq!(reference.stats, fast.stats, "{}", file.display());
+        assert_eq!((reference.counts, reference.report), (fast.counts, fast.report), "{}", file.display());
         compared += 1;
     }
     assert!(compared >= 7, "{compared} z-buffer cases compared");
@@ -225,10 +229,10 @@ proptest! {
         };
         let options = Options::default();
         let fast = fast_matches_the_reference(&scene, &options)?;
-        let mut eight: Frame<Rgba8> = Frame::new(0, 0, [0; 4], 0.0);
+        let mut eight: Frame<Rgba8, Stats> = Frame::new(0, 0, [0; 4], 0.0);
         fast::TiledScene::new(&scene, &options).render_bands_into(2, &mut eight);
         prop_assert_eq!(&fast.ids, &eight.ids);
-        prop_assert_eq!(fast.stats, eight.stats);
+        prop_assert_eq!((fast.counts, fast.report), (eight.counts, eight.report));
         // The baseline copy of the tile loop (no wider vectors): the same frame, bit for bit.
         let baseline = fast::TiledScene::new(&scene, &options).with_vectors(fast::Vectors::Baseline).render();
         prop_assert_eq!(&fast, &baseline);

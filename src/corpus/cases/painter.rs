@@ -44,7 +44,7 @@ pub struct PainterOutput {
 
 /// The picture of an id buffer: one character per pixel (the polygon's id, which must be one
 /// character), `.` for the background.
-pub fn picture(scene: &Scene, ids: &[Option<usize>]) -> Result<Vec<String>, RunError> {
+pub fn picture(scene: &Scene, ids: &[u32]) -> Result<Vec<String>, RunError> {
     if let Some(p) = scene.polygons.iter().find(|p| p.id.chars().count() != 1) {
         return Err(RunError::Input(format!(
             "polygon {:?}: id: a case's picture needs one-character ids",
@@ -56,7 +56,10 @@ pub fn picture(scene: &Scene, ids: &[Option<usize>]) -> Result<Vec<String>, RunE
         .chunks(w)
         .map(|row| {
             row.iter()
-                .map(|id| id.map_or('.', |i| scene.polygons[i].id.chars().next().unwrap_or('?')))
+                .map(|&i| match scene.polygons.get(i as usize) {
+                    Some(p) => p.id.chars().next().unwrap_or('?'),
+                    None => '.',
+                })
                 .collect()
         })
         .collect())

@@ -15,6 +15,7 @@
 //! The run is the traced reference path; `tests/corpus_fast.rs` checks that the fast path
 //! gives the same ids on every case.
 
+use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 use crate::corpus::{Expect, Family, RunError, Tolerance};
@@ -34,7 +35,7 @@ pub struct ZOutput {
 
 impl ZOutput {
     /// The output of a frame of `scene`.
-    pub fn of(frame: &Frame, scene: &Scene) -> ZOutput {
+    pub fn of<R>(frame: &Frame<DVec3, R>, scene: &Scene) -> ZOutput {
         let w = frame.width as usize;
         let names = frame.id_names(scene);
         ZOutput {

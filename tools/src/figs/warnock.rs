@@ -230,9 +230,10 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
         for a in all.iter().filter(|a| a.is_leaf()) {
             for j in a.y..(a.y + a.h).min(h) {
                 for i in a.x..(a.x + a.w).min(w) {
-                    if let Some(p) = ids[(j * w + i) as usize] {
+                    let p = ids[(j * w + i) as usize];
+                    if p != chiaro::hidden::zbuffer::BACKGROUND {
                         let (cx, cy) = g.centre(i as usize, j as usize);
-                        let id = &scene.polygons[p].id;
+                        let id = &scene.polygons[p as usize].id;
                         c.text_mid(id, cx, cy, Align::Centre, letter);
                         letters.push(text_mid_bounds(id, cx, cy, Align::Centre, letter));
                     }
@@ -491,10 +492,13 @@ mod tests {
             let mut lettered = 0;
             for j in 0..h as usize {
                 for i in 0..w as usize {
-                    let Some(p) = ids[j * w as usize + i] else { continue };
+                    let p = ids[j * w as usize + i];
+                    if p == chiaro::hidden::zbuffer::BACKGROUND {
+                        continue;
+                    }
                     // The fills are never white: a white pixel on a letter is a label's box.
                     let (cx, cy) = g.centre(i, j);
-                    let b = text_mid_bounds(&scene.polygons[p].id, cx, cy, Align::Centre, letter);
+                    let b = text_mid_bounds(&scene.polygons[p as usize].id, cx, cy, Align::Centre, letter);
                     for y in b.y0 as u32..b.y1 as u32 {
                         for x in b.x0 as u32..b.x1 as u32 {
                             assert_ne!(

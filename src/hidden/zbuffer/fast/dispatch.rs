@@ -51,7 +51,7 @@ impl TiledScene {
 
     /// Renders the polygons `slots` over the tile's rows `tile.y0..y1`, with `EDGES` the small
     /// triangles by their edge functions ([`Tile::small_triangle`]), else every triangle by its
-    /// spans; returns (depth tests, pixels written). Inlined whole into each of the dispatched
+    /// spans; returns (depth tests, replacements). Inlined whole into each of the dispatched
     /// copies.
     #[inline(always)]
     fn band<const NEAR_SMALL: bool, const EDGES: bool>(

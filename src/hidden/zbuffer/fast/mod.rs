@@ -51,8 +51,9 @@ mod tile;
 
 use glam::DVec3;
 
-use super::{BACKGROUND, Frame, Options, Rgba8, Stats, initial_depth, rgba8};
+use super::{BACKGROUND, Frame, Options, Rgba8, Stats, ZFrame, initial_depth, rgba8};
 use crate::hidden::backface;
+use crate::hidden::frame::PolygonCounts;
 use crate::raster::triangle::{TriangleSpans, first_row, sorted_by_y};
 use crate::raster::{DepthPlane, Outline, for_each_span_in, snap};
 use crate::scene::{DepthConvention, Scene};
@@ -108,7 +109,7 @@ pub struct TiledScene {
     /// finds it without a branch ([`look_up`]).
     colours: Vec<DVec3>,
     colours8: Vec<Rgba8>,
-    stats: Stats,
+    counts: PolygonCounts,
     vectors: Vectors,
 }
 
@@ -147,16 +148,16 @@ impl Pixel for Rgba8 {
 impl TiledScene {
     /// Prepares `scene`: back faces removed when asked, edge-on polygons dropped.
     pub fn new(scene: &Scene, options: &Options) -> TiledScene {
-        let stats = Stats { polygons: scene.polygons.len() as u64, ..Stats::default() };
-        let mut prepared = TiledScene::empty(scene, stats);
+        let counts = PolygonCounts { polygons: scene.polygons.len() as u64, ..PolygonCounts::default() };
+        let mut prepared = TiledScene::empty(scene, counts);
         for (i, p) in scene.polygons.iter().enumerate() {
             // The palette is filled in the same pass (a second walk over the scene's polygons
             // missed the cache on each one's colours).
             prepared.colours.push(p.colours[0]);
             if options.cull_back_faces && backface::facing(scene, i, &mut NoTrace) == Facing::Back {
-                prepared.stats.culled += 1;
+                prepared.counts.culled += 1;
             } else if !prepared.add(scene, i) {
-                prepared.stats.edge_on += 1;
+                prepared.counts.edge_on += 1;
             }
         }
         prepared.finish_palettes();
@@ -164,9 +165,9 @@ impl TiledScene {
     }
 
     /// Prepares the polygons `order` (scene indices, none edge-on) in that order, for
-    /// [`paint_into`](Self::paint_into); `stats` are the counts reported (`hidden::auto`'s).
-    pub fn ordered(scene: &Scene, order: &[usize], stats: Stats) -> TiledScene {
-        let mut prepared = TiledScene::empty(scene, stats);
+    /// [`paint_into`](Self::paint_into); `counts` are the counts reported (`hidden::auto`'s).
+    pub fn ordered(scene: &Scene, order: &[usize], counts: PolygonCounts) -> TiledScene {
+        let mut prepared = TiledScene::empty(scene, counts);
         prepared.colours.extend(scene.polygons.iter().map(|p| p.colours[0]));
         prepared.finish_palettes();
         for &i in order {
@@ -176,7 +177,7 @@ impl TiledScene {
     }
 
     /// No polygon and no palette yet, the tiles reserved for an even share of the scene's.
-    fn empty(scene: &Scene, stats: Stats) -> TiledScene {
+    fn empty(scene: &Scene, counts: PolygonCounts) -> TiledScene {
         let height = scene.viewport.height;
         let count = height.div_ceil(TILE_ROWS) as usize;
         let share = scene.polygons.len() / count.max(1);
@@ -189,7 +190,7 @@ impl TiledScene {
             outlines: Vec::new(),
             colours: Vec::with_capacity(scene.polygons.len() + 1),
             colours8: Vec::new(),
-            stats,
+            counts,
             vectors: Vectors::Widest,
         }
     }
@@ -238,14 +239,14 @@ impl TiledScene {
     }
 
     /// Renders into `frame` (resized to this scene; its buffers are reused).
-    pub fn render_into<C: Pixel>(&self, frame: &mut Frame<C>) {
+    pub fn render_into<C: Pixel>(&self, frame: &mut ZFrame<C>) {
         self.render_bands_into(1, frame);
     }
 
     /// Paints the polygons in their prepared order by the same spans, **without a depth
     /// buffer** (`frame.depth` is left empty): each polygon overwrites the ones before it, or,
     /// with `keep_first`, fills only the pixels no polygon has taken yet. Exact only when the
-    /// order makes it so (`hidden::auto` decides that); `depth_tests` is 0.
+    /// order makes it so (`hidden::auto` decides that).
     pub fn paint_into(&self, keep_first: bool, frame: &mut Frame) {
         frame.width = self.width;
         frame.height = self.height;
@@ -253,7 +254,6 @@ impl TiledScene {
         frame.ids.clear();
         frame.ids.resize(self.width as usize * self.height as usize, BACKGROUND);
         let w = self.width as usize;
-        let mut written = 0u64;
         let mut spans = Vec::new();
         // Tile by tile: a pixel's polygons are in one tile, in the prepared order.
         for (t, slots) in self.tiles.iter().enumerate() {
@@ -267,16 +267,14 @@ impl TiledScene {
                     if keep_first {
                         for i in pixels.iter_mut().filter(|i| **i == BACKGROUND) {
                             *i = entry.id;
-                            written += 1;
                         }
                     } else {
                         pixels.fill(entry.id);
-                        written += pixels.len() as u64;
                     }
                 }
             }
         }
-        frame.stats = Stats { depth_tests: 0, pixels_written: written, ..self.stats };
+        frame.counts = self.counts;
         frame.colour.resize(frame.ids.len(), self.background);
         look_up(&frame.ids, &mut frame.colour, &self.colours);
     }
@@ -300,20 +298,20 @@ impl TiledScene {
     }
 
     /// Renders a new frame.
-    pub fn render(&self) -> Frame {
+    pub fn render(&self) -> ZFrame {
         self.render_bands(1)
     }
 
     /// Renders with the rows split into `threads` horizontal bands, one thread each.
-    pub fn render_bands(&self, threads: usize) -> Frame {
-        let mut frame = Frame::new(0, 0, self.background, 0.0);
+    pub fn render_bands(&self, threads: usize) -> ZFrame {
+        let mut frame = ZFrame::new(0, 0, self.background, 0.0);
         self.render_bands_into(threads, &mut frame);
         frame
     }
 
     /// Renders into `frame` (resized to this scene; its buffers are reused) with the tiles
     /// split into `threads` bands of whole tiles, one thread each.
-    pub fn render_bands_into<C: Pixel>(&self, threads: usize, frame: &mut Frame<C>) {
+    pub fn render_bands_into<C: Pixel>(&self, threads: usize, frame: &mut ZFrame<C>) {
         let palette = C::palette(self);
         let background = *palette.last().expect("a palette holds the background");
         frame.width = self.width;
@@ -350,14 +348,15 @@ impl TiledScene {
                 }
             });
         }
-        frame.stats = Stats { depth_tests: totals.0, pixels_written: totals.1, ..self.stats };
+        frame.counts = self.counts;
+        frame.report = Stats { depth_tests: totals.0, replacements: totals.1 };
     }
 
     /// Renders the tiles from `first` on into buffers that start at its first row and hold
     /// whole tiles (the last may be cut by the viewport), a tile at a time: the tile's depths
     /// and ids are cleared, every polygon that reaches it is drawn, and its colours are looked
     /// up from the ids in `palette`, all while its rows are in cache. Returns (depth tests,
-    /// pixels written).
+    /// replacements).
     fn tiles_into<C: Pixel>(
         &self,
         first: usize,
@@ -403,6 +402,6 @@ fn look_up<C: Copy>(ids: &[u32], colour: &mut [C], palette: &[C]) {
 }
 
 /// Renders `scene` by the fast path on one thread.
-pub fn render(scene: &Scene, options: &Options) -> Frame {
+pub fn render(scene: &Scene, options: &Options) -> ZFrame {
     TiledScene::new(scene, options).render()
 }
