@@ -4,8 +4,8 @@
 //!
 //! The estimate counts what grows with the pixels: what the render allocates for the request
 //! (the library answers it, [`render::bytes_per_pixel`], from the buffers of the path the
-//! request takes: 16 bytes a pixel for the z-buffer's 8-bit fast path, an f64 frame and the
-//! painting methods' own buffers for the others), then what the command holds beside it: the
+//! request takes: 16 bytes a pixel for the z-buffer's 8-bit fast path, or the method's frame
+//! and what the answer makes from it for the others), then what the command holds beside it: the
 //! PNG's 8-bit RGB copy, or a halftone's grey and bilevel images at its scale, and the
 //! caller's extra (an animation's GIF frame). The ids and depth JSON are written as they go
 //! and cost nothing per pixel. What grows with the polygons is bounded by the scene file's
@@ -88,11 +88,11 @@ mod tests {
         assert_eq!(render_bytes(10, 10, asked(Method::Zbuffer)), 100 * 19);
         // Traced: the f64 frame (24 + 4 + 8), its 8-bit image (4) and the RGB.
         assert_eq!(render_bytes(10, 10, Asked { traced: true, ..asked(Method::Zbuffer) }), 100 * 43);
-        // The painter's own ids (16) and depths (8) beside the f64 frame, then the RGB; Warnock
-        // shaded: its colours (24) too.
-        assert_eq!(render_bytes(10, 10, asked(Method::Painter)), 100 * 63);
-        assert_eq!(render_bytes(10, 10, Asked { shaded: true, ..asked(Method::Warnock) }), 100 * 87);
-        // A 3×3 halftone of the f64 colour: the f64 frame (auto's painting, at most), luma,
+        // The painter's frame: ids (4) and depths (8), the image made from the ids (4), then the
+        // RGB; Warnock shaded: its colours (24) too.
+        assert_eq!(render_bytes(10, 10, asked(Method::Painter)), 100 * 19);
+        assert_eq!(render_bytes(10, 10, Asked { shaded: true, ..asked(Method::Warnock) }), 100 * 43);
+        // A 3×3 halftone of the f64 colour: the f64 frame (the z-buffer's, at most), luma,
         // grey f64, and two bilevel copies of 9 pixels each.
         let colour = Outputs { colour: true, ..Outputs::default() };
         assert_eq!(
