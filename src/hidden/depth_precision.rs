@@ -25,7 +25,7 @@
 
 use glam::DVec3;
 
-use crate::raster::{DepthPlane, spans};
+use crate::raster::{DepthPlane, each_pixel};
 use crate::scene::{Camera, DepthConvention, Projection, Scene, SceneError, SceneSpec};
 
 /// How a depth buffer stores a window depth.
@@ -198,21 +198,18 @@ pub fn z_fighting_in(s: &Scene, format: DepthFormat) -> Fight {
     };
     let (w, h) = (s.viewport.width, s.viewport.height);
     let mut far_covers = vec![false; s.pixel_count()];
-    for span in spans(&far.vertices, w, h) {
-        for x in span.xs() {
-            far_covers[span.y as usize * w as usize + x as usize] = true;
-        }
-    }
-    for span in spans(&near.vertices, w, h) {
-        for x in span.xs().filter(|&x| far_covers[span.y as usize * w as usize + x as usize]) {
+    let at = |x: u32, y: u32| y as usize * w as usize + x as usize;
+    each_pixel(&far.vertices, w, h, |x, y| far_covers[at(x, y)] = true);
+    each_pixel(&near.vertices, w, h, |x, y| {
+        if far_covers[at(x, y)] {
             fight.both += 1;
-            let a = format.store(near_plane.at_pixel(x, span.y));
-            let b = format.store(far_plane.at_pixel(x, span.y));
+            let a = format.store(near_plane.at_pixel(x, y));
+            let b = format.store(far_plane.at_pixel(x, y));
             if a >= b {
                 fight.fights += 1;
             }
         }
-    }
+    });
     fight
 }
 

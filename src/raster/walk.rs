@@ -1,13 +1,18 @@
 //! The one span walk every hidden-surface method drives a polygon's pixels through, and the
 //! shading contract it drives ([`Shader`], [`Fragment`]).
 //!
-//! [`walk`] begins the shader for the polygon, then for each of its spans, top to bottom,
+//! [`visit_pixels`] is the walk itself: a polygon's spans, top to bottom, each offered before
+//! its pixels, then each pixel, left to right. [`walk`], the hidden-surface methods' form of
+//! it, begins the shader for the polygon, then for each of its spans, top to bottom,
 //! begins the span and offers each pixel, with the plane's depth at its centre, to the
 //! method's rule: the z-buffer's strict depth test, the painter's half-plane cuts, the deferred
 //! pass's id filter, auto's keep-first. A pixel the rule takes is shaded. So every span is
 //! begun whatever the rule hides (a shade never depends on which pixels a method found
 //! hidden), and a polygon seen edge-on, with no depth plane, is never walked: both hold by
-//! construction, for every method.
+//! construction, for every method. The shading studies (auto's check of Gouraud against
+//! Phong, the accuracy study, the figures) walk the same pixels through [`visit_pixels`].
+
+use std::ops::ControlFlow;
 
 use glam::DVec3;
 
@@ -55,6 +60,53 @@ impl Shader for OwnColour {
     }
 }
 
+/// What [`visit_pixels`] offers at each step of the walk.
+#[derive(Debug, Clone, Copy)]
+pub enum Visit<'a> {
+    /// A span begins: every span of the polygon, top to bottom, before its pixels.
+    Span(&'a Span),
+    /// Pixel `x` of the span, left to right.
+    Pixel(&'a Span, u32),
+}
+
+/// The one walk over a polygon's pixels: the spans of `outline` on a `width` × `height` grid
+/// (traced into `t` when `trace_spans`), top to bottom, each offered to `visit` before its
+/// pixels, then each of its pixels left to right. `visit` may stop the walk (`Break`), which is
+/// then the answer.
+pub fn visit_pixels<T: Tracer>(
+    outline: &Outline,
+    width: u32,
+    height: u32,
+    trace_spans: bool,
+    t: &mut T,
+    mut visit: impl FnMut(Visit<'_>, &mut T) -> ControlFlow<()>,
+) -> ControlFlow<()> {
+    let mut spans = Vec::new();
+    if trace_spans {
+        for_each_span(outline, width, height, t, |s| spans.push(*s));
+    } else {
+        for_each_span(outline, width, height, &mut NoTrace, |s| spans.push(*s));
+    }
+    for span in &spans {
+        visit(Visit::Span(span), t)?;
+        for x in span.xs() {
+            visit(Visit::Pixel(span, x), t)?;
+        }
+    }
+    ControlFlow::Continue(())
+}
+
+/// Each pixel (column, row) of a polygon with `vertices` on a `width` × `height` grid, by the
+/// walk, untraced: coverage alone, for a measurement that needs no shade or depth rule.
+pub fn each_pixel(vertices: &[DVec3], width: u32, height: u32, mut pixel: impl FnMut(u32, u32)) {
+    let _ = visit_pixels(&Outline::new(vertices), width, height, false, &mut NoTrace, |visit, _| {
+        if let Visit::Pixel(span, x) = visit {
+            pixel(x, span.y);
+        }
+        ControlFlow::Continue(())
+    });
+}
+
 /// Where a walk's taken pixels are shaded to: a shader and the colour buffer (row-major over
 /// the viewport), or nowhere (a method asked for ids and depths alone).
 pub type Shading<'a, S> = Option<(&'a mut S, &'a mut [DVec3])>;
@@ -79,23 +131,24 @@ pub fn walk<S: Shader, T: Tracer>(
         shader.begin_polygon(scene, index, t);
     }
     let (w, h) = (scene.viewport.width, scene.viewport.height);
-    let mut spans = Vec::new();
-    if trace_spans {
-        for_each_span(outline, w, h, t, |s| spans.push(*s));
-    } else {
-        for_each_span(outline, w, h, &mut NoTrace, |s| spans.push(*s));
-    }
-    for span in &spans {
-        if let Some((shader, _)) = shading.as_mut() {
-            shader.begin_span(scene, span, t);
-        }
-        for x in span.xs() {
-            let z = plane.at_pixel(x, span.y);
-            let Some(at) = rule(x, span.y, z, t) else { continue };
-            if let Some((shader, colour)) = shading.as_mut() {
-                let fragment = Fragment { polygon: index, x, y: span.y, z, span };
-                colour[at] = shader.shade(scene, &fragment, t);
+    let walked = visit_pixels(outline, w, h, trace_spans, t, |visit, t| {
+        match visit {
+            Visit::Span(span) => {
+                if let Some((shader, _)) = shading.as_mut() {
+                    shader.begin_span(scene, span, t);
+                }
+            }
+            Visit::Pixel(span, x) => {
+                let z = plane.at_pixel(x, span.y);
+                if let Some(at) = rule(x, span.y, z, t)
+                    && let Some((shader, colour)) = shading.as_mut()
+                {
+                    let fragment = Fragment { polygon: index, x, y: span.y, z, span };
+                    colour[at] = shader.shade(scene, &fragment, t);
+                }
             }
         }
-    }
+        ControlFlow::Continue(())
+    });
+    debug_assert!(walked.is_continue(), "a method's walk is never stopped");
 }

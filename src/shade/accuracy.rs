@@ -21,13 +21,15 @@
 //! Rejected: measuring against a finer tessellation — it would measure the methods against
 //! themselves; the sphere's own normal at every pixel is the truth the methods approximate.
 
+use std::ops::ControlFlow;
+
 use glam::DVec3;
 use serde::Serialize;
 
 use super::Method;
-use super::stage::{PolygonShader, ShadePolygon, SpanEdges};
+use super::stage::{PolygonShader, ShadePolygon, shade_pixels};
 use crate::light::{Intensity, Light, Lights, Material, Overflow};
-use crate::raster;
+use crate::raster::{Outline, each_pixel};
 use crate::trace::NoTrace;
 
 /// The study's scene: a sphere in a square viewport, one light, one material.
@@ -134,11 +136,6 @@ pub const TESSELLATIONS: [(usize, usize); 8] =
 /// `None` where nothing was drawn.
 pub type Image = Vec<Option<f64>>;
 
-/// The spans of a polygon on the `size` × `size` grid, by the crate's scan conversion.
-fn spans(vertices: &[DVec3], size: u32) -> Vec<SpanEdges> {
-    raster::spans(vertices, size, size).iter().map(SpanEdges::from).collect()
-}
-
 /// Shades the front faces of `mesh` by `method` (or, with `renormalise` false, Phong without
 /// step 3's renormalisation).
 pub fn shade_mesh(scene: &SphereScene, mesh: &TriMesh, method: Method, renormalise: bool) -> Image {
@@ -161,17 +158,17 @@ pub fn shade_mesh(scene: &SphereScene, mesh: &TriMesh, method: Method, renormali
             colours: &colours,
             material: &scene.material,
         };
-        let mut shader = if renormalise || method != Method::Phong {
+        let shader = if renormalise || method != Method::Phong {
             PolygonShader::new(method, &polygon, &scene.lights, &mut NoTrace)
         } else {
             PolygonShader::phong_unrenormalised(&polygon, &scene.lights)
         };
-        for s in spans(&vertices, scene.size) {
-            let mut px = shader.span(&s, &mut NoTrace);
-            for x in s.first..=s.last {
-                image[s.row as usize * size + x as usize] = Some(px.next(x, s.row, &mut NoTrace).x);
-            }
-        }
+        let outline = Outline::new(&vertices);
+        let _ =
+            shade_pixels(&mut [shader], &outline, scene.size, scene.size, &mut NoTrace, |x, y, [shade]| {
+                image[y as usize * size + x as usize] = Some(shade.x);
+                ControlFlow::Continue(())
+            });
     }
     image
 }
@@ -333,12 +330,12 @@ pub fn known_failures(scene: &SphereScene) -> KnownFailures {
         ..scene.clone()
     };
     let mut truth = vec![None; (scene.size * scene.size) as usize];
-    for s in square.triangles.iter().flat_map(|t| spans(&t.map(|i| corners[i]), scene.size)) {
-        for x in s.first..=s.last {
-            let p = DVec3::new(x as f64 + 0.5, s.row as f64 + 0.5, 0.0);
-            truth[s.row as usize * scene.size as usize + x as usize] =
+    for t in &square.triangles {
+        each_pixel(&t.map(|i| corners[i]), scene.size, scene.size, |x, y| {
+            let p = DVec3::new(f64::from(x) + 0.5, f64::from(y) + 0.5, 0.0);
+            truth[y as usize * scene.size as usize + x as usize] =
                 Some(lit.lights.illuminate(p, DVec3::NEG_Z, &lit.material, DVec3::ONE, &mut NoTrace).x);
-        }
+        });
     }
     let highlight = Highlight {
         truth: peak(&truth),
@@ -421,11 +418,7 @@ mod tests {
             if (v[1] - v[0]).cross(v[2] - v[0]).z >= 0.0 {
                 continue;
             }
-            for s in spans(&v, 128) {
-                for x in s.first..=s.last {
-                    count[s.row as usize * 128 + x as usize] += 1;
-                }
-            }
+            each_pixel(&v, 128, 128, |x, y| count[y as usize * 128 + x as usize] += 1);
         }
         assert!(count.iter().all(|&k| k <= 1));
         assert_eq!(count[64 * 128 + 64], 1);

@@ -35,14 +35,14 @@
 //! Rejected: a bound on |Phong − Gouraud| from the spread of the normals (cheap, but the
 //! specular exponent makes any bound so loose that it would choose Phong nearly always).
 
-use glam::DVec3;
+use std::ops::ControlFlow;
 
 use super::Method;
 use super::prepare::Shading;
-use super::stage::{PolygonShader, SpanEdges};
+use super::stage::{PolygonShader, shade_pixels};
 use crate::hidden::backface;
 use crate::light::{FieldError, Overflow, Source};
-use crate::raster::{DepthPlane, spans};
+use crate::raster::{DepthPlane, Outline};
 use crate::scene::Scene;
 use crate::trace::{Facing, NoTrace, SceneStep, ShadingCheck, ShadingReason, Step, Tracer};
 
@@ -143,26 +143,28 @@ fn flat_exact(scene: &Scene, shading: &Shading, i: usize) -> (bool, ShadingReaso
     (true, ShadingReason::Exact)
 }
 
-/// Check 2, lit: Gouraud against Phong at every pixel of polygon `i`.
+/// Check 2, lit: Gouraud against Phong at every pixel of polygon `i`, both walked over the
+/// same pixels ([`shade_pixels`]) until the first beyond the tolerance.
 fn gouraud_within(scene: &Scene, shading: &Shading, i: usize, tolerance: f64) -> (bool, ShadingReason) {
     let p = shading.polygon(scene, i);
     let lights = &shading.lights;
-    let mut gouraud = PolygonShader::new(Method::Gouraud, &p, lights, &mut NoTrace);
-    let mut phong = PolygonShader::new(Method::Phong, &p, lights, &mut NoTrace);
-    let (mut max_error, mut pixels) = (0.0_f64, 0_u64);
-    for span in spans(p.vertices, scene.viewport.width, scene.viewport.height) {
-        let edges = SpanEdges::from(&span);
-        let (mut g, mut f) = (gouraud.span(&edges, &mut NoTrace), phong.span(&edges, &mut NoTrace));
-        for x in span.xs() {
-            let (xi, yi) = (i64::from(x), i64::from(span.y));
-            let d: DVec3 = g.next(xi, yi, &mut NoTrace) - f.next(xi, yi, &mut NoTrace);
-            let error = d.abs().max_element();
-            pixels += 1;
-            if error > tolerance {
-                return (false, ShadingReason::Beyond { x, y: span.y, error });
-            }
-            max_error = max_error.max(error);
+    let gouraud = PolygonShader::new(Method::Gouraud, &p, lights, &mut NoTrace);
+    let phong = PolygonShader::new(Method::Phong, &p, lights, &mut NoTrace);
+    let (mut max_error, mut pixels, mut beyond) = (0.0_f64, 0_u64, None);
+    let outline = Outline::new(p.vertices);
+    let (w, h) = (scene.viewport.width, scene.viewport.height);
+    let _ = shade_pixels(&mut [gouraud, phong], &outline, w, h, &mut NoTrace, |x, y, [g, f]| {
+        let error = (g - f).abs().max_element();
+        pixels += 1;
+        if error > tolerance {
+            beyond = Some(ShadingReason::Beyond { x, y, error });
+            return ControlFlow::Break(());
         }
+        max_error = max_error.max(error);
+        ControlFlow::Continue(())
+    });
+    match beyond {
+        Some(reason) => (false, reason),
+        None => (true, ShadingReason::Within { max_error, pixels }),
     }
-    (true, ShadingReason::Within { max_error, pixels })
 }

@@ -37,5 +37,5 @@ pub use halftone::{CellSize, Layout};
 pub use image::{BilevelImage, GreyImage, ImageError, PixelGrid};
 pub use prepare::Shading;
 pub use renderer::StageShader;
-pub use stage::{PolygonShader, ShadePolygon, SpanEdges, SpanShader};
+pub use stage::{PolygonShader, ShadePolygon, SpanEdges, SpanShader, shade_pixels};
 pub use vertex_normal::{Mesh, vertex_normals};

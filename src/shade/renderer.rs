@@ -80,6 +80,7 @@ mod tests {
     use crate::hidden::zbuffer::{Options, render};
     use crate::light::Overflow;
     use crate::shade::Method;
+    use crate::shade::stage::shade_pixels;
     use crate::trace::{NoTrace, Recorder, ShadeStep, Step};
 
     const SCENE: &str = r#"(
@@ -101,18 +102,14 @@ mod tests {
                 render(&scene, &Options::default(), &mut StageShader::new(&scene, &shading), &mut NoTrace);
             // Every pixel of the near triangle got the same colour as shading it alone.
             let alone = Shading::new(&scene, method, Overflow::Clamp, &mut NoTrace).unwrap();
-            let mut polygon =
-                PolygonShader::new(method, &alone.polygon(&scene, 0), &alone.lights, &mut NoTrace);
+            let polygon = PolygonShader::new(method, &alone.polygon(&scene, 0), &alone.lights, &mut NoTrace);
             let mut seen = 0;
-            for span in crate::raster::spans(&scene.polygons[0].vertices, 24, 16) {
-                let mut walk = polygon.span(&SpanEdges::from(&span), &mut NoTrace);
-                for x in span.xs() {
-                    let want = walk.next(i64::from(x), i64::from(span.y), &mut NoTrace);
-                    let at = span.y as usize * 24 + x as usize;
-                    assert_eq!(frame.colour[at], want, "{method:?} ({x}, {})", span.y);
-                    seen += 1;
-                }
-            }
+            let outline = crate::raster::Outline::new(&scene.polygons[0].vertices);
+            let _ = shade_pixels(&mut [polygon], &outline, 24, 16, &mut NoTrace, |x, y, [want]| {
+                assert_eq!(frame.colour[y as usize * 24 + x as usize], want, "{method:?} ({x}, {y})");
+                seen += 1;
+                std::ops::ControlFlow::Continue(())
+            });
             assert!(seen > 50);
         }
     }

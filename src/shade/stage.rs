@@ -12,6 +12,10 @@
 //! for span in spans { let mut s = shader.span(&span, t); for x in span.first..=span.last { s.next(x, span.row, t) } }
 //! ```
 //!
+//! That loop is the raster's one walk ([`crate::raster::visit_pixels`]): a renderer drives it
+//! through [`crate::raster::walk`], a study of the shading itself through [`shade_pixels`],
+//! which walks one or several shaders over the same pixels (Gouraud against Phong).
+//!
 //! No lights (docs/scenes.md: "no lights: each polygon shows its own colour"): the model is the
 //! identity on the colour, so flat gives the mean colour and Gouraud interpolates the vertex
 //! colours — the stage does no lighting pass for an unlit scene.
@@ -28,7 +32,9 @@ use super::gouraud::gouraud;
 use super::interpolate::{PolygonWalk, SpanWalk};
 use super::phong::{Attributes, phong, renormalise};
 use crate::light::{Lights, Material};
-use crate::raster::Span;
+use std::ops::ControlFlow;
+
+use crate::raster::{Outline, Span, Visit, visit_pixels};
 use crate::trace::{ShadeStep, Step, Tracer};
 
 /// One polygon as the stage needs it, in screen space.
@@ -191,4 +197,32 @@ impl SpanShader<'_> {
             }
         }
     }
+}
+
+/// Shades every pixel of a polygon (its `outline` on a `width` × `height` grid) by each of
+/// `shaders` at once, through the raster's one walk: each span begun on every shader, in order,
+/// then at each pixel every shader's next shade, offered with the pixel's column and row to
+/// `pixel`, which may stop the walk (`Break`, then the answer). Spans untraced; the shaders
+/// trace into `t`.
+pub fn shade_pixels<const N: usize, T: Tracer>(
+    shaders: &mut [PolygonShader<'_>; N],
+    outline: &Outline,
+    width: u32,
+    height: u32,
+    t: &mut T,
+    mut pixel: impl FnMut(u32, u32, [DVec3; N]) -> ControlFlow<()>,
+) -> ControlFlow<()> {
+    let mut walks: Option<[SpanShader<'_>; N]> = None;
+    visit_pixels(outline, width, height, false, t, |visit, t| match visit {
+        Visit::Span(span) => {
+            let edges = SpanEdges::from(span);
+            walks = Some(shaders.each_mut().map(|s| s.span(&edges, t)));
+            ControlFlow::Continue(())
+        }
+        Visit::Pixel(span, x) => {
+            let walks = walks.as_mut().expect("a span is begun before its pixels");
+            let (xi, yi) = (i64::from(x), i64::from(span.y));
+            pixel(x, span.y, walks.each_mut().map(|w| w.next(xi, yi, t)))
+        }
+    })
 }

@@ -2,9 +2,12 @@
 //! z-buffer's colour stage shades it, traced, its pixels, its vertices' values and one span
 //! taken apart.
 
+use std::ops::ControlFlow;
+
 use chiaro::light::Overflow;
+use chiaro::raster::Outline;
 use chiaro::scene::Scene;
-use chiaro::shade::{Method, PolygonShader, Shading, SpanEdges};
+use chiaro::shade::{Method, PolygonShader, Shading, shade_pixels};
 use chiaro::trace::{Recorder, ShadeStep, Step};
 
 use super::span::{Sample, span_plot};
@@ -105,14 +108,10 @@ pub fn trace_builtin(method: Method) -> (Scene, Vec<Step>) {
     let shading =
         Shading::new(&scene, method, Overflow::Clamp, &mut rec).expect("the built-in lights are valid");
     let polygon = shading.polygon(&scene, 0);
-    let mut shader = PolygonShader::new(method, &polygon, &shading.lights, &mut rec);
+    let shader = PolygonShader::new(method, &polygon, &shading.lights, &mut rec);
     let (w, h) = (scene.viewport.width, scene.viewport.height);
-    for span in chiaro::raster::spans(&scene.polygons[0].vertices, w, h) {
-        let mut walk = shader.span(&SpanEdges::from(&span), &mut rec);
-        for x in span.xs() {
-            walk.next(i64::from(x), i64::from(span.y), &mut rec);
-        }
-    }
+    let outline = Outline::new(&scene.polygons[0].vertices);
+    let _ = shade_pixels(&mut [shader], &outline, w, h, &mut rec, |_, _, _| ControlFlow::Continue(()));
     (scene, rec.into_steps())
 }
 
