@@ -255,6 +255,30 @@ fn a_viewport_over_the_memory_budget_is_refused_before_any_buffer() {
     }
 }
 
+#[test]
+fn a_viewport_that_fits_one_render_but_not_the_traced_one_beside_it_is_refused() {
+    let dir = scratch("budget-traced");
+    // 12000² pixels: the z-buffer's PNG render needs 19 bytes a pixel (2.5 GiB, within the
+    // budget); `--trace` and `--view` render again, traced (the f64 frame, 36 more), while the
+    // first answer is held: 55 bytes a pixel, 7.4 GiB.
+    let scene = SCENE.replace("width: 8, height: 4", "width: 12000, height: 12000");
+    std::fs::write(dir.join("s.ron"), scene).unwrap();
+    for (flag, file) in [("--trace", "t.txt"), ("--view", "v.html")] {
+        let out = chiaro_limited(
+            &dir,
+            1000,
+            &["render", "s.ron", "--method", "zbuffer", "-o", "a.png", flag, file],
+        );
+        assert_clean_failure(&out, "s.ron: viewport: 12000×12000 would need about 7.4 GiB", &dir, &["s.ron"]);
+        // ⌊√⌊2^32 / 55⌋⌋ = 8836.
+        assert!(
+            stderr(&out).contains("the largest square viewport within it is 8836×8836"),
+            "{}",
+            stderr(&out)
+        );
+    }
+}
+
 /// A z-buffer case whose trace has more steps than the recorder's cap: two 1000×600
 /// rectangles, the nearer drawn second, so every pixel is tested twice (1 200 000 depth
 /// tests); the case expects B's first depth test. Replaying it held every step as a value tree

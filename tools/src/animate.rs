@@ -145,6 +145,8 @@ pub fn run(args: AnimateArgs) -> Result<ExitCode> {
         halftone: None,
         // The GIF encoder's RGBA copy of a frame and the frame itself.
         extra: if gif_file.is_some() { 4 + 3 } else { 0 },
+        // Each frame rendered once, traced or not.
+        retraced: false,
     };
     budget::check(viewport.width, viewport.height, asked)
         .with_context(|| args.animation.display().to_string())?;

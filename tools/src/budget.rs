@@ -7,14 +7,15 @@
 //! request takes: 16 bytes a pixel for the z-buffer's 8-bit fast path, or the method's frame
 //! and what the answer makes from it for the others), then what the command holds beside it: the
 //! PNG's 8-bit RGB copy, or a halftone's grey and bilevel images at its scale, and the
-//! caller's extra (an animation's GIF frame). The ids and depth JSON are written as they go
+//! caller's extra (an animation's GIF frame). With `render --trace` or `--view` a second
+//! render, traced, runs while the first answer is held: its request's bytes count too. The ids and depth JSON are written as they go
 //! and cost nothing per pixel. What grows with the polygons is bounded by the scene file's
 //! size, not counted here.
 
 use anyhow::{Result, bail};
 use chiaro::render::{self, MethodKind, Outputs, Path};
 
-use crate::render::Method;
+use crate::render::{Method, TRACED_OUTPUTS};
 
 /// The most memory one render may need: 4 GiB.
 pub const BUDGET: u64 = 4 << 30;
@@ -34,6 +35,9 @@ pub struct Asked {
     pub halftone: Option<u64>,
     /// Extra bytes per pixel the caller holds (an animation's GIF frame).
     pub extra: u64,
+    /// A second render, traced, for its trace or page ([`TRACED_OUTPUTS`]), runs while the
+    /// first one's answer is held (`render --trace`, `--view`).
+    pub retraced: bool,
 }
 
 /// The estimated bytes a render of `width` × `height` pixels needs.
@@ -46,13 +50,18 @@ pub fn render_bytes(width: u32, height: u32, asked: Asked) -> u64 {
         Method::Auto => MethodKind::Auto,
     };
     let rendered = render::bytes_per_pixel(kind, asked.shaded, asked.outputs, Path::Fastest, asked.traced);
+    let retraced = if asked.retraced {
+        render::bytes_per_pixel(kind, asked.shaded, TRACED_OUTPUTS, Path::Fastest, true)
+    } else {
+        0
+    };
     let held = match asked.halftone {
         // Luma, grey intensities (f64), then the bilevel image and its 8-bit copy at scale².
         Some(s) => 1 + 8 + 2 * s * s,
         // The PNG's 8-bit RGB.
         None => 3,
     };
-    pixels.saturating_mul(rendered + held + asked.extra)
+    pixels.saturating_mul(rendered + retraced + held + asked.extra)
 }
 
 /// Refuses a render whose estimate is over [`BUDGET`], naming the viewport and the largest
@@ -79,7 +88,7 @@ mod tests {
     /// `chiaro render -o a.png` by `method`: the 8-bit image alone.
     fn asked(method: Method) -> Asked {
         let outputs = Outputs { image: true, ..Outputs::default() };
-        Asked { method, shaded: false, outputs, traced: false, halftone: None, extra: 0 }
+        Asked { method, shaded: false, outputs, traced: false, halftone: None, extra: 0, retraced: false }
     }
 
     #[test]
@@ -99,6 +108,20 @@ mod tests {
             render_bytes(1, 1, Asked { halftone: Some(3), outputs: colour, ..asked(Method::Auto) }),
             36 + 27
         );
+        // With --trace: the traced render's f64 frame (36) while the first answer is held; the
+        // painter's traced ids and depths (12).
+        assert_eq!(render_bytes(10, 10, Asked { retraced: true, ..asked(Method::Zbuffer) }), 100 * (19 + 36));
+        assert_eq!(render_bytes(10, 10, Asked { retraced: true, ..asked(Method::Painter) }), 100 * (19 + 12));
+    }
+
+    #[test]
+    fn a_viewport_that_fits_one_render_but_not_two_is_refused_with_the_trace() {
+        // 12000² × 19 bytes = 2.5 GiB fits; with the traced z-buffer's 36 more, 7.4 GiB does not.
+        check(12000, 12000, asked(Method::Zbuffer)).unwrap();
+        let e =
+            check(12000, 12000, Asked { retraced: true, ..asked(Method::Zbuffer) }).unwrap_err().to_string();
+        // ⌊√⌊2^32 / 55⌋⌋ = 8836.
+        assert!(e.contains("the largest square viewport within it is 8836×8836"), "{e}");
     }
 
     #[test]

@@ -256,6 +256,7 @@ pub fn run(args: RenderArgs) -> Result<ExitCode> {
         traced: false,
         halftone: halftone.map(|(m, l)| m.scale(l) as u64),
         extra: 0,
+        retraced: args.trace.is_some() || args.view.is_some(),
     };
     budget::check(scene.viewport.width, scene.viewport.height, asked)
         .with_context(|| args.scene.display().to_string())?;
@@ -424,6 +425,10 @@ fn warn_of_inconsistent_winding(scene: &Scene, name: &str) {
     }
 }
 
+/// The buffers of the traced render of `--trace` and `--view` ([`render_frame`]): the ids
+/// alone (the budget counts it by them).
+pub const TRACED_OUTPUTS: Outputs = Outputs { ids: true, depth: false, colour: false, image: false };
+
 /// One render by `method`, traced into `t` (`--trace` and `--view`): through the one
 /// pipeline, by the reference paths when traced; the answer's ids.
 pub fn render_frame<T: Tracer>(
@@ -438,7 +443,8 @@ pub fn render_frame<T: Tracer>(
     let request = Request {
         cull_back_faces: options.cull_back_faces,
         colouring: shading.map_or(Colouring::Own, Colouring::Shaded),
-        ..Request::new(method).ids_only()
+        outputs: TRACED_OUTPUTS,
+        ..Request::new(method)
     };
     checked(render::render(scene, &request, t))
 }
