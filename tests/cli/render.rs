@@ -371,6 +371,12 @@ fn stats_report_the_painters_and_warnocks_counts_by_name() {
     assert_eq!(decisions.len(), 6);
     assert!(decisions.contains_key("surrounding_in_front"), "{w}");
     assert_eq!(w["warnock"]["areas_by_level"][0], 1, "the viewport, once");
+    // Auto paints the back square then the front one over it (80 pixels painted); the pixels
+    // written are the 64 that show a polygon, as for every method, and no depth test is made.
+    let a = stats("auto");
+    assert_eq!(a["chosen"], "painter", "{a}");
+    assert_eq!(a["pixels_written"], 64, "{a}");
+    assert_eq!(a["depth_tests"], 0, "{a}");
 }
 
 #[test]
