@@ -45,7 +45,6 @@ use serde::{Deserialize, Serialize};
 
 use crate::geom::{AreaPolygon, PixelArea, Rect, Relation};
 use crate::hidden::frame::Frame;
-use crate::raster::Shader;
 use crate::raster::{DepthPlane, Outline, for_each_span_in};
 use crate::scene::Scene;
 use crate::trace::NoTrace;
@@ -230,19 +229,6 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Frame
             }
         }
     }
-    frame
-}
-
-/// Warnock's algorithm with a colour stage (shading, `crate::shade::StageShader`): the
-/// subdivision decides the visible polygon of every pixel, then each filled pixel is shaded
-/// from its polygon ([`crate::hidden::deferred::shade_visible`]) into the frame's colours.
-pub fn warnock_shaded<S: Shader, T: Tracer>(
-    scene: &Scene,
-    shader: &mut S,
-    t: &mut T,
-) -> Frame<DVec3, WarnockStats> {
-    let mut frame = warnock(scene, t);
-    frame.colour = crate::hidden::deferred::shade_visible(scene, &frame.ids, shader, t);
     frame
 }
 

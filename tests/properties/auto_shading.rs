@@ -4,8 +4,8 @@
 //! - auto shading stays within the tolerance E of Phong shading at every pixel, and its
 //!   choices are the cheapest the module documents (flat where exact).
 
+use chiaro::hidden::auto;
 use chiaro::hidden::zbuffer::{Options, render};
-use chiaro::hidden::{auto, painter, warnock};
 use chiaro::light::{Intensity, Light, Material, Overflow};
 use chiaro::scene::{DepthConvention, Scene, SceneSpec};
 use chiaro::shade::{self, Method, Shading, StageShader};
@@ -13,6 +13,7 @@ use chiaro::trace::{NoTrace, Recorder, SceneStep, ShadingReason, Step};
 use glam::DVec3;
 use proptest::prelude::*;
 
+use crate::render::rendered;
 use crate::{config, rejected};
 
 const W: u32 = 32;
@@ -92,11 +93,11 @@ fn agree(scene: &Scene, method: Method, same_ids: bool) -> Result<(), TestCaseEr
     let shading = Shading::new(scene, method, Overflow::Clamp, &mut NoTrace).expect("valid lights");
     let stage = || StageShader::new(scene, &shading);
     let z = render(scene, &Options::default(), &mut stage(), &mut NoTrace);
-    let pf = painter::painter_shaded(scene, &mut stage(), &mut NoTrace);
-    let wf = warnock::warnock_shaded(scene, &mut stage(), &mut NoTrace);
+    let (pids, pc) = rendered(scene, chiaro::render::Method::Painter(Default::default()), Some(&shading));
+    let (wids, wc) = rendered(scene, chiaro::render::Method::Warnock, Some(&shading));
     let (af, _) = auto::render(scene, &Options::default(), &mut stage(), &mut NoTrace);
     for (name, ids, colour) in
-        [("painter", &pf.ids, &pf.colour), ("warnock", &wf.ids, &wf.colour), ("auto", &af.ids, &af.colour)]
+        [("painter", &pids, &pc), ("warnock", &wids, &wc), ("auto", &af.ids, &af.colour)]
     {
         if same_ids {
             prop_assert_eq!(ids, &z.ids, "{} ids", name);

@@ -6,8 +6,9 @@
 use chiaro::hidden::auto;
 use chiaro::hidden::backface;
 use chiaro::hidden::zbuffer::{BACKGROUND, Options};
-use chiaro::render::{self, Method, Outputs, Request};
+use chiaro::render::{self, Colouring, Method, Outputs, Request};
 use chiaro::scene::{DepthConvention, Scene, SceneSpec};
+use chiaro::shade::Shading;
 use chiaro::trace::NoTrace;
 use glam::DVec3;
 use proptest::prelude::*;
@@ -26,6 +27,15 @@ fn ids_by(scene: &Scene, name: &str, cull_back_faces: bool) -> Vec<u32> {
     };
     let request = Request { cull_back_faces, ..Request::new(method).ids_only() };
     render::render(scene, &request, &mut NoTrace).ids.expect("ids were asked for")
+}
+
+/// The id buffer of `scene` by `method` through the pipeline, unculled, and the colours when
+/// `shading` is given (else none): what the shading properties compare with the z-buffer's.
+pub fn rendered(scene: &Scene, method: Method<'_>, shading: Option<&Shading>) -> (Vec<u32>, Vec<DVec3>) {
+    let outputs = Outputs { ids: true, colour: shading.is_some(), ..Outputs::default() };
+    let colouring = shading.map_or(Colouring::Own, Colouring::Shaded);
+    let answer = render::render(scene, &Request { colouring, outputs, ..Request::new(method) }, &mut NoTrace);
+    (answer.ids.expect("ids were asked for"), answer.colour.unwrap_or_default())
 }
 
 proptest! {

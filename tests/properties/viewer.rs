@@ -4,9 +4,10 @@
 //! outward normal would turn inward) and mirrors normals and lights; then every method gives
 //! the same ids, with back faces culled or not, and the same shaded colours (V in V·R).
 
+use chiaro::hidden::auto;
 use chiaro::hidden::zbuffer::{self, Options, OwnColour};
-use chiaro::hidden::{auto, painter, warnock};
 use chiaro::light::{Intensity, Light, Material, Overflow};
+use chiaro::render;
 use chiaro::scene::{DepthConvention, Scene, SceneSpec};
 use chiaro::shade::{Method, Shading, StageShader};
 use chiaro::trace::NoTrace;
@@ -14,6 +15,7 @@ use glam::DVec3;
 use proptest::prelude::*;
 
 use crate::config;
+use crate::render::rendered;
 
 const W: u32 = 24;
 const H: u32 = 20;
@@ -133,18 +135,10 @@ fn pictures(scene: &Scene, shading: Option<Method>) -> Vec<(String, Vec<u32>, Ve
         out.push((format!("zbuffer cull {cull}"), z.ids.clone(), z.colour.clone()));
         out.push((format!("auto cull {cull}"), a.ids.clone(), a.colour.clone()));
     }
-    match &prepared {
-        Some(s) => {
-            let p = painter::painter_shaded(scene, &mut StageShader::new(scene, s), &mut NoTrace);
-            let w = warnock::warnock_shaded(scene, &mut StageShader::new(scene, s), &mut NoTrace);
-            out.push(("painter".into(), p.ids, p.colour));
-            out.push(("warnock".into(), w.ids, w.colour));
-        }
-        None => {
-            out.push(("painter".into(), painter::painter(scene, &mut NoTrace).ids, Vec::new()));
-            out.push(("warnock".into(), warnock::warnock(scene, &mut NoTrace).ids, Vec::new()));
-        }
-    }
+    let (p, pc) = rendered(scene, render::Method::Painter(Default::default()), prepared.as_ref());
+    let (w, wc) = rendered(scene, render::Method::Warnock, prepared.as_ref());
+    out.push(("painter".into(), p, pc));
+    out.push(("warnock".into(), w, wc));
     out
 }
 

@@ -83,7 +83,7 @@ use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
 pub use cut::Cut;
-pub use paint::{PainterReport, paint, painter, painter_of, painter_shaded, painter_with};
+pub use paint::{PainterReport, paint, painter, painter_of, painter_with};
 
 use crate::geom::{Plane, side_tolerance};
 use crate::raster::DepthPlane;

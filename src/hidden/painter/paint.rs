@@ -46,23 +46,12 @@ pub fn paint(scene: &Scene, order: &[PaintedPiece]) -> (Vec<Option<usize>>, Vec<
     (pieces, frame.depth)
 }
 
-/// The painter's algorithm with a colour stage (shading, `crate::shade::StageShader`): each
-/// painted pixel is shaded from its source polygon — the same span and pixel the z-buffer
-/// hands its shader, so where the two show the same polygon they show the same colour. A
-/// pixel painted over is shaded again (the painter's overdraw). The frame's colours are the
-/// background where nothing is painted.
-pub fn painter_shaded<S: Shader, T: Tracer>(
-    scene: &Scene,
-    shader: &mut S,
-    t: &mut T,
-) -> Frame<DVec3, PainterReport> {
-    let all: Vec<usize> = (0..scene.polygons.len()).collect();
-    painter_of(scene, &PainterOptions::default(), &all, Some(shader), t)
-}
-
 /// The painter's algorithm on the polygons `drawn` ([`depth_sort_of`]), shaded when a shader
-/// is given (the colours then as [`painter_shaded`] gives them, else none). The frame's counts
-/// are left to the caller, who chose `drawn`.
+/// is given (shading, `crate::shade::StageShader`), else with no colour. Each painted pixel is
+/// shaded from its source polygon — the same span and pixel the z-buffer hands its shader, so
+/// where the two show the same polygon they show the same colour; a pixel painted over is
+/// shaded again (the painter's overdraw), and the colours are the background where nothing is
+/// painted. The frame's counts are left to the caller, who chose `drawn`.
 pub fn painter_of<S: Shader, T: Tracer>(
     scene: &Scene,
     options: &PainterOptions,
