@@ -1,12 +1,14 @@
 //! A split of one entry by another's plane (the two pieces' recipes) and the cut it leaves on
 //! the screen: the half-plane each piece keeps of its source polygon's pixels.
 
+use std::ops::ControlFlow;
+
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 use super::{SLIVER_AREA, Sorter, plane_tolerance};
 use crate::geom::{Side, newell_normal, side_tolerance, split_by_plane_within};
-use crate::raster::{DepthPlane, Outline, for_each_span};
+use crate::raster::{DepthPlane, Outline, Visit, visit_pixels};
 use crate::trace::{NoTrace, PainterStep, PieceStep, Step, Tracer};
 
 /// A half-plane of the screen, `a x + b y + c >= 0` (or the rest of the screen when
@@ -50,12 +52,17 @@ impl<T: Tracer> Sorter<'_, T> {
     /// would be lost.
     fn owns_a_pixel(&self, source: usize, cuts: &[Cut]) -> bool {
         let (w, h) = (self.scene.viewport.width, self.scene.viewport.height);
-        let mut owns = false;
-        for_each_span(&Outline::new(&self.scene.polygons[source].vertices), w, h, &mut NoTrace, |span| {
-            let yc = f64::from(span.y) + 0.5;
-            owns = owns || span.xs().any(|x| cuts.iter().all(|c| c.keeps(f64::from(x) + 0.5, yc)));
-        });
-        owns
+        let outline = Outline::new(&self.scene.polygons[source].vertices);
+        // The walk stops at the first pixel the piece keeps.
+        visit_pixels(&outline, w, h, false, &mut NoTrace, |visit, _| match visit {
+            Visit::Pixel(span, x)
+                if cuts.iter().all(|c| c.keeps(f64::from(x) + 0.5, f64::from(span.y) + 0.5)) =>
+            {
+                ControlFlow::Break(())
+            }
+            _ => ControlFlow::Continue(()),
+        })
+        .is_break()
     }
 
     /// Splits entry `x` by the plane of entry `by` if that plane cuts it; the pieces replace it.
