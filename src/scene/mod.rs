@@ -8,6 +8,7 @@
 mod camera;
 mod plain;
 mod spec;
+pub mod teapot;
 mod validate;
 mod winding;
 
