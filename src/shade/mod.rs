@@ -27,6 +27,7 @@ pub mod prepare;
 pub mod quality;
 pub mod renderer;
 pub mod stage;
+pub mod teapot;
 pub mod test_images;
 pub mod vertex_normal;
 
