@@ -78,7 +78,8 @@ pub fn teapot() -> &'static Teapot {
             .patches
             .iter()
             .map(|p| {
-                let widen = if p.part == "lid" { DVec3::new(LID_WIDENING, LID_WIDENING, 1.0) } else { DVec3::ONE };
+                let widen =
+                    if p.part == "lid" { DVec3::new(LID_WIDENING, LID_WIDENING, 1.0) } else { DVec3::ONE };
                 assert_eq!(p.points.len(), 16, "the embedded teapot: a patch of {} points", p.points.len());
                 Patch { part: p.part.clone(), points: std::array::from_fn(|k| vertex(p.points[k]) * widen) }
             })
@@ -173,7 +174,8 @@ impl View {
         );
         let rotation = to_screen * turned;
         let points = teapot().patches.iter().flat_map(|p| p.points).map(|p| rotation * p);
-        let (lo, hi) = points.fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| (lo.min(p), hi.max(p)));
+        let (lo, hi) =
+            points.fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| (lo.min(p), hi.max(p)));
         let (w, h) = (width as f64, height as f64);
         let scale = (0.92 * w / (hi.x - lo.x)).min(0.92 * h / (hi.y - lo.y));
         let centre = (lo + hi) / 2.0 * scale;
@@ -247,7 +249,9 @@ pub fn tessellate(level: usize, view: &View) -> Tessellation {
         let at = |i: usize, j: usize| first + i * (level + 1) + j;
         for i in 0..level {
             for j in 0..level {
-                for tri in [[at(i, j), at(i, j + 1), at(i + 1, j + 1)], [at(i, j), at(i + 1, j + 1), at(i + 1, j)]] {
+                for tri in
+                    [[at(i, j), at(i, j + 1), at(i + 1, j + 1)], [at(i, j), at(i + 1, j + 1), at(i + 1, j)]]
+                {
                     let [a, b, c] = tri.map(|k| t.positions[k]);
                     if same(a, b) || same(b, c) || same(a, c) {
                         t.dropped += 1;
@@ -276,7 +280,8 @@ mod tests {
 
     #[test]
     fn the_data_has_32_patches_of_16_points_over_290_vertices() {
-        let file: TeapotFile = crate::ron_io::parse_ron(RON, std::path::Path::new("data/teapot.ron")).unwrap();
+        let file: TeapotFile =
+            crate::ron_io::parse_ron(RON, std::path::Path::new("data/teapot.ron")).unwrap();
         assert_eq!(file.index_base, 0);
         assert_eq!(file.patches.len(), 32);
         assert!(file.patches.iter().all(|p| p.points.len() == 16));
@@ -291,10 +296,7 @@ mod tests {
         assert!(used.iter().all(|&u| u));
         let parts: Vec<&str> = file.patches.iter().map(|p| p.part.as_str()).collect();
         let count = |name: &str| parts.iter().filter(|&&p| p == name).count();
-        assert_eq!(
-            ["rim", "body", "handle", "spout", "lid", "bottom"].map(count),
-            [4, 8, 4, 4, 8, 4]
-        );
+        assert_eq!(["rim", "body", "handle", "spout", "lid", "bottom"].map(count), [4, 8, 4, 4, 8, 4]);
         // Newell's dimensions: the knob's top at z = 3.15 on the axis, the base's centre at 0.
         assert_eq!(file.vertices[203], (0.0, 0.0, 3.15));
         assert_eq!(file.vertices[265], (0.0, 0.0, 0.0));

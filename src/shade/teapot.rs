@@ -50,17 +50,20 @@ pub struct TeapotScene {
 }
 
 impl Default for TeapotScene {
-    /// 240 × 150 pixels, ambient 0.1, a directional light from the upper left front, kd = 0.55,
-    /// ks = 0.35, n = 20 (at most 0.1 + 0.55 + 0.35 = 1: nothing is clamped), the truth at level 32.
+    /// 240 × 150 pixels, ambient 0.1, a directional light from the upper left front, kd = 0.5,
+    /// ks = 0.4, n = 30 (at most 0.1 + 0.5 + 0.4 = 1: nothing is clamped), the truth at level 32.
     fn default() -> Self {
         TeapotScene {
             width: 240,
             height: 150,
             lights: vec![
                 Light::Ambient { intensity: Intensity::Grey(0.1) },
-                Light::Directional { to_light: DVec3::new(-1.0, -1.0, -2.0), intensity: Intensity::Grey(1.0) },
+                Light::Directional {
+                    to_light: DVec3::new(-1.0, -1.0, -2.0),
+                    intensity: Intensity::Grey(1.0),
+                },
             ],
-            material: Material { ka: Some(1.0), kd: 0.55, ks: 0.35, n: 20.0 },
+            material: Material { ka: Some(1.0), kd: 0.5, ks: 0.4, n: 30.0 },
             truth_level: 32,
         }
     }
@@ -144,7 +147,11 @@ impl TeapotScene {
         let t = self.tessellation(self.truth_level);
         let scene = self.scene(&t);
         let lights = self.shading(&scene, Method::Phong).lights;
-        let answer = render::render(&scene, &Request { cull_back_faces: true, ..Request::new(render::Method::ZBuffer) }.ids_only(), &mut NoTrace);
+        let answer = render::render(
+            &scene,
+            &Request { cull_back_faces: true, ..Request::new(render::Method::ZBuffer) }.ids_only(),
+            &mut NoTrace,
+        );
         let ids = answer.ids.expect("asked for ids");
         let w = self.width as usize;
         let mut picture = Picture {
@@ -211,7 +218,8 @@ pub struct TeapotRow {
 }
 
 /// The three methods by name, in the study's order.
-pub const METHODS: [(Method, &str); 3] = [(Method::Flat, "flat"), (Method::Gouraud, "gouraud"), (Method::Phong, "phong")];
+pub const METHODS: [(Method, &str); 3] =
+    [(Method::Flat, "flat"), (Method::Gouraud, "gouraud"), (Method::Phong, "phong")];
 
 /// RMSE, largest error and count over the pixels where `a` and `truth` show the same patch.
 pub fn compare(a: &Picture, truth: &Picture) -> (f64, f64, usize) {
@@ -250,7 +258,10 @@ mod tests {
         let levels = [2, 3, 4, 6, 8, 12];
         let rows = teapot_accuracy(&scene, &levels);
         for r in &rows {
-            println!("n {:>2} {:>6} tris {:<8} rmse {:.5} max {:.4} pixels {}", r.level, r.triangles, r.method, r.rmse, r.max, r.pixels);
+            println!(
+                "n {:>2} {:>6} tris {:<8} rmse {:.5} max {:.4} pixels {}",
+                r.level, r.triangles, r.method, r.rmse, r.max, r.pixels
+            );
         }
         let get = |level: usize, m: &str| rows.iter().find(|r| r.level == level && r.method == m).unwrap();
         for &level in &levels[1..] {
@@ -259,7 +270,12 @@ mod tests {
         }
         for (_, name) in METHODS {
             for pair in levels.windows(2) {
-                assert!(get(pair[1], name).rmse < get(pair[0], name).rmse, "{name}: level {} to {}", pair[0], pair[1]);
+                assert!(
+                    get(pair[1], name).rmse < get(pair[0], name).rmse,
+                    "{name}: level {} to {}",
+                    pair[0],
+                    pair[1]
+                );
             }
         }
         // Most of the teapot is compared at every level.

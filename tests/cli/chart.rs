@@ -6,8 +6,9 @@ use super::common::*;
 const HIDDEN: &str =
     "method,cubes,polygons,ms_per_frame,agreement_with_reference,agreement_with_zbuffer,splits";
 
-const CHARTS: [(&str, &str); 7] = [
+const CHARTS: [(&str, &str); 8] = [
     ("shading", "method,triangles,rmse,max_error,pixels,ms_per_frame,pareto"),
+    ("teapot", "method,level,triangles,rmse,max_error,pixels,ms_per_frame"),
     ("hidden", HIDDEN),
     ("hidden-accuracy", HIDDEN),
     ("depth", "format,near,far,far_over_near,pixels_both,fights,rate"),
@@ -38,6 +39,10 @@ fn every_chart_is_a_png_with_its_csv_beside_it() {
     let shading = std::fs::read_to_string(dir.join("charts/shading.csv")).unwrap();
     // 3 methods × 8 tessellations, 8 … 1 024 triangles.
     assert_eq!(shading.lines().count(), 1 + 24);
+    // 3 methods × 7 levels of the teapot, 32·2·n² − 8n triangles at n = 2 … 16.
+    let teapot = std::fs::read_to_string(dir.join("charts/teapot.csv")).unwrap();
+    assert_eq!(teapot.lines().count(), 1 + 21);
+    assert!(teapot.lines().any(|l| l.starts_with("phong,16,16256,")), "{teapot}");
     assert!(shading.lines().any(|l| l.starts_with("phong,1024,")));
     assert!(shading.lines().any(|l| l.starts_with("flat,8,")));
     // 6 methods × 1, 2, 4 cubes; the depth methods agree with the z-buffer's ids.

@@ -59,8 +59,9 @@ pub struct ChartArgs {
 }
 
 /// The charts `chiaro chart` writes, in order, with their CSV headers.
-pub const CHARTS: [(&str, &str); 7] = [
+pub const CHARTS: [(&str, &str); 8] = [
     ("shading", "method,triangles,rmse,max_error,pixels,ms_per_frame,pareto"),
+    ("teapot", crate::figs::teapot::HEADER),
     ("hidden", hidden::HEADER),
     ("hidden-accuracy", hidden::HEADER),
     ("depth", depth::HEADER),
@@ -90,6 +91,8 @@ pub fn run(args: ChartArgs) -> Result<ExitCode> {
     let repeat = args.repeat;
     let (c, csv) = shading(repeat);
     out.write("shading", &c, &csv)?;
+    let (c, csv) = teapot(repeat);
+    out.write("teapot", &c, &csv)?;
     let threads = args.threads.map_or_else(crate::render::default_threads, |n| n as usize);
     let points = hidden::measure(repeat, args.cubes, threads)?;
     let csv = hidden::csv(&points);
@@ -149,7 +152,7 @@ fn median_secs_within(repeat: usize, budget: f64, mut f: impl FnMut()) -> f64 {
 
 /// A log axis from the decade at or below the smallest positive value to the decade at or above
 /// the largest; (1, 10) when there is none.
-fn decades(values: impl IntoIterator<Item = f64>, title: &str) -> Axis {
+pub(crate) fn decades(values: impl IntoIterator<Item = f64>, title: &str) -> Axis {
     let (lo, hi) = values
         .into_iter()
         .filter(|v| v.is_finite() && *v > 0.0)
@@ -186,7 +189,7 @@ fn point_label(c: &mut Canvas, chart: &Chart, (x, y): (f64, f64), text: &str, co
 }
 
 /// A legend at a fraction (`fx`, `fy`) of the plot area (0, 0 top-left), where the data leave room.
-fn legend_at(c: &mut Canvas, chart: &Chart, entries: &[Entry], fx: f32, fy: f32) {
+pub(crate) fn legend_at(c: &mut Canvas, chart: &Chart, entries: &[Entry], fx: f32, fy: f32) {
     let size = LABEL * 0.9;
     let (w, h) = legend::measure(entries, size);
     let x = chart.left + 16.0 + fx * (chart.width - w - 32.0);
@@ -278,6 +281,21 @@ fn shading(repeat: usize) -> (Canvas, String) {
     (c, csv)
 }
 
+/// The teapot: each shading method's error and time against its triangles (the deck's chart,
+/// measured with `--repeat` runs).
+fn teapot(repeat: usize) -> (Canvas, String) {
+    use crate::figs::teapot;
+    let points = teapot::measure(&chiaro::shade::teapot::TeapotScene::default(), repeat);
+    let mut c = Canvas::new(1600, 1000);
+    frame::title(
+        &mut c,
+        "The teapot: shading error and time against triangles",
+        "Gouraud shading; Phong Shading",
+    );
+    teapot::chart(&mut c, &points, repeat);
+    (c, teapot::csv(&points))
+}
+
 // ---------------------------------------------------------------------------------------------
 // Halftoning
 
@@ -286,7 +304,7 @@ fn shading(repeat: usize) -> (Canvas, String) {
 fn halftone(repeat: usize) -> (Canvas, String) {
     let size = 128;
     let rows = crate::halftone::compare(size, repeat);
-    let mut csv = format!("{}\n", CHARTS[4].1);
+    let mut csv = format!("{}\n", CHARTS[5].1);
     for r in &rows {
         csv.push_str(&format!(
             "{},{},{},{},{:e},{:e},{:e}\n",

@@ -19,6 +19,7 @@ pub mod painter;
 pub mod section;
 pub mod shade;
 pub mod solids;
+pub mod teapot;
 pub mod warn_geometry;
 pub mod warnock;
 pub mod warnock_relations;
@@ -203,6 +204,27 @@ pub fn builtin() -> Vec<Figure> {
             draw: shade::builtin_phong,
         },
         Figure {
+            file: "shade-teapot-flat-gouraud-phong.png",
+            title: "Flat, Gouraud and Phong shading on the Utah teapot",
+            section: "Gouraud shading; Phong Shading (the methods compared on a curved surface made of polygons)",
+            caption: "Newell's teapot of 32 bicubic patches, tessellated into 240, 992 and 4 032 triangles whose vertices carry the surface's exact normals, rendered by the z-buffer and shaded by each method, beside the exact model: the illumination model with the patch's own normal at every pixel. Flat shading shows the facets; Gouraud's intensities are continuous but bend at every edge, which the eye sees as Mach bands, and it loses a highlight that falls inside a face; Phong's normals, interpolated and renormalised, come closest at every tessellation.",
+            draw: teapot::teapot_grid,
+        },
+        Figure {
+            file: "shade-sphere-flat-gouraud-phong.png",
+            title: "Flat, Gouraud and Phong shading on a sphere, with Gouraud's failures measured",
+            section: "Gouraud shading (Mach bands; a highlight inside a polygon is missed); Phong Shading",
+            caption: "A sphere of 32 and of 256 triangles with its vertices on the sphere and their exact normals, shaded by each method beside the exact model. The numbers measure Gouraud's two failures: Mach bands, where the slope of its intensity jumps at the edges while the sphere's own changes smoothly, and a highlight in the middle of one large face, which no vertex sees and Gouraud therefore misses, while Phong evaluates the model there.",
+            draw: teapot::sphere_grid,
+        },
+        Figure {
+            file: "shade-teapot-error-and-time.png",
+            title: "Model no more than a scene needs: the teapot's error and time against its triangles",
+            section: "Gouraud shading; Phong Shading (accuracy against cost)",
+            caption: "The teapot tessellated at n = 2 to 16 squares a side per patch: each method's RMS error against the exact model, and its time per frame, against the number of triangles, both on log scales. The error falls as the triangles multiply, Phong's fastest, while the time grows; the ring marks the coarsest tessellation whose Phong error is under one 8-bit step of intensity (1/255), the least a display can show: more triangles than that buy nothing a viewer sees. The times are measured when the figure is drawn.",
+            draw: teapot::error_and_time,
+        },
+        Figure {
             file: "halftone-ramp-every-method.png",
             title: "A grey ramp halftoned by every method",
             section: "Halftone Shading (2×2 and 3×3 pixel patterns; compared with ordered dither and error diffusion)",
@@ -222,6 +244,13 @@ pub fn builtin() -> Vec<Figure> {
             section: "Area Subdivision (Warnock): the four relationships",
             caption: "One polygon against one area of interest in each panel, classified by the same test Warnock's subdivision applies: (a) surrounding, it encloses the area; (b) overlapping or intersecting, partly inside and partly outside; (c) inside or contained; (d) outside or disjoint.",
             draw: warnock_relations::draw,
+        },
+        Figure {
+            file: "hidden-teapot-three-methods.png",
+            title: "The teapot by the z-buffer, the painter's algorithm and Warnock's",
+            section: "Depth Buffer (Z-Buffer); Depth Sorts; Area Subdivision (Warnock): the methods on one scene",
+            caption: "The same teapot of 992 triangles, back faces removed, shaded by Gouraud and rendered by each hidden-surface method, with the time each took and what it did: the depth comparisons of the z-buffer, the tests, swaps and splits of the painter's sort, and the areas Warnock's subdivision visited. The teapot is not convex (its spout and handle hide parts of the body), so each method has real work to do; the times are measured when the figure is drawn.",
+            draw: teapot::hidden_methods,
         },
         Figure {
             file: "hidden-warnock-subdivision.png",
