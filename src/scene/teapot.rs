@@ -15,8 +15,8 @@
 //! vertices at the pole have no area and are dropped (n per degenerate patch: 32·2·n² − 8n
 //! triangles in all).
 //!
-//! Newell's lid is 1.3 across at its rim and the body's opening 1.4, a gap through which the
-//! inside (which the model lacks) would show as a ring; as three.js does, the lid's x and y are
+//! Newell's lid reaches 1.3 from the axis at its rim and the body's opening 1.4, a gap through
+//! which the inside (which the model lacks) would show as a ring; as three.js does, the lid's x and y are
 //! widened by 1.077 to close it ([`LID_WIDENING`]).
 
 use std::sync::OnceLock;
@@ -297,6 +297,11 @@ mod tests {
         let parts: Vec<&str> = file.patches.iter().map(|p| p.part.as_str()).collect();
         let count = |name: &str| parts.iter().filter(|&&p| p == name).count();
         assert_eq!(["rim", "body", "handle", "spout", "lid", "bottom"].map(count), [4, 8, 4, 4, 8, 4]);
+        // The teapot is symmetric about y = 0: every control point has its mirror (x, −y, z),
+        // which a slip in copying a number would break.
+        for &(x, y, z) in &file.vertices {
+            assert!(file.vertices.contains(&(x, -y, z)), "({x}, {y}, {z}) has no mirror");
+        }
         // Newell's dimensions: the knob's top at z = 3.15 on the axis, the base's centre at 0.
         assert_eq!(file.vertices[203], (0.0, 0.0, 3.15));
         assert_eq!(file.vertices[265], (0.0, 0.0, 0.0));

@@ -230,6 +230,20 @@ pub fn compare(a: &Picture, truth: &Picture) -> (f64, f64, usize) {
     super::accuracy::compare(&keep(a), &keep(truth))
 }
 
+impl TeapotRow {
+    /// The row of the tessellation `t` (its scene `s`) shaded by `shading`, named `method`.
+    pub fn measure(
+        scene: &TeapotScene,
+        truth: &Picture,
+        (t, s): (&Tessellation, &Scene),
+        shading: &Shading,
+        method: &'static str,
+    ) -> TeapotRow {
+        let (rmse, max, pixels) = compare(&scene.shade(t, s, shading), truth);
+        TeapotRow { level: t.level, triangles: t.triangles.len(), method, rmse, max, pixels }
+    }
+}
+
 /// The study: every method at every level of `levels`.
 pub fn teapot_accuracy(scene: &TeapotScene, levels: &[usize]) -> Vec<TeapotRow> {
     let truth = scene.truth();
@@ -238,9 +252,7 @@ pub fn teapot_accuracy(scene: &TeapotScene, levels: &[usize]) -> Vec<TeapotRow> 
         let t = scene.tessellation(level);
         let s = scene.scene(&t);
         for (method, name) in METHODS {
-            let picture = scene.shade(&t, &s, &scene.shading(&s, method));
-            let (rmse, max, pixels) = compare(&picture, &truth);
-            rows.push(TeapotRow { level, triangles: t.triangles.len(), method: name, rmse, max, pixels });
+            rows.push(TeapotRow::measure(scene, &truth, (&t, &s), &scene.shading(&s, method), name));
         }
     }
     rows

@@ -130,7 +130,7 @@ impl Charts {
 }
 
 /// The median of `repeat` timings of `f`, in seconds (never 0).
-fn median_secs(repeat: usize, f: impl FnMut()) -> f64 {
+pub(crate) fn median_secs(repeat: usize, f: impl FnMut()) -> f64 {
     median_secs_within(repeat, f64::INFINITY, f)
 }
 

@@ -9,22 +9,20 @@
 //! the numbers the sphere figure quotes. Times are measured when the figure is drawn, the median
 //! of a few runs (one in a debug build, where they are only placeholders for the label test).
 
-use std::time::Instant;
-
 use chiaro::hidden::painter::PainterOptions;
 use chiaro::render::{self, Colouring, Outputs, Report, Request};
 use chiaro::shade::Method;
 use chiaro::shade::accuracy::{
     self, Image, SphereScene, TESSELLATIONS, known_failures, shade_mesh, uv_sphere,
 };
-use chiaro::shade::teapot::{self as study, LEVELS, METHODS, Picture, TeapotScene};
+use chiaro::shade::teapot::{self as study, LEVELS, METHODS, TeapotRow, TeapotScene};
 use chiaro::trace::NoTrace;
 use glam::DVec3;
 
 use crate::draw::chart::Chart;
 use crate::draw::frame::{SMALL, TOP};
 use crate::draw::legend::{Entry, Swatch};
-use crate::draw::palette::{INK, MUTED, Rgb, SKY, dash, series};
+use crate::draw::palette::{ACCENT, INK, MUTED, Rgb, SKY, dash, series};
 use crate::draw::place::Bounds;
 use crate::draw::text::{self, Style};
 use crate::draw::{Align, Canvas};
@@ -42,17 +40,9 @@ fn repeats() -> usize {
     if cfg!(debug_assertions) { 1 } else { 5 }
 }
 
-/// The median of `repeat` timings of `f`, in seconds.
-pub fn median_secs(repeat: usize, mut f: impl FnMut()) -> f64 {
-    let mut times: Vec<f64> = (0..repeat.max(1))
-        .map(|_| {
-            let start = Instant::now();
-            f();
-            start.elapsed().as_secs_f64()
-        })
-        .collect();
-    times.sort_by(f64::total_cmp);
-    times[times.len() / 2].max(1e-9)
+/// How a figure says how its times were taken.
+fn timed(repeat: usize) -> String {
+    if repeat == 1 { "a single render".into() } else { format!("the median of {repeat} renders") }
 }
 
 /// An image of intensities (row-major, `width` wide) drawn at (x, y), each pixel `scale` ×
@@ -168,6 +158,9 @@ pub fn sphere_grid(c: &mut Canvas) {
             let image = shade_mesh(&scene, &mesh, *method, true);
             let (rmse, _, _) = accuracy::compare(&image, &truth);
             draw_image(c, (column(k), y), size, &image, 2);
+            if *method == Method::Gouraud {
+                mark_bands(c, (column(k), y), &scene, &image, &truth);
+            }
             captioned(
                 c,
                 (column(k), y, side, side),
@@ -184,8 +177,10 @@ pub fn sphere_grid(c: &mut Canvas) {
     let y = paragraph(
         c,
         &format!(
-            "Mach bands, along the middle row of the {}-triangle sphere: the largest change of slope from one pixel to \
-             the next is {} for Gouraud against {} for the sphere itself (Phong {}).",
+            "Mach bands: the ticks under Gouraud's spheres mark where its slope along the middle row (the arrow) \
+             jumps by over twice the sphere's own largest change. \
+             On the {}-triangle sphere the largest change of slope from one pixel to the next is {} for Gouraud against \
+             {} for the sphere itself (Phong {}).",
             f.mach_bands.triangles,
             num(f.mach_bands.gouraud, 4),
             num(f.mach_bands.truth, 4),
@@ -217,21 +212,34 @@ pub fn sphere_grid(c: &mut Canvas) {
     );
 }
 
+/// Along the middle row of a sphere's image (within 0.8 R of the centre, as the study measures),
+/// the pixels where the change of slope |I(x+1) − 2I(x) + I(x−1)| is over twice the largest
+/// of the exact model's there: Gouraud's Mach bands. Ticks under the panel at (x, y),
+/// drawn at `scale` 2, and an arrow at the row.
+fn mark_bands(c: &mut Canvas, (x, y): (f32, f32), scene: &SphereScene, image: &Image, truth: &Image) {
+    let n = scene.size as usize;
+    let row = n / 2;
+    let inside = |i: usize| ((i as f64 + 0.5) - n as f64 / 2.0).abs() <= 0.8 * scene.radius;
+    let second = |img: &Image, i: usize| -> Option<f64> {
+        let at = |j: usize| img[row * n + j];
+        Some((at(i + 1)? - 2.0 * at(i)? + at(i - 1)?).abs())
+    };
+    let columns = || (1..n - 1).filter(|&i| inside(i - 1) && inside(i + 1));
+    let smooth = columns().filter_map(|i| second(truth, i)).fold(0.0, f64::max);
+    let bottom = y + (2 * n) as f32;
+    for i in columns().filter(|&i| second(image, i).is_some_and(|s| s > 2.0 * smooth)) {
+        let px = x + (2 * i) as f32 + 1.0;
+        c.line((px, bottom + 2.0), (px, bottom + 11.0), ACCENT, 2.5);
+    }
+    let py = y + (2 * row) as f32 + 1.0;
+    c.arrow((x - 24.0, py), (x - 3.0, py), ACCENT, 2.5, 8.0);
+}
+
 /// One method at one level of the teapot study, timed.
 #[derive(Debug, Clone, Copy)]
 pub struct Point {
-    /// The tessellation level n.
-    pub level: usize,
-    /// The triangles.
-    pub triangles: usize,
-    /// `flat`, `gouraud` or `phong`.
-    pub method: &'static str,
-    /// RMS error against the exact model.
-    pub rmse: f64,
-    /// Largest error.
-    pub max: f64,
-    /// The pixels compared.
-    pub pixels: usize,
+    /// The error measured.
+    pub row: TeapotRow,
     /// Median time per frame, milliseconds.
     pub ms: f64,
 }
@@ -245,20 +253,11 @@ pub fn measure(scene: &TeapotScene, repeat: usize) -> Vec<Point> {
         let s = scene.scene(&t);
         for (method, name) in METHODS {
             let shading = scene.shading(&s, method);
-            let picture: Picture = scene.shade(&t, &s, &shading);
-            let (rmse, max, pixels) = study::compare(&picture, &truth);
-            let secs = median_secs(repeat, || {
+            let row = TeapotRow::measure(scene, &truth, (&t, &s), &shading, name);
+            let secs = crate::chart::median_secs(repeat, || {
                 std::hint::black_box(render::render(&s, &study::request(&shading), &mut NoTrace));
             });
-            points.push(Point {
-                level,
-                triangles: t.triangles.len(),
-                method: name,
-                rmse,
-                max,
-                pixels,
-                ms: secs * 1e3,
-            });
+            points.push(Point { row, ms: secs * 1e3 });
         }
     }
     points
@@ -273,7 +272,7 @@ pub fn csv(points: &[Point]) -> String {
     for p in points {
         s.push_str(&format!(
             "{},{},{},{:e},{:e},{},{:e}\n",
-            p.method, p.level, p.triangles, p.rmse, p.max, p.pixels, p.ms
+            p.row.method, p.row.level, p.row.triangles, p.row.rmse, p.row.max, p.row.pixels, p.ms
         ));
     }
     s
@@ -281,7 +280,10 @@ pub fn csv(points: &[Point]) -> String {
 
 /// The coarsest level whose Phong RMS error is below one 8-bit step.
 pub fn enough(points: &[Point]) -> Option<&Point> {
-    points.iter().filter(|p| p.method == "phong" && p.rmse < EIGHT_BIT_STEP).min_by_key(|p| p.triangles)
+    points
+        .iter()
+        .filter(|p| p.row.method == "phong" && p.row.rmse < EIGHT_BIT_STEP)
+        .min_by_key(|p| p.row.triangles)
 }
 
 /// The deck's chart: the study measured now.
@@ -294,13 +296,13 @@ pub fn error_and_time(c: &mut Canvas) {
 /// Each method's error against the triangle count, and its time, with the coarsest level
 /// whose Phong error is under one 8-bit step marked.
 pub fn chart(c: &mut Canvas, points: &[Point], repeat: usize) {
-    let tris = || points.iter().map(|p| p.triangles as f64);
+    let tris = || points.iter().map(|p| p.row.triangles as f64);
     let x_axis = || crate::chart::decades(tris(), "triangles (log)");
     let error = Chart::new(
         (150.0, TOP + 70.0, 610.0, 600.0),
         x_axis(),
         crate::chart::decades(
-            points.iter().map(|p| p.rmse).chain([EIGHT_BIT_STEP]),
+            points.iter().map(|p| p.row.rmse).chain([EIGHT_BIT_STEP]),
             "RMS error (intensity, log)",
         ),
     );
@@ -328,9 +330,9 @@ pub fn chart(c: &mut Canvas, points: &[Point], repeat: usize) {
     crate::chart::legend_at(c, &time, &entries, 1.0, 1.0);
     for (k, (_, name)) in METHODS.iter().enumerate() {
         let of = |f: &dyn Fn(&Point) -> f64| -> Vec<(f64, f64)> {
-            points.iter().filter(|p| p.method == *name).map(|p| (p.triangles as f64, f(p))).collect()
+            points.iter().filter(|p| p.row.method == *name).map(|p| (p.row.triangles as f64, f(p))).collect()
         };
-        for (chart, pts) in [(&error, of(&|p| p.rmse)), (&time, of(&|p| p.ms))] {
+        for (chart, pts) in [(&error, of(&|p| p.row.rmse)), (&time, of(&|p| p.ms))] {
             chart.line(c, &pts, series(k), 3.5, dash(k));
             chart.markers(c, &pts, series(k), 6.0);
             // The name at the line's fine end, clear of the others: named on the curve as well as by colour.
@@ -343,16 +345,16 @@ pub fn chart(c: &mut Canvas, points: &[Point], repeat: usize) {
     }
     let footnote = match enough(points) {
         Some(p) => {
-            if let Some(at) = error.map(p.triangles as f64, p.rmse) {
+            if let Some(at) = error.map(p.row.triangles as f64, p.row.rmse) {
                 c.circle(at, 14.0, INK, 3.0);
-                let label = format!("n = {}: {} triangles suffice", p.level, p.triangles);
+                let label = format!("n = {}: {} triangles suffice", p.row.level, p.row.triangles);
                 c.text(&label, at.0 - 10.0, at.1 + 48.0, Align::Right, Style::new(SMALL - 4.0, INK).bold());
             }
             format!(
                 "Model no more than a scene needs: at n = {} ({} triangles) Phong's RMS error {} is under one 8-bit step",
-                p.level,
-                p.triangles,
-                num(p.rmse, 4)
+                p.row.level,
+                p.row.triangles,
+                num(p.row.rmse, 4)
             )
         }
         None => {
@@ -364,10 +366,27 @@ pub fn chart(c: &mut Canvas, points: &[Point], repeat: usize) {
     c.text(&footnote, 800.0, 930.0, Align::Centre, style);
     let scene = TeapotScene::default();
     let note = format!(
-        "The teapot on {} × {} pixels through the z-buffer, back faces culled; time: the median of {repeat} renders on the machine that drew this",
-        scene.width, scene.height
+        "The teapot on {} × {} pixels through the z-buffer, back faces culled; time: {} on the machine that drew this",
+        scene.width,
+        scene.height,
+        timed(repeat)
     );
     c.text(&note, 800.0, 980.0, Align::Centre, text::fitted(&note, Style::new(SMALL - 7.0, MUTED), 1560.0));
+}
+
+/// A bar per method, as long as its time (the longest `width`), from x = `left` in rows from
+/// y = `top`: the name to the left, the time at the end.
+fn time_bars(c: &mut Canvas, times: &[(&str, f64)], (left, top, width): (f32, f32, f32)) {
+    let longest = times.iter().map(|t| t.1).fold(0.0, f64::max).max(1e-12);
+    let style = Style::new(SMALL - 4.0, INK);
+    c.text("time per frame", left, top - 14.0, Align::Left, Style::new(SMALL - 2.0, INK).bold());
+    for (k, (name, secs)) in times.iter().enumerate() {
+        let y = top + 10.0 + k as f32 * 56.0;
+        let length = (width as f64 * secs / longest).max(2.0) as f32;
+        c.fill_rect(left, y, length, 36.0, series(0));
+        c.text_mid(name, left - 16.0, y + 18.0, Align::Right, style);
+        c.text_mid(&format!("{} ms", num(secs * 1e3, 1)), left + length + 12.0, y + 18.0, Align::Left, style);
+    }
 }
 
 /// The three hidden-surface methods on the teapot, shaded by Gouraud, with their times.
@@ -383,6 +402,8 @@ pub fn hidden_methods(c: &mut Canvas) {
         ("the painter's algorithm", render::Method::Painter(PainterOptions::default())),
         ("Warnock's area subdivision", render::Method::Warnock),
     ];
+    let mut times = Vec::new();
+    let mut reference: Option<Vec<u32>> = None;
     for (k, (name, method)) in methods.into_iter().enumerate() {
         let request = Request {
             cull_back_faces: true,
@@ -391,7 +412,7 @@ pub fn hidden_methods(c: &mut Canvas) {
             ..Request::new(method)
         };
         let answer = render::render(&s, &request, &mut NoTrace);
-        let secs = median_secs(repeat, || {
+        let secs = crate::chart::median_secs(repeat, || {
             std::hint::black_box(render::render(&s, &request, &mut NoTrace));
         });
         let ids = answer.ids.as_ref().expect("asked for ids");
@@ -434,13 +455,29 @@ pub fn hidden_methods(c: &mut Canvas) {
             ),
             Report::Auto { .. } => String::new(),
         };
-        paragraph(c, &story, (x, y + h + 70.0), w, style);
+        let below = paragraph(c, &story, (x, y + h + 70.0), w, style);
+        // The same polygon as the z-buffer's at every pixel, or where not.
+        match &reference {
+            None => reference = Some(ids.clone()),
+            Some(z) => {
+                let same = z.iter().zip(ids).filter(|(a, b)| a == b).count();
+                let agreement = if same == z.len() {
+                    "It shows the z-buffer's polygon at every pixel.".to_string()
+                } else {
+                    format!("It shows the z-buffer's polygon at {same} of the {} pixels.", z.len())
+                };
+                paragraph(c, &agreement, (x, below + 8.0), w, style);
+            }
+        }
+        times.push((name, secs));
     }
+    time_bars(c, &times, (360.0, 700.0, 1100.0));
     let note = format!(
-        "The teapot at n = {level} ({} triangles, back faces culled first), {} × {} pixels, shaded by Gouraud; time: the median of {repeat} renders on the machine that drew this",
+        "The teapot at n = {level} ({} triangles, back faces culled first), {} × {} pixels, shaded by Gouraud; time: {} on the machine that drew this",
         t.triangles.len(),
         scene.width,
-        scene.height
+        scene.height,
+        timed(repeat)
     );
     c.text(&note, 800.0, 980.0, Align::Centre, text::fitted(&note, Style::new(SMALL - 7.0, MUTED), 1560.0));
 }
