@@ -50,6 +50,10 @@ const CLEAR_OF_LINES: &[&str] = &[
     "colour-cmy-cube.png",
     "colour-hsv-tints-shades-tones.png",
     "hidden-zbuffer-one-ray.png",
+    "shade-teapot-flat-gouraud-phong.png",
+    "shade-sphere-flat-gouraud-phong.png",
+    "shade-teapot-error-and-time.png",
+    "hidden-teapot-three-methods.png",
 ];
 
 #[test]
