@@ -244,23 +244,41 @@ pub struct Point {
     pub ms: f64,
 }
 
-/// The teapot study at every level of [`LEVELS`], each render timed (median of `repeat`).
+/// The teapot study at every level of [`LEVELS`], each render timed: the median of `repeat`
+/// rounds, each round rendering every level by every method in turn (timing the second of two
+/// renders), so that a burst of load on a shared machine slows one round of all of them rather
+/// than all the runs of one.
 pub fn measure(scene: &TeapotScene, repeat: usize) -> Vec<Point> {
     let truth = scene.truth();
-    let mut points = Vec::new();
+    let mut setups = Vec::new();
+    let mut rows = Vec::new();
     for level in LEVELS {
         let t = scene.tessellation(level);
         let s = scene.scene(&t);
         for (method, name) in METHODS {
             let shading = scene.shading(&s, method);
-            let row = TeapotRow::measure(scene, &truth, (&t, &s), &shading, name);
-            let secs = crate::chart::median_secs(repeat, || {
-                std::hint::black_box(render::render(&s, &study::request(&shading), &mut NoTrace));
-            });
-            points.push(Point { row, ms: secs * 1e3 });
+            rows.push(TeapotRow::measure(scene, &truth, (&t, &s), &shading, name));
+            setups.push((s.clone(), shading));
         }
     }
-    points
+    let mut times = vec![Vec::with_capacity(repeat); setups.len()];
+    for _ in 0..repeat.max(1) {
+        for ((s, shading), times) in setups.iter().zip(&mut times) {
+            // The second of two renders: the scene in cache, as a frame of an animation finds it.
+            let frame = || std::hint::black_box(render::render(s, &study::request(shading), &mut NoTrace));
+            frame();
+            times.push(crate::chart::median_secs(1, || {
+                frame();
+            }));
+        }
+    }
+    rows.into_iter()
+        .zip(times)
+        .map(|(row, mut t)| {
+            t.sort_by(f64::total_cmp);
+            Point { row, ms: t[t.len() / 2] * 1e3 }
+        })
+        .collect()
 }
 
 /// The CSV header of [`csv`].
@@ -350,11 +368,13 @@ pub fn chart(c: &mut Canvas, points: &[Point], repeat: usize) {
                 let label = format!("n = {}: {} triangles suffice", p.row.level, p.row.triangles);
                 c.text(&label, at.0 - 10.0, at.1 + 48.0, Align::Right, Style::new(SMALL - 4.0, INK).bold());
             }
+            let others_above = points.iter().all(|q| q.row.method == "phong" || q.row.rmse >= EIGHT_BIT_STEP);
             format!(
-                "Model no more than a scene needs: at n = {} ({} triangles) Phong's RMS error {} is under one 8-bit step",
+                "Model no more than a scene needs: at n = {} ({} triangles) Phong's RMS error {} is under one 8-bit step{}",
                 p.row.level,
                 p.row.triangles,
-                num(p.row.rmse, 4)
+                num(p.row.rmse, 4),
+                if others_above { "; flat's and Gouraud's stay above it at every level drawn" } else { "" }
             )
         }
         None => {
