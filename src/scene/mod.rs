@@ -4,6 +4,8 @@
 //! validates it, fills the defaults and, when there is a camera, projects it to screen space.
 //! Every algorithm then works on the validated [`Scene`]: polygons with at least three distinct
 //! vertices, planar, with finite numbers and unique ids.
+//!
+//! [`teapot`] is a model rather than a file: Newell's teapot, tessellated into a scene's triangles.
 
 mod camera;
 mod plain;

@@ -5,7 +5,7 @@
 //! incremental edge and span walks) with [`vertex_normal`] (the notes' N_V), run as a stage of
 //! a renderer through [`stage`] (as every hidden-surface method's colour stage, [`renderer`]);
 //! [`auto`] chooses one per polygon (`--shading auto`); [`accuracy`] measures them on a
-//! tessellated sphere.
+//! tessellated sphere, [`teapot`] on Newell's teapot through the render pipeline.
 //!
 //! Halftoning: [`halftone`] (the notes' 2×2 and 3×3 pixel patterns), [`dither`] (ordered
 //! dither, Bayer 2×2/4×4/8×8), [`error_diffusion`] (Floyd–Steinberg), chosen by name through

@@ -26,7 +26,7 @@ const FILL: DVec3 = DVec3::new(1.0, 0.15, -0.45);
 /// The sphere's colour: white, so the image is the model's intensity.
 const WHITE_SURFACE: DVec3 = DVec3::ONE;
 /// What the pixels outside the sphere show: a pale blue, never a shade of the white sphere.
-const OUTSIDE: Rgb = Rgb(SKY.0 / 4 + 191, SKY.1 / 4 + 191, SKY.2 / 4 + 191);
+pub const OUTSIDE: Rgb = Rgb(SKY.0 / 4 + 191, SKY.1 / 4 + 191, SKY.2 / 4 + 191);
 
 /// The lights of a panel, validated.
 fn lights(list: &[Light]) -> Lights {

@@ -22,14 +22,12 @@ use glam::DVec3;
 use crate::draw::chart::Chart;
 use crate::draw::frame::{SMALL, TOP};
 use crate::draw::legend::{Entry, Swatch};
-use crate::draw::palette::{ACCENT, INK, MUTED, Rgb, SKY, dash, series};
+use crate::draw::palette::{ACCENT, INK, MUTED, Rgb, dash, series};
 use crate::draw::place::Bounds;
 use crate::draw::text::{self, Style};
 use crate::draw::{Align, Canvas};
+use crate::figs::lit_sphere::OUTSIDE;
 use crate::figs::num;
-
-/// What the pixels outside a shaded shape show: a pale blue, never a grey the white surface can be.
-const OUTSIDE: Rgb = Rgb(SKY.0 / 4 + 191, SKY.1 / 4 + 191, SKY.2 / 4 + 191);
 
 /// One 8-bit step of intensity: the smallest difference a display of 256 levels can show.
 pub const EIGHT_BIT_STEP: f64 = 1.0 / 255.0;
