@@ -201,7 +201,7 @@ pub(crate) fn legend_at(c: &mut Canvas, chart: &Chart, entries: &[Entry], fx: f3
 
 /// The legend at the corner or edge of the plot area where it hides the least of `lines`
 /// (each a polyline in data coordinates, sampled every few pixels), the top right first.
-fn legend_clear(c: &mut Canvas, chart: &Chart, entries: &[Entry], lines: &[Vec<(f64, f64)>]) {
+pub(crate) fn legend_clear(c: &mut Canvas, chart: &Chart, entries: &[Entry], lines: &[Vec<(f64, f64)>]) {
     let size = LABEL * 0.9;
     let (w, h) = legend::measure(entries, size);
     let mut samples = Vec::new();

@@ -342,21 +342,26 @@ pub fn chart(c: &mut Canvas, points: &[Point], repeat: usize) {
             Entry::new(series(k), if k == 0 { Swatch::Line } else { Swatch::Dashed }, title_of(name))
         })
         .collect();
-    // Bottom right, below the rising times.
-    crate::chart::legend_at(c, &time, &entries, 1.0, 1.0);
-    for (k, (_, name)) in METHODS.iter().enumerate() {
-        let of = |f: &dyn Fn(&Point) -> f64| -> Vec<(f64, f64)> {
-            points.iter().filter(|p| p.row.method == *name).map(|p| (p.row.triangles as f64, f(p))).collect()
-        };
-        for (chart, pts) in [(&error, of(&|p| p.row.rmse)), (&time, of(&|p| p.ms))] {
-            chart.line(c, &pts, series(k), 3.5, dash(k));
-            chart.markers(c, &pts, series(k), 6.0);
-            // The name at the line's fine end, clear of the others: named on the curve as well as by colour.
-            if let Some(at) = pts.last().and_then(|&(x, y)| chart.map(x, y)) {
-                let area =
-                    Bounds::new(chart.left, chart.top, chart.left + chart.width, chart.top + chart.height);
-                c.label_near(title_of(name), at, Style::new(SMALL - 4.0, series(k)).bold(), &area);
-            }
+    let of = |name: &str, f: &dyn Fn(&Point) -> f64| -> Vec<(f64, f64)> {
+        points.iter().filter(|p| p.row.method == name).map(|p| (p.row.triangles as f64, f(p))).collect()
+    };
+    // The error lines, then the time lines, each in the methods' order.
+    let mut drawn: Vec<(&Chart, Vec<(f64, f64)>)> =
+        METHODS.iter().map(|(_, name)| (&error, of(name, &|p| p.row.rmse))).collect();
+    drawn.extend(METHODS.iter().map(|(_, name)| (&time, of(name, &|p| p.ms))));
+    for (i, (chart, pts)) in drawn.iter().enumerate() {
+        let k = i % METHODS.len();
+        chart.line(c, pts, series(k), 3.5, dash(k));
+        chart.markers(c, pts, series(k), 6.0);
+    }
+    let times: Vec<Vec<(f64, f64)>> = drawn[METHODS.len()..].iter().map(|(_, pts)| pts.clone()).collect();
+    crate::chart::legend_clear(c, &time, &entries, &times);
+    // Each name at its line's fine end, clear of the rest: named on the curve as well as by colour.
+    for (i, (chart, pts)) in drawn.iter().enumerate() {
+        let k = i % METHODS.len();
+        if let Some(at) = pts.last().and_then(|&(x, y)| chart.map(x, y)) {
+            let area = Bounds::new(chart.left, chart.top, chart.left + chart.width, chart.top + chart.height);
+            c.label_near(title_of(METHODS[k].1), at, Style::new(SMALL - 4.0, series(k)).bold(), &area);
         }
     }
     let footnote = match enough(points) {
