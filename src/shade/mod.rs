@@ -5,7 +5,7 @@
 //! incremental edge and span walks) with [`vertex_normal`] (the notes' N_V), run as a stage of
 //! a renderer through [`stage`] (as every hidden-surface method's colour stage, [`renderer`]);
 //! [`auto`] chooses one per polygon (`--shading auto`); [`accuracy`] measures them on a
-//! tessellated sphere.
+//! tessellated sphere, [`teapot`] on Newell's teapot through the render pipeline.
 //!
 //! Halftoning: [`halftone`] (the notes' 2×2 and 3×3 pixel patterns), [`dither`] (ordered
 //! dither, Bayer 2×2/4×4/8×8), [`error_diffusion`] (Floyd–Steinberg), chosen by name through
@@ -27,6 +27,7 @@ pub mod prepare;
 pub mod quality;
 pub mod renderer;
 pub mod stage;
+pub mod teapot;
 pub mod test_images;
 pub mod vertex_normal;
 
@@ -37,5 +38,5 @@ pub use halftone::{CellSize, Layout};
 pub use image::{BilevelImage, GreyImage, ImageError, PixelGrid};
 pub use prepare::Shading;
 pub use renderer::StageShader;
-pub use stage::{PolygonShader, ShadePolygon, SpanEdges, SpanShader};
+pub use stage::{PolygonShader, ShadePolygon, SpanEdges, SpanShader, shade_pixels};
 pub use vertex_normal::{Mesh, vertex_normals};
