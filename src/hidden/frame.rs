@@ -1,7 +1,7 @@
 //! The one frame every hidden-surface method writes: the visible polygon of each pixel, its
 //! depth and colour when the method keeps them, the polygons drawn, and the method's own
 //! report. The z-buffer, the painter's algorithm, Warnock's subdivision and auto's painting
-//! all answer a [`Frame`], so the pipeline ([`crate::render`]) reads one shape whatever ran.
+//! all answer a [`Frame`], so the pipeline ([`crate::render()`]) reads one shape whatever ran.
 
 use glam::DVec3;
 

@@ -65,6 +65,10 @@ pub struct Teapot {
 }
 
 /// The teapot, read from the embedded file once.
+///
+/// # Panics
+///
+/// Only if the embedded `data/teapot.ron` does not parse, which a unit test rules out for every build.
 pub fn teapot() -> &'static Teapot {
     static TEAPOT: OnceLock<Teapot> = OnceLock::new();
     TEAPOT.get_or_init(|| {
@@ -189,8 +193,9 @@ impl View {
 pub struct SurfacePoint {
     /// The patch's index.
     pub patch: usize,
-    /// The parameters.
+    /// The parameter u of the patch's P(u, v), 0..1.
     pub u: f64,
+    /// The parameter v, 0..1.
     pub v: f64,
 }
 

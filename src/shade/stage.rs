@@ -204,6 +204,10 @@ impl SpanShader<'_> {
 /// then at each pixel every shader's next shade, offered with the pixel's column and row to
 /// `pixel`, which may stop the walk (`Break`, then the answer). Spans untraced; the shaders
 /// trace into `t`.
+///
+/// # Panics
+///
+/// Never: the raster's walk begins every span before offering its pixels (`expect` on the span's shaders).
 pub fn shade_pixels<const N: usize, T: Tracer>(
     shaders: &mut [PolygonShader<'_>; N],
     outline: &Outline,

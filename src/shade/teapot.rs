@@ -96,6 +96,10 @@ impl TeapotScene {
 
     /// The scene of a tessellation: one white polygon per triangle, in order, with its vertex
     /// normals and the material, a pale blue background (no grey the teapot can be).
+    ///
+    /// # Panics
+    ///
+    /// Never for the study's own tessellations: their triangles are valid (`expect` on the scene).
     pub fn scene(&self, t: &Tessellation) -> Scene {
         let polygons = t
             .triangles
@@ -123,11 +127,19 @@ impl TeapotScene {
     }
 
     /// The shading of `scene` by `method` (the overflow clamped, as a display does).
+    ///
+    /// # Panics
+    ///
+    /// Never: the study's lights are valid (`expect` on them).
     pub fn shading(&self, scene: &Scene, method: Method) -> Shading {
         Shading::new(scene, method, Overflow::Clamp, &mut NoTrace).expect("the teapot's lights are valid")
     }
 
     /// The teapot at `t` shaded through the z-buffer with back faces culled.
+    ///
+    /// # Panics
+    ///
+    /// Never: the render is asked for ids and colour (`expect` on each).
     pub fn shade(&self, t: &Tessellation, scene: &Scene, shading: &Shading) -> Picture {
         let answer = render::render(scene, &request(shading), &mut NoTrace);
         let ids = answer.ids.expect("asked for ids");
@@ -143,6 +155,10 @@ impl TeapotScene {
 
     /// The truth: the model with the patch's own point and normal at every pixel the fine
     /// tessellation covers.
+    ///
+    /// # Panics
+    ///
+    /// Never: the render is asked for ids, and the study's lights and scene are valid.
     pub fn truth(&self) -> Picture {
         let t = self.tessellation(self.truth_level);
         let scene = self.scene(&t);

@@ -311,6 +311,10 @@ impl TiledScene {
 
     /// Renders into `frame` (resized to this scene; its buffers are reused) with the tiles
     /// split into `threads` bands of whole tiles, one thread each.
+    ///
+    /// # Panics
+    ///
+    /// Never: a palette always ends with the background's colour (`expect` on it).
     pub fn render_bands_into<C: Pixel>(&self, threads: usize, frame: &mut ZFrame<C>) {
         let palette = C::palette(self);
         let background = *palette.last().expect("a palette holds the background");
