@@ -295,14 +295,44 @@ impl Canvas {
         let mark = Bounds::around(at, 8.0);
         let free = |p: &(f32, f32, Align)| {
             let b = label_bounds(s, p.0, p.1, p.2, style);
-            let inner = b.grow(-2.0);
-            b.within(area)
-                && !b.overlaps(&mark)
-                && !self.labels.iter().any(|t| t.bounds.overlaps(&b))
-                && !self.strokes.iter().any(|l| segment_crosses(l.0, l.1, &inner))
+            b.within(area) && !b.overlaps(&mark) && self.is_clear(&b)
         };
         let p = places.iter().copied().find(free).unwrap_or(places[0]);
         self.label_boxed(s, p.0, p.1, p.2, style)
+    }
+
+    /// [`Canvas::label_clear`], and when the label had to go farther than `gap` from its
+    /// point, a thin leader from the point to the label's box (too thin to count as a line).
+    pub fn label_led(
+        &mut self,
+        s: &str,
+        at: (f32, f32),
+        places: &[(f32, f32, Align)],
+        style: Style,
+        area: &Bounds,
+        gap: f32,
+    ) -> Bounds {
+        let b = self.label_clear(s, at, places, style, area);
+        let near = (at.0.clamp(b.x0, b.x1), at.1.clamp(b.y0, b.y1));
+        let (lx, ly) = (near.0 - at.0, near.1 - at.1);
+        let far = (lx * lx + ly * ly).sqrt();
+        if far > gap + 4.0 {
+            let from = (at.0 + lx / far * 14.0, at.1 + ly / far * 14.0);
+            self.line(from, near, super::palette::MUTED, 1.5);
+        }
+        b
+    }
+
+    /// Whether a label's box `b` would lie across a line at least [`MARKED_WIDTH`] wide drawn
+    /// so far (by more than the two pixels [`Canvas::line_problems`] forgives).
+    pub fn crosses_line(&self, b: &Bounds) -> bool {
+        let inner = b.grow(-2.0);
+        self.strokes.iter().any(|l| segment_crosses(l.0, l.1, &inner))
+    }
+
+    /// Whether a label's box `b` is free: over no text drawn so far and across no line.
+    pub fn is_clear(&self, b: &Bounds) -> bool {
+        !self.labels.iter().any(|t| t.bounds.overlaps(b)) && !self.crosses_line(b)
     }
 
     fn record(&mut self, s: &str, bounds: Bounds) {

@@ -229,6 +229,24 @@ impl Chart {
         }
     }
 
+    /// A curve's name beside its point `at` (in pixels), drawn after every curve: to the right
+    /// of the point or to its left, level with it or above or below, nearer first, then round
+    /// it; the first place in the plot area clear of every line and label, joined to the point
+    /// by a thin leader when it had to go farther than the first.
+    pub fn name_curve(&self, canvas: &mut Canvas, text: &str, at: (f32, f32), style: Style) {
+        let mut places = Vec::new();
+        for dx in [12.0f32, 30.0, 55.0, 85.0] {
+            for (side, align) in [(1.0, Align::Left), (-1.0, Align::Right)] {
+                for dy in [0.0f32, -26.0, 26.0, -52.0, 52.0] {
+                    places.push((at.0 + side * dx, at.1 + dy, align));
+                }
+            }
+        }
+        places.extend(super::canvas::ring(at));
+        let area = super::place::Bounds::new(self.left, self.top, self.left + self.width, self.top + self.height);
+        canvas.label_led(text, at, &places, style, &area, 30.0);
+    }
+
     /// The legend in the plot area's top-right corner.
     pub fn legend(&self, canvas: &mut Canvas, entries: &[Entry]) {
         let (w, _) = legend::measure(entries, LABEL * 0.9);

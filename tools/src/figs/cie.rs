@@ -224,10 +224,10 @@ pub fn diagram(c: &mut Canvas) {
         c.disc(dp, 8.0, series(4));
         c.disc(ep, 8.0, series(4));
         c.label_boxed("D", dp.0 - 16.0, dp.1 + 24.0, Align::Right, Style::new(LABEL, series(4)).bold());
-        c.label_boxed("E", ep.0 + 12.0, ep.1 + 26.0, Align::Left, Style::new(LABEL, series(4)).bold());
+        c.label_near("E", ep, Style::new(LABEL, series(4)).bold(), &area);
     }
     c.disc(cpt, 8.0, INK);
-    c.label_boxed("C", cpt.0 - 12.0, cpt.1 + 26.0, Align::Right, Style::new(LABEL, INK).bold());
+    c.label_near("C", cpt, Style::new(LABEL, INK).bold(), &area);
 
     let entries = vec![
         Entry::new(INK, Swatch::Line, "spectral locus (nm)"),
@@ -353,20 +353,22 @@ pub fn matching(c: &mut Canvas) {
     );
     chart.axes(c);
     let names = ["x̄(λ)", "ȳ(λ)", "z̄(λ)"];
-    let mut entries = Vec::new();
+    let colours = [series(1), series(2), series(0)];
+    let (mut entries, mut peaks) = (Vec::new(), Vec::new());
     for k in 0..3 {
         let pts: Vec<(f64, f64)> = rows.iter().map(|r| (r.wavelength_nm, r.xyz.to_array()[k])).collect();
-        let colour = [series(1), series(2), series(0)][k];
-        chart.line(c, &pts, colour, 4.5, crate::draw::palette::dash(k));
-        // The name at the curve's peak.
-        let peak = pts.iter().copied().fold((0.0, f64::NEG_INFINITY), |a, p| if p.1 > a.1 { p } else { a });
-        if let Some(p) = chart.map(peak.0, peak.1) {
-            c.label_boxed(names[k], p.0 + 18.0, p.1 - 4.0, Align::Left, Style::new(LABEL, colour).bold());
-        }
+        chart.line(c, &pts, colours[k], 4.5, crate::draw::palette::dash(k));
+        peaks.push(pts.iter().copied().fold((0.0, f64::NEG_INFINITY), |a, p| if p.1 > a.1 { p } else { a }));
         let swatch = if k == 0 { Swatch::Line } else { Swatch::Dashed };
-        entries.push(Entry::new(colour, swatch, names[k]));
+        entries.push(Entry::new(colours[k], swatch, names[k]));
     }
     chart.legend(c, &entries);
+    // Each name beside its curve's peak, once every curve is drawn.
+    for (k, peak) in peaks.iter().enumerate() {
+        if let Some(p) = chart.map(peak.0, peak.1) {
+            chart.name_curve(c, names[k], p, Style::new(LABEL, colours[k]).bold());
+        }
+    }
     let note = "The colour-matching functions: X = ∫ P(λ)·x̄(λ) dλ and likewise Y, Z; ȳ is the eye's luminous efficiency, so Y is the luminance";
     c.text(note, 800.0, 975.0, Align::Centre, text::fitted(note, Style::new(SMALL - 4.0, MUTED), 1560.0));
 }

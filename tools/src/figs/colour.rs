@@ -51,15 +51,8 @@ fn label_away(c: &mut Canvas, s: &str, at: Pt, from: Pt, gap: f32, style: Style)
         [1.0, 1.6, 2.2].iter().map(|k| (at.0 + ux * gap * k, at.1 + uy * gap * 1.1 * k, align)).collect();
     places.extend(crate::draw::canvas::ring(at));
     let area = Bounds::new(0.0, TOP, c.width() as f32, c.height() as f32 - 60.0);
-    let b = c.label_clear(s, at, &places, style, &area);
     // A label pushed out to a clear place keeps a thin leader to its point.
-    let near = (at.0.clamp(b.x0, b.x1), at.1.clamp(b.y0, b.y1));
-    let (lx, ly) = (near.0 - at.0, near.1 - at.1);
-    let far = (lx * lx + ly * ly).sqrt();
-    if far > gap + 4.0 {
-        let from = (at.0 + lx / far * 14.0, at.1 + ly / far * 14.0);
-        c.line(from, near, MUTED, 1.5);
-    }
+    c.label_led(s, at, &places, style, &area, gap);
 }
 
 /// Which cube: the additive RGB one, black at the origin, or the subtractive CMY one, white there.
@@ -235,13 +228,11 @@ pub fn hsv_top(c: &mut Canvas) {
     }
     // Red and cyan: complementary, 180° apart.
     c.dashed((centre.0 - r, centre.1), (centre.0 + r, centre.1), INK, 3.0, 14.0);
-    c.label_boxed(
-        "complementary: 180° apart",
-        centre.0 - r / 2.0,
-        centre.1 + 34.0,
-        Align::Centre,
-        Style::new(SMALL, INK),
-    );
+    // On two lines under the dashed diameter: on one, it reached over the hexagon's edge.
+    for (k, line) in ["complementary:", "180° apart"].iter().enumerate() {
+        let y = centre.1 + 34.0 + 30.0 * k as f32;
+        c.label_boxed(line, centre.0 - r / 2.0 + 10.0, y, Align::Centre, Style::new(SMALL, INK));
+    }
     // S along the green direction; the hue angle as an arc.
     let a = 120f32.to_radians();
     let g = (centre.0 + r * 0.86 * a.cos(), centre.1 - r * 0.86 * a.sin());
@@ -342,15 +333,24 @@ pub fn hls_double(c: &mut Canvas) {
     let s = Style::new(LABEL, INK);
     c.label_boxed("White  L = 1", cx, top - 28.0, Align::Centre, s);
     c.label_boxed("Black  L = 0", cx, bottom + 32.0, Align::Centre, s);
-    c.label_boxed("Red  120°", cx + half, mid + 40.0, Align::Centre, s);
-    c.label_boxed("Cyan  300°", cx - half, mid + 40.0, Align::Centre, s);
+    // The side vertices' hue and angle, one above the other beside the vertex: on one line
+    // they reached over the diamond's edges or into the top view.
+    for (name, angle, x, align) in
+        [("Red", "120°", cx + half + 18.0, Align::Left), ("Cyan", "300°", cx - half - 18.0, Align::Right)]
+    {
+        c.label_boxed(name, x, mid - 17.0, align, s);
+        c.label_boxed(angle, x, mid + 17.0, align, s);
+    }
     c.dashed((cx - half, mid), (cx + half, mid), INK, 2.0, 10.0);
-    c.label_boxed("L = 0.5: the full hues at S = 1", cx, mid - 30.0, Align::Centre, Style::new(SMALL, INK));
-    c.label_boxed("greys (S = 0)", cx + 14.0, mid - 150.0, Align::Left, Style::new(SMALL, INK));
+    // Each half of the L = 0.5 line says one thing, clear of the dashed axis between them.
+    let small = Style::new(SMALL, INK);
+    c.label_boxed("L = 0.5", cx - half / 2.0, mid - 24.0, Align::Centre, small);
+    c.label_boxed("full hues: S = 1", cx + 12.0, mid + 26.0, Align::Left, small);
+    c.label_boxed("greys (S = 0)", cx + 12.0, mid - 90.0, Align::Left, small);
 
     // Top view at L = 0.5, Tektronix angles: blue at 0°, then magenta, red, yellow, green, cyan.
     // Far enough from the right edge for the label beyond the 0° vertex.
-    let centre = (1160.0f32, mid);
+    let centre = (1185.0f32, mid);
     let r = 260.0f32;
     // Tektronix H = standard H − 240° (blue, standard 240°, at 0°).
     hexagon(c, centre, r, -240.0, |h, sat| hls(h, 0.5, sat));

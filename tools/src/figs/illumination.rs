@@ -99,9 +99,10 @@ fn swatch(k: usize) -> Swatch {
     if palette::dash(k).is_some() { Swatch::Dashed } else { Swatch::Line }
 }
 
-/// The curve's name written on it, where it falls through `level` (the curves fall from 1 at
-/// φ = 0), boxed to the right of that point; each curve at its own level, so the names stay
-/// apart and no reader needs the hue to tell which curve is which.
+/// The curve's name beside it, near where it falls through `level` (the curves fall from 1
+/// at φ = 0); each curve at its own level, so the names stay apart and no reader needs the
+/// hue to tell which curve is which. Called once every curve is drawn, so that the name
+/// keeps clear of them all.
 fn direct_label(
     c: &mut Canvas,
     chart: &Chart,
@@ -111,8 +112,8 @@ fn direct_label(
     level: f64,
 ) {
     let Some(&(x, y)) = pts.iter().find(|p| p.1 <= level) else { return };
-    if let Some((px, py)) = chart.map(x, y) {
-        c.label_boxed(text, px + 12.0, py, Align::Left, Style::new(SMALL - 2.0, colour).bold());
+    if let Some(at) = chart.map(x, y) {
+        chart.name_curve(c, text, at, Style::new(SMALL - 2.0, colour).bold());
     }
 }
 
@@ -125,7 +126,7 @@ pub fn cos_n(c: &mut Canvas) {
     chart.axes(c);
     let n = dir(90.0);
     let l = dir(90.0 + THETA);
-    let mut entries = Vec::new();
+    let (mut entries, mut curves) = (Vec::new(), Vec::new());
     for (k, &e) in COS_N_EXPONENTS.iter().enumerate() {
         let pts: Vec<(f64, f64)> = (0..=360)
             .map(|s| {
@@ -136,15 +137,18 @@ pub fn cos_n(c: &mut Canvas) {
             })
             .collect();
         chart.line(c, &pts, series(k), 5.0, palette::dash(k));
-        direct_label(c, &chart, &pts, &format!("n = {e}"), series(k), 0.85 - 0.15 * k as f64);
         let name = match k {
             0 => format!("n = {e}  (rough)"),
             k if k == COS_N_EXPONENTS.len() - 1 => format!("n = {e}  (shiny)"),
             _ => format!("n = {e}"),
         };
         entries.push(Entry::new(series(k), swatch(k), name));
+        curves.push(pts);
     }
     chart.legend(c, &entries);
+    for (k, (pts, e)) in curves.iter().zip(COS_N_EXPONENTS).enumerate() {
+        direct_label(c, &chart, pts, &format!("n = {e}"), series(k), 0.85 - 0.15 * k as f64);
+    }
 }
 
 /// The Warn exponents drawn.
@@ -167,18 +171,21 @@ pub fn warn_falloff(c: &mut Canvas) {
             })
             .collect()
     };
-    let mut entries = Vec::new();
+    let (mut entries, mut curves) = (Vec::new(), Vec::new());
     for (k, &e) in WARN_EXPONENTS.iter().enumerate() {
         let spot = Spot::new(DVec3::ZERO, DVec3::Z, e, None, None);
         let pts = curve(&spot);
         chart.line(c, &pts, series(k), 5.0, palette::dash(k));
-        direct_label(c, &chart, &pts, &format!("n = {e}"), series(k), 0.85 - 0.17 * k as f64);
         entries.push(Entry::new(series(k), swatch(k), format!("n = {e}")));
+        curves.push(pts);
     }
     let coned = Spot::new(DVec3::ZERO, DVec3::Z, 1.0, Some(WARN_CONE), None);
     chart.line(c, &curve(&coned), series(7), 4.0, Some(14.0));
     entries.push(Entry::new(series(7), Swatch::Dashed, format!("n = 1, cone {WARN_CONE}°")));
     chart.legend(c, &entries);
+    for (k, (pts, e)) in curves.iter().zip(WARN_EXPONENTS).enumerate() {
+        direct_label(c, &chart, pts, &format!("n = {e}"), series(k), 0.85 - 0.17 * k as f64);
+    }
     // Under the axis title: inside the plot it crossed the curves' tails and the cone's cut.
     c.text(
         "larger n: the light is more concentrated about the central direction",

@@ -78,8 +78,21 @@ pub fn draw(c: &mut Canvas) {
     let small = Style::new(SMALL - 2.0, INK);
     let bold = Style::new(LABEL, INK).bold();
     let area = crate::draw::place::Bounds::new(x0, y0, x1, y1);
-    let edge = at(POSITION.x + 2.2, POSITION.z + 5.6);
-    c.label_boxed("cone edge: φ = δ", edge.0 - 16.0, edge.1, Align::Right, small);
+    // The steeper cone edge named beside it, outside the cone if there is room, else inside.
+    let edge = [-1.0f64, 1.0]
+        .map(|sign| {
+            let a = (sign * CONE).to_radians();
+            DVec3::new(d.x * a.cos() - d.z * a.sin(), 0.0, d.x * a.sin() + d.z * a.cos())
+        })
+        .into_iter()
+        .min_by(|a, b| (a.x / a.z).total_cmp(&(b.x / b.z)))
+        .expect("two edges");
+    let on_edge = |z: f64| at(POSITION.x + (z - POSITION.z) / edge.z * edge.x, z);
+    let depths = [6.6, 7.0, 7.4, 6.2, 7.8];
+    let mut places: Vec<(f32, f32, Align)> =
+        depths.iter().map(|z| on_edge(*z)).map(|p| (p.0 - 14.0, p.1, Align::Right)).collect();
+    places.extend(depths.iter().map(|z| on_edge(*z)).map(|p| (p.0 + 14.0, p.1, Align::Left)));
+    c.label_clear("cone edge: φ = δ", on_edge(6.6), &places, small, &area);
     c.label_near("light", light, bold, &area);
     c.label_near("P", pp, bold, &area);
     let axis_end = at(POSITION.x + 4.5 * d.x, POSITION.z + 4.5 * d.z);

@@ -224,7 +224,6 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
     // What each pixel of a decided leaf shows: the polygon's id, where the cells have room
     // (the picture is the library's own, `hidden::warnock` untraced, on the same scene).
     let letter = Style::new((g.cell as f32 * 0.3).clamp(12.0, 30.0), INK).bold();
-    let mut letters: Vec<Bounds> = Vec::new();
     if g.cell >= 24 {
         let ids = chiaro::hidden::warnock::warnock(scene, &mut chiaro::trace::NoTrace).ids;
         for a in all.iter().filter(|a| a.is_leaf()) {
@@ -233,48 +232,60 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
                     if let Some(p) = ids[(j * w + i) as usize] {
                         let (cx, cy) = g.centre(i as usize, j as usize);
                         let id = &scene.polygons[p].id;
-                        c.text_mid(id, cx, cy, Align::Centre, letter);
-                        letters.push(text_mid_bounds(id, cx, cy, Align::Centre, letter));
+                        // At the pixel's centre, or where an outline or a boundary runs
+                        // there, nearer one of its corners.
+                        let d = g.cell as f32 * 0.27;
+                        let (lx, ly) = [(0.0, 0.0), (-d, -d), (d, -d), (-d, d), (d, d), (0.0, -d), (0.0, d)]
+                            .iter()
+                            .map(|(dx, dy)| (cx + dx, cy + dy))
+                            .find(|(x, y)| !c.crosses_line(&text_mid_bounds(id, *x, *y, Align::Centre, letter)))
+                            .unwrap_or((cx, cy));
+                        c.text_mid(id, lx, ly, Align::Centre, letter);
                     }
                 }
             }
         }
     }
-    // The chosen level: framed, and its classifications written in when they fit: stacked at
-    // its top left, or when that would cover a pixel's letter, a line on each boundary
-    // between its rows of pixels (between the rows of letters).
+    // The chosen level: framed, and its classifications written in where they fit clear of
+    // the pixels' letters, the outlines and the deeper areas' boundaries: stacked at its top
+    // left, or a line on each boundary between its rows of pixels (between the rows of
+    // letters), or stacked lower down or at the right.
     let chosen: Vec<&Area> = all.iter().filter(|a| a.level == level).collect();
     let style = Style::new(SMALL - 6.0, INK);
     for a in &chosen {
         let (x, y, aw, ah) = rect(a);
         c.stroke_rect(x + 3.0, y + 3.0, aw - 6.0, ah - 6.0, ACCENT, 3.0);
+    }
+    let mut written = vec![false; chosen.len()];
+    for (a, written) in chosen.iter().zip(&mut written) {
+        let (x, y, aw, ah) = rect(a);
         let lines: Vec<String> =
             a.classes.iter().map(|(p, r)| format!("{p} {}", relation_word(*r))).collect();
-        let widest = lines.iter().map(|l| text::width(l, style)).fold(0.0, f32::max);
-        let tall = (lines.len() as f32 + 0.5) * style.size * 1.3;
-        if widest + 16.0 > aw {
-            continue;
-        }
-        let stacked: Vec<f32> =
-            (0..lines.len()).map(|k| y + 8.0 + style.size * 1.3 * (k as f32 + 0.8)).collect();
-        let boundaries: Vec<f32> = (1..a.h).map(|k| y + (k * g.cell) as f32).take(lines.len()).collect();
-        let clear = |ys: &[f32]| {
+        let step = style.size * 1.3;
+        let inside = Bounds::new(x + 5.0, y + 5.0, x + aw - 5.0, y + ah - 5.0);
+        let clear = |&(lx, ref ys, align): &(f32, Vec<f32>, Align)| {
             lines.iter().zip(ys).all(|(l, ly)| {
-                let b = label_bounds(l, x + 10.0, *ly, Align::Left, style);
-                !letters.iter().any(|t| t.overlaps(&b))
+                let b = label_bounds(l, lx, *ly, align, style);
+                b.within(&inside) && c.is_clear(&b)
             })
         };
-        let ys = if tall + 8.0 <= ah && clear(&stacked) {
-            stacked
-        } else if boundaries.len() == lines.len() && clear(&boundaries) {
-            boundaries
-        } else {
-            // No room clear of the pixels' letters: the list on the right gives them.
-            continue;
-        };
-        for (l, ly) in lines.iter().zip(ys) {
-            c.label_boxed(l, x + 10.0, ly, Align::Left, style);
+        let stacked = |top: f32| (0..lines.len()).map(|k| top + step * (k as f32 + 0.8)).collect::<Vec<f32>>();
+        let mut places = vec![(x + 10.0, stacked(y + 8.0), Align::Left)];
+        let boundaries: Vec<f32> = (1..a.h).map(|k| y + (k * g.cell) as f32).take(lines.len()).collect();
+        if boundaries.len() == lines.len() {
+            places.push((x + 10.0, boundaries, Align::Left));
         }
+        for k in 1..(ah / 4.0) as usize {
+            let top = y + 8.0 + 4.0 * k as f32;
+            places.push((x + 10.0, stacked(top), Align::Left));
+            places.push((x + aw - 10.0, stacked(top), Align::Right));
+        }
+        // No room: the list on the right gives them.
+        let Some((lx, ys, align)) = places.into_iter().find(|p| clear(p)) else { continue };
+        for (l, ly) in lines.iter().zip(ys) {
+            c.label_boxed(l, lx, ly, align, style);
+        }
+        *written = true;
     }
 
     // While stepping, the area being classified now (the last one the trace entered), framed
@@ -299,7 +310,13 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
     let (_, lh) = legend::measure(&entries, size);
     // The list of the chosen level's areas, as many as fit above the legend (two lines each).
     let (lx, mut ly) = (960.0, TOP + 40.0);
-    let listed = ((985.0 - lh - 80.0 - ly) / 49.0).floor().max(1.0) as usize;
+    let room = ((985.0 - lh - 80.0 - ly) / 49.0).floor().max(1.0) as usize;
+    // The areas whose relations are not written in them come first, then the others in the
+    // order visited, as many as there is room for; listed in the order visited.
+    let mut listed: Vec<usize> = (0..chosen.len()).filter(|k| !written[*k]).collect();
+    listed.extend((0..chosen.len()).filter(|k| written[*k]));
+    listed.truncate(room);
+    listed.sort_unstable();
     c.text(
         &format!("level {level}: the areas and the relations"),
         lx,
@@ -308,7 +325,7 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
         Style::new(SMALL, INK).bold(),
     );
     let style = Style::new(SMALL - 7.0, INK);
-    for a in chosen.iter().take(listed) {
+    for a in listed.iter().map(|k| chosen[*k]) {
         ly += 27.0;
         let what = match &a.decision {
             Some((d, Some(p))) => format!("{} ({p})", decision_word(*d)),
@@ -332,10 +349,18 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
         ly += 22.0;
         c.text(&text::cut(&line, style, 620.0), lx + 16.0, ly, Align::Left, style.coloured(MUTED));
     }
-    if chosen.len() > listed {
+    if chosen.len() > listed.len() {
         ly += 27.0;
         c.text(
-            &format!("… {} more areas at this level", chosen.len() - listed),
+            &format!(
+                "… {} more areas at this level{}",
+                chosen.len() - listed.len(),
+                if written.iter().filter(|w| !**w).count() <= room {
+                    ", their relations written in them"
+                } else {
+                    ""
+                }
+            ),
             lx,
             ly,
             Align::Left,
@@ -486,15 +511,20 @@ mod tests {
             draw(&mut c, &scene, &steps, None, false).unwrap();
             let (w, h) = (scene.viewport.width, scene.viewport.height);
             let g = grid(w, h);
-            let letter = Style::new((g.cell as f32 * 0.3).clamp(12.0, 30.0), INK).bold();
             let ids = chiaro::hidden::warnock::warnock(&scene, &mut chiaro::trace::NoTrace).ids;
             let mut lettered = 0;
             for j in 0..h as usize {
                 for i in 0..w as usize {
                     let Some(p) = ids[j * w as usize + i] else { continue };
-                    // The fills are never white: a white pixel on a letter is a label's box.
-                    let (cx, cy) = g.centre(i, j);
-                    let b = text_mid_bounds(&scene.polygons[p].id, cx, cy, Align::Centre, letter);
+                    // The letter drawn in the pixel (moved off its centre when a line runs
+                    // there). The fills are never white: a white pixel on it is a label's box.
+                    let (px, py, side) = g.rect(i, j);
+                    let cell = Bounds::new(px as f32, py as f32, (px + side as i32) as f32, (py + side as i32) as f32);
+                    let id = &scene.polygons[p].id;
+                    let Some(b) = c.labels().iter().find(|l| &l.text == id && l.bounds.within(&cell)).map(|l| l.bounds)
+                    else {
+                        panic!("{name}: pixel ({i}, {j}) has no letter")
+                    };
                     for y in b.y0 as u32..b.y1 as u32 {
                         for x in b.x0 as u32..b.x1 as u32 {
                             assert_ne!(

@@ -10,6 +10,7 @@ use glam::DVec3;
 
 use crate::draw::frame::{LABEL, SMALL, TOP};
 use crate::draw::palette::{INK, MUTED, RULE, fill};
+use crate::draw::canvas::label_bounds;
 use crate::draw::text::Style;
 use crate::draw::view::View;
 use crate::draw::{Align, Canvas};
@@ -81,8 +82,17 @@ pub fn draw(c: &mut Canvas) {
         c.fill_polygon(&p, fill(k));
         c.stroke_polygon(&p, INK, 3.0, None);
         c.stroke_polygon(&a, INK, 3.0, Some(12.0));
-        let centre = (p.iter().map(|q| q.0).sum::<f32>() / 4.0, p.iter().map(|q| q.1).sum::<f32>() / 4.0);
-        c.label_boxed(id, centre.0, centre.1, Align::Centre, Style::new(LABEL, INK).bold());
+        // The name inside the polygon, at its middle or, when the area's edge runs there, at
+        // the middle of a part clear of it.
+        let (x0, x1) = (p.iter().map(|q| q.0).fold(f32::MAX, f32::min), p.iter().map(|q| q.0).fold(f32::MIN, f32::max));
+        let cy = p.iter().map(|q| q.1).sum::<f32>() / 4.0;
+        let style = Style::new(LABEL, INK).bold();
+        let at = [0.5f32, 0.75, 0.25]
+            .iter()
+            .map(|t| x0 + (x1 - x0) * t)
+            .find(|x| c.is_clear(&label_bounds(id, *x, cy, Align::Centre, style)))
+            .unwrap_or((x0 + x1) / 2.0);
+        c.label_boxed(id, at, cy, Align::Centre, style);
         let below = top + h - 20.0;
         c.text(name, x + w / 2.0, below, Align::Centre, Style::new(SMALL - 4.0, INK));
         c.text(

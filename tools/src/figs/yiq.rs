@@ -39,7 +39,8 @@ pub fn luminance(c: &mut Canvas) {
         height: 440.0,
         x: Axis::linear(0.0, 360.0, "hue H (degrees; S = V = 1)")
             .with_ticks((0..=6).map(|k| 60.0 * k as f64).collect()),
-        y: Axis::linear(-0.6, 1.0, "Y, I, Q"),
+        // Room above the curves for the legend, which lay across them under 1.
+        y: Axis::linear(-0.6, 1.5, "Y, I, Q"),
     };
     chart.axes(c);
     let names = ["Y: luminance", "I: in-phase chrominance", "Q: quadrature chrominance"];

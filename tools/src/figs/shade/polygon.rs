@@ -241,10 +241,6 @@ pub fn draw_polygon(c: &mut Canvas, scene: &Scene, steps: &[Step], method: Metho
             vec![(at(sp.a.0, yc), "A"), (at(sp.b.0, yc), "B")]
         })
         .unwrap_or_default();
-    for (pt, name) in &ab {
-        taken.push(Bounds::around(*pt, 8.0));
-        taken.push(label_bounds(name, pt.0, pt.1 - 22.0, Align::Centre, ab_style));
-    }
     for (k, q) in pts.iter().enumerate() {
         c.disc(*q, 6.0, INK);
         if method != Method::Gouraud {
@@ -254,6 +250,31 @@ pub fn draw_polygon(c: &mut Canvas, scene: &Scene, steps: &[Step], method: Metho
             c.arrow(*q, tip, NORMAL, 4.0, 14.0);
             taken.extend(place::along(*q, tip, 8.0, &area).into_iter().map(|p| Bounds::around(p, 8.0)));
         }
+    }
+    // A and B above their points, or when an edge runs there, outwards beside or below.
+    let ab_at: Vec<(f32, f32, Align)> = ab
+        .iter()
+        .enumerate()
+        .map(|(k, (pt, name))| {
+            let out = if k == 0 { -1.0 } else { 1.0 };
+            let side = if k == 0 { Align::Right } else { Align::Left };
+            let places = [
+                (pt.0, pt.1 - 22.0, Align::Centre),
+                (pt.0 + out * 12.0, pt.1 - 22.0, side),
+                (pt.0 + out * 14.0, pt.1, side),
+                (pt.0, pt.1 + 22.0, Align::Centre),
+                (pt.0 + out * 12.0, pt.1 + 22.0, side),
+            ];
+            let clear = |p: &&(f32, f32, Align)| {
+                let b = label_bounds(name, p.0, p.1, p.2, ab_style);
+                b.within(&area) && !c.crosses_line(&b) && !taken.iter().any(|t| t.overlaps(&b))
+            };
+            *places.iter().find(clear).unwrap_or(&places[0])
+        })
+        .collect();
+    for ((pt, name), at) in ab.iter().zip(&ab_at) {
+        taken.push(Bounds::around(*pt, 8.0));
+        taken.push(label_bounds(name, at.0, at.1, at.2, ab_style));
     }
     let shaded: Vec<Bounds> = s
         .spans
@@ -292,9 +313,9 @@ pub fn draw_polygon(c: &mut Canvas, scene: &Scene, steps: &[Step], method: Metho
     if let [(pa, _), (pb, _)] = ab.as_slice() {
         c.line(*pa, *pb, ACCENT, 2.0);
     }
-    for (pt, name) in &ab {
+    for ((pt, name), at) in ab.iter().zip(&ab_at) {
         c.disc(*pt, 7.0, ACCENT);
-        c.label_boxed(name, pt.0, pt.1 - 22.0, Align::Centre, ab_style);
+        c.label_boxed(name, at.0, at.1, at.2, ab_style);
     }
 
     // The steps, in words and numbers.
