@@ -158,6 +158,28 @@ impl Canvas {
         self.stroke_path(path(points, true), colour, width, dash);
     }
 
+    /// A polygon's outline, only the part inside `within` (a figure's grid, which a polygon
+    /// may reach beyond): closed as [`Canvas::stroke_polygon`] when it lies inside, else edge
+    /// by edge, each clipped.
+    pub fn stroke_polygon_within(
+        &mut self,
+        points: &[(f32, f32)],
+        colour: Rgb,
+        width: f32,
+        dash: Option<f32>,
+        within: &Bounds,
+    ) {
+        if points.iter().all(|p| within.grow(0.5).contains(*p)) {
+            return self.stroke_polygon(points, colour, width, dash);
+        }
+        let clip = (within.x0, within.y0, within.x1, within.y1);
+        for k in 0..points.len() {
+            if let Some((a, b)) = super::view::clip_segment(points[k], points[(k + 1) % points.len()], clip) {
+                self.polyline(&[a, b], colour, width, dash);
+            }
+        }
+    }
+
     /// A filled circle.
     pub fn disc(&mut self, centre: (f32, f32), radius: f32, colour: Rgb) {
         self.fill_path(PathBuilder::from_circle(centre.0, centre.1, radius.max(0.1)), colour);
@@ -327,7 +349,7 @@ impl Canvas {
     /// so far (by more than the two pixels [`Canvas::line_problems`] forgives).
     pub fn crosses_line(&self, b: &Bounds) -> bool {
         let inner = b.grow(-2.0);
-        self.strokes.iter().any(|l| segment_crosses(l.0, l.1, &inner))
+        self.strokes.iter().any(|l| super::place::crosses(l.0, l.1, &inner))
     }
 
     /// Whether a label's box `b` is free: over no text drawn so far and across no line.
@@ -372,7 +394,7 @@ impl Canvas {
         let mut out = Vec::new();
         for l in &self.labels {
             let b = l.bounds.grow(-2.0);
-            if let Some(s) = self.strokes.iter().find(|s| segment_crosses(s.0, s.1, &b)) {
+            if let Some(s) = self.strokes.iter().find(|s| super::place::crosses(s.0, s.1, &b)) {
                 out.push(format!(
                     "{:?} {:?} lies across a line from {:?} to {:?}",
                     l.text, l.bounds, s.0, s.1
@@ -412,15 +434,6 @@ pub fn ring(at: (f32, f32)) -> Vec<(f32, f32, Align)> {
         }
     }
     places
-}
-
-/// Whether the segment `a`–`b` passes through the inside of box `within`.
-fn segment_crosses(a: (f32, f32), b: (f32, f32), within: &Bounds) -> bool {
-    if within.x1 <= within.x0 || within.y1 <= within.y0 {
-        return false;
-    }
-    crate::draw::view::clip_segment(a, b, (within.x0, within.y0, within.x1, within.y1))
-        .is_some_and(|(p, q)| (p.0 - q.0).abs() + (p.1 - q.1).abs() > 0.5)
 }
 
 /// The white box [`Canvas::label_boxed`] draws under `s` centred vertically on `y`.

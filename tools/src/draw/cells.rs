@@ -78,13 +78,12 @@ impl Grid {
                 if let Some(label) = &c.label {
                     let (cx, cy) = self.centre(col, row);
                     // Smaller where a long value would spill into the next cell, or into the
-                    // frame of a marked one.
-                    let style = super::text::fitted(
-                        label,
-                        Style::new(label_size, c.fill.ink_on()),
-                        self.cell as f32 - 4.0 - 2.0 * frame as f32,
-                    );
-                    canvas.text_mid(label, cx, cy, Align::Centre, style);
+                    // frame of a marked one; left out where even the smallest text would.
+                    let room = self.cell as f32 - 4.0 - 2.0 * frame as f32;
+                    let style = super::text::fitted(label, Style::new(label_size, c.fill.ink_on()), room);
+                    if super::text::width(label, style) <= room {
+                        canvas.text_mid(label, cx, cy, Align::Centre, style);
+                    }
                 }
             }
         }
@@ -140,13 +139,20 @@ impl Grid {
 
     /// A caption centred under the grid.
     pub fn caption(&self, canvas: &mut Canvas, s: &str, size: f32) {
+        self.caption_within(canvas, s, size, f32::INFINITY);
+    }
+
+    /// [`Grid::caption`] in at most `room` pixels across (grids side by side: a caption wider
+    /// than its grid's share would run into the next one's): smaller, and cut if need be.
+    pub fn caption_within(&self, canvas: &mut Canvas, s: &str, size: f32, room: f32) {
         let cx = self.x as f32 + self.width() as f32 / 2.0;
+        let style = super::text::fitted(s, Style::new(size, INK), room);
         canvas.text(
-            s,
+            &super::text::cut(s, style, room),
             cx,
             self.y as f32 + self.height() as f32 + size * 1.4,
             Align::Centre,
-            Style::new(size, INK),
+            style,
         );
     }
 }

@@ -243,7 +243,8 @@ impl Chart {
             }
         }
         places.extend(super::canvas::ring(at));
-        let area = super::place::Bounds::new(self.left, self.top, self.left + self.width, self.top + self.height);
+        let area =
+            super::place::Bounds::new(self.left, self.top, self.left + self.width, self.top + self.height);
         canvas.label_led(text, at, &places, style, &area, 30.0);
     }
 

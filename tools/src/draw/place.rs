@@ -105,6 +105,16 @@ pub fn beside_segment(a: (f32, f32), b: (f32, f32)) -> Vec<(f32, f32, super::Ali
     places
 }
 
+/// Whether the segment `a`–`b` passes through the inside of box `within` (by more than half a
+/// pixel: a segment that only touches it does not).
+pub fn crosses(a: (f32, f32), b: (f32, f32), within: &Bounds) -> bool {
+    if within.x1 <= within.x0 || within.y1 <= within.y0 {
+        return false;
+    }
+    super::view::clip_segment(a, b, (within.x0, within.y0, within.x1, within.y1))
+        .is_some_and(|(p, q)| (p.0 - q.0).abs() + (p.1 - q.1).abs() > 0.5)
+}
+
 /// Points every `step` pixels along the part of the segment `a`–`b` inside `within` (the
 /// area labels are placed in), both ends of that part included: a line's marks for a cost (how
 /// much of it a label would hide) or, as small boxes, for `taken`. Clipping first keeps the

@@ -17,9 +17,11 @@ use chiaro::corpus::cases::backface::BackFaceCase;
 use chiaro::scene::Scene;
 use chiaro::trace::{BackFaceForm, BackFaceStep, Facing, Step};
 
+use crate::draw::canvas::{label_bounds, text_mid_bounds};
 use crate::draw::frame::{self, LABEL, SMALL, TOP};
 use crate::draw::legend::{self, Entry, Swatch};
 use crate::draw::palette::{BACK_FACE, FRONT_FACE, INK, MUTED, NORMAL, RULE, VIEW, WHITE};
+use crate::draw::place::Bounds;
 use crate::draw::text::Style;
 use crate::draw::view::{View, bounds};
 use crate::draw::{Align, Canvas};
@@ -164,19 +166,40 @@ fn draw_screen(c: &mut Canvas, scene: &Scene, i: usize, tested: Option<&Tested>,
     let n = pts.len() as f32;
     let centre = (pts.iter().map(|q| q.0).sum::<f32>() / n, pts.iter().map(|q| q.1).sum::<f32>() / n);
     let style = Style::new(SMALL - 6.0, MUTED);
+    let area = Bounds::new(rect.0, rect.1, rect.0 + rect.2, rect.1 + rect.3);
+    // Vertices that meet on the screen (a polygon seen edge-on), or nearly (a cramped panel),
+    // share one label, at the first of them.
+    let mut groups: Vec<(usize, Vec<usize>)> = Vec::new();
     for (k, q) in pts.iter().enumerate() {
-        // Vertices that meet on the screen (a polygon seen edge-on) share one label.
-        let same = |r: &(f32, f32)| (r.0 - q.0).abs() < 2.0 && (r.1 - q.1).abs() < 2.0;
-        if pts[..k].iter().any(same) {
-            continue;
+        c.disc(*q, 3.0, INK);
+        let r = groups.iter_mut().find(|(l, _)| (pts[*l].0 - q.0).hypot(pts[*l].1 - q.1) < style.size);
+        match r {
+            Some((_, members)) => members.push(k),
+            None => groups.push((k, vec![k])),
         }
-        let label: Vec<String> =
-            pts.iter().enumerate().filter(|(_, r)| same(r)).map(|(j, _)| j.to_string()).collect();
+    }
+    for (leader, members) in groups {
+        let q = pts[leader];
+        let label: Vec<String> = members.iter().map(|j| j.to_string()).collect();
+        let label = label.join(",");
         let (dx, dy) = (q.0 - centre.0, q.1 - centre.1);
         let len = (dx * dx + dy * dy).sqrt().max(1e-3);
-        c.disc(*q, 3.0, INK);
-        let off = 13.0 + 4.0 * (label.len() as f32 - 1.0);
-        c.text_mid(&label.join(","), q.0 + dx / len * off, q.1 + dy / len * off, Align::Centre, style);
+        let (ux, uy) = (dx / len, dy / len);
+        let off = 13.0 + 4.0 * (members.len() as f32 - 1.0);
+        // Outwards, then turned or farther until clear of the other numbers and the outline;
+        // left out when no place is (the outline still shows the vertex).
+        let mut places = [0.0f32, 45.0, -45.0, 90.0, -90.0].into_iter().flat_map(|turn| {
+            let (sin, cos) = turn.to_radians().sin_cos();
+            let (rx, ry) = (ux * cos - uy * sin, ux * sin + uy * cos);
+            [1.0, 1.6].map(|k| (q.0 + rx * off * k, q.1 + ry * off * k))
+        });
+        let free = |p: &(f32, f32)| {
+            let b = text_mid_bounds(&label, p.0, p.1, Align::Centre, style);
+            b.within(&area) && c.is_clear(&b.grow(1.0))
+        };
+        if let Some(p) = places.find(free) {
+            c.text_mid(&label, p.0, p.1, Align::Centre, style);
+        }
     }
 }
 
@@ -223,23 +246,30 @@ fn draw_diagram(c: &mut Canvas, tested: Option<&Tested>, (x, y, s, _): (f32, f32
     c.arrow(o, tip_n, NORMAL, 4.0, 16.0);
     c.arrow(o, tip_v, VIEW, 4.0, 16.0);
     c.label_boxed("N", tip_n.0 - 16.0, tip_n.1 + 6.0, Align::Right, style.coloured(NORMAL));
-    let (vx, vy) = if marked {
-        (tip_v.0 + 14.0 * theta.sin(), tip_v.1 - 14.0 * theta.cos())
+    let first = if marked {
+        (tip_v.0 + 14.0 * theta.sin(), tip_v.1 - 14.0 * theta.cos(), Align::Centre)
     } else {
-        (tip_v.0 + 12.0, tip_v.1 + 6.0)
+        (tip_v.0 + 12.0, tip_v.1 + 6.0, Align::Left)
     };
-    c.label_boxed("V", vx, vy, if marked { Align::Centre } else { Align::Left }, style.coloured(VIEW));
+    // Beyond V's tip, or when the polygon's edge runs there (V along it), above or below.
+    let places = [first, (tip_v.0, tip_v.1 - 22.0, Align::Centre), (tip_v.0, tip_v.1 + 22.0, Align::Centre)];
+    let v_style = style.coloured(VIEW);
+    let (vx, vy, va) =
+        *places.iter().find(|p| c.is_clear(&label_bounds("V", p.0, p.1, p.2, v_style))).unwrap_or(&first);
+    c.label_boxed("V", vx, vy, va, v_style);
     if !marked {
         return;
     }
+    // In the angle, off the polygon's edge when θ is near 180°.
     let mid = std::f32::consts::FRAC_PI_2 - theta / 2.0;
-    c.text_mid(
-        "θ",
-        o.0 + s * 0.2 * mid.cos(),
-        o.1 - s * 0.2 * mid.sin(),
-        Align::Centre,
-        Style::new(SMALL - 4.0, MUTED),
-    );
+    let small = Style::new(SMALL - 4.0, MUTED);
+    let at = |a: f32, r: f32| (o.0 + s * r * a.cos(), o.1 - s * r * a.sin());
+    let places = [at(mid, 0.2), at(mid + 0.2, 0.2), at(mid + 0.35, 0.24)];
+    let p = *places
+        .iter()
+        .find(|p| c.is_clear(&text_mid_bounds("θ", p.0, p.1, Align::Centre, small)))
+        .unwrap_or(&places[0]);
+    c.text_mid("θ", p.0, p.1, Align::Centre, small);
 }
 
 fn vector(v: &[f64; 3]) -> String {

@@ -165,12 +165,13 @@ pub fn draw(c: &mut Canvas, case: &Case) -> Option<Result<()>> {
     frame::title(c, &title, &frame::section(case.source()));
     let at = draw_solid(c, model, &points);
     let names = ["P", "Q"];
+    // The line first, so that the names keep clear of it.
+    if let [a, b] = at.as_slice() {
+        c.dashed(*a, *b, INK, 2.5, 10.0);
+    }
     for (k, (p, q)) in points.iter().zip(&at).enumerate() {
         solids::mark(c, *q, shown(model, *p).unwrap_or(INK));
         c.label_near(names[k % 2], *q, Style::new(LABEL, INK).bold(), &Bounds::new(20.0, TOP, 860.0, 990.0));
-    }
-    if let [a, b] = at.as_slice() {
-        c.dashed(*a, *b, INK, 2.5, 10.0);
     }
     let (x, mut y) = (880.0, TOP + 80.0);
     c.text(&format!("in {}", solid_name(model)), x, y, Align::Left, Style::new(SMALL, MUTED));

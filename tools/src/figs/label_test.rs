@@ -1,7 +1,8 @@
 //! The label test: every figure `chiaro figures` and `chiaro draw` can make keeps its text on
-//! the canvas and no label over another, for the built-in figures, every corpus case that has
-//! a figure, and random cases from the same generators as the property tests (polygons on the
-//! quarter-pixel grid, triangles and parallelograms; random unit normals).
+//! the canvas, no label over another and none across a line, for the built-in figures, every
+//! corpus case that has a figure, and random cases from the same generators as the property
+//! tests (polygons on the quarter-pixel grid, triangles and parallelograms; random unit
+//! normals), drawn from a new random seed each run.
 
 use std::path::Path;
 
@@ -17,48 +18,17 @@ fn cases(default: u32) -> u32 {
     std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(default)
 }
 
-/// The random cases' seed: fixed for the default run (`cargo test`, CI), random when
-/// `PROPTEST_CASES` asks for a heavy run. Random scenes still find label defects in cramped
-/// figures (a 2×2 back-face panel's axis numbers, a painter's plane label on a 5×3 grid), which
-/// are open work; a fixed sample keeps the default run a regression test of what is mended,
-/// not a coin toss, while the heavy run goes on looking.
-fn seed() -> proptest::test_runner::RngSeed {
-    if std::env::var_os("PROPTEST_CASES").is_some() {
-        proptest::test_runner::RngSeed::Random
-    } else {
-        proptest::test_runner::RngSeed::Fixed(0x5eed_c1a0)
-    }
-}
-
+/// What is wrong with the text of figure `c`: a label off the canvas, over another or across a
+/// line; one line each, named `what`.
 fn problems(what: &str, c: &Canvas) -> Vec<String> {
-    c.label_problems().into_iter().map(|p| format!("{what}: {p}")).collect()
+    c.label_problems().into_iter().chain(c.line_problems()).map(|p| format!("{what}: {p}")).collect()
 }
 
 #[test]
-fn no_built_in_figure_has_a_label_off_the_canvas_or_over_another() {
+fn no_built_in_figure_has_a_label_off_the_canvas_over_another_or_across_a_line() {
     let mut all = Vec::new();
     for f in builtin() {
         all.extend(problems(f.file, &f.render()));
-    }
-    assert!(all.is_empty(), "{}", all.join("\n"));
-}
-
-/// The built-in figures whose text is kept off their lines (the others still put some labels
-/// over a curve or an outline on purpose or by an open defect; see the report of issue 19).
-const CLEAR_OF_LINES: &[&str] = &[
-    "colour-rgb-cube.png",
-    "colour-cmy-cube.png",
-    "colour-hsv-tints-shades-tones.png",
-    "hidden-zbuffer-one-ray.png",
-];
-
-#[test]
-fn no_label_of_these_built_in_figures_lies_across_a_line() {
-    let mut all = Vec::new();
-    let figures = builtin();
-    for file in CLEAR_OF_LINES {
-        let f = figures.iter().find(|f| f.file == *file).expect("a built-in figure");
-        all.extend(f.render().line_problems().into_iter().map(|p| format!("{}: {p}", f.file)));
     }
     assert!(all.is_empty(), "{}", all.join("\n"));
 }
@@ -90,7 +60,7 @@ fn drawn_problems(what: &str, case: &Case) -> Vec<String> {
 }
 
 #[test]
-fn no_corpus_figure_has_a_label_off_the_canvas_or_over_another() {
+fn no_corpus_figure_has_a_label_off_the_canvas_over_another_or_across_a_line() {
     let root = crate::replay::corpus_root();
     let mut all = Vec::new();
     let mut drawn = 0;
@@ -160,10 +130,10 @@ fn generated(text: &str) -> Option<Case> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: cases(6), rng_seed: seed(), ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: cases(6), ..ProptestConfig::default() })]
 
     #[test]
-    fn no_hidden_surface_figure_of_a_random_scene_has_a_label_off_the_canvas_or_over_another(
+    fn no_hidden_surface_figure_of_a_random_scene_has_a_label_off_the_canvas_over_another_or_across_a_line(
         scene in scene(), family in 0usize..4
     ) {
         let kind = ["Painter", "Warnock", "ZBuffer", "BackFace"][family];
@@ -175,7 +145,7 @@ proptest! {
     }
 
     #[test]
-    fn no_shading_figure_of_random_normals_has_a_label_off_the_canvas_or_over_another(
+    fn no_shading_figure_of_random_normals_has_a_label_off_the_canvas_over_another_or_across_a_line(
         normals in prop::collection::vec(unit(), 1..=5),
         (y1, y2) in (q(0, 12), q(0, 12)),
         rows in prop::collection::btree_set(0i64..12, 1..=4),

@@ -25,6 +25,7 @@ use crate::draw::legend::{self, Entry, Swatch};
 use crate::draw::palette::{ACCENT, INK, MUTED, RULE, WHITE};
 use crate::draw::place::{self, Bounds};
 use crate::draw::text::Style;
+use crate::draw::view::clip_segment;
 use crate::draw::{Align, Canvas};
 use crate::figs::zbuffer::polygon_colour;
 use crate::figs::{num, section};
@@ -192,28 +193,28 @@ pub fn probes(grid: &Grid, col: usize, row: usize) -> [(f32, f32); 3] {
     [(x + q, y + q), (x + 3.0 * q, y + q), (x + q, y + 3.0 * q)]
 }
 
-/// Where a paint-order number goes: the pixel kept by piece `k` nearest the middle of all it
-/// kept (the middle itself may lie in another piece's), or the piece's vertex average when it
-/// kept none.
-fn number_at(g: &Grid, owner: &[Option<usize>], k: usize, piece: &PaintedPiece) -> (f32, f32) {
+/// Where a paint-order number may go, best first: the pixels kept by piece `k`, nearest the
+/// middle of all it kept first (the middle itself may lie in another piece's), or the piece's
+/// vertex average when it kept none.
+fn number_places(g: &Grid, owner: &[Option<usize>], k: usize, piece: &PaintedPiece) -> Vec<(f32, f32)> {
     let w = g.cols;
-    let mine: Vec<(f64, f64)> = (0..owner.len())
+    let mut mine: Vec<(f64, f64)> = (0..owner.len())
         .filter(|&i| owner[i] == Some(k))
         .map(|i| ((i % w) as f64 + 0.5, (i / w) as f64 + 0.5))
         .collect();
-    let (x, y) = if mine.is_empty() {
+    if mine.is_empty() {
         let n = piece.vertices.len() as f64;
-        (
+        return vec![at(
+            g,
             piece.vertices.iter().map(|v| v.x).sum::<f64>() / n,
             piece.vertices.iter().map(|v| v.y).sum::<f64>() / n,
-        )
-    } else {
-        let n = mine.len() as f64;
-        let m = (mine.iter().map(|p| p.0).sum::<f64>() / n, mine.iter().map(|p| p.1).sum::<f64>() / n);
-        let d = |p: &(f64, f64)| (p.0 - m.0).hypot(p.1 - m.1);
-        *mine.iter().min_by(|a, b| d(a).total_cmp(&d(b))).expect("a pixel")
-    };
-    at(g, x, y)
+        )];
+    }
+    let n = mine.len() as f64;
+    let m = (mine.iter().map(|p| p.0).sum::<f64>() / n, mine.iter().map(|p| p.1).sum::<f64>() / n);
+    let d = |p: &(f64, f64)| (p.0 - m.0).hypot(p.1 - m.1);
+    mine.sort_by(|a, b| d(a).total_cmp(&d(b)));
+    mine.iter().map(|p| at(g, p.0, p.1)).collect()
 }
 
 /// Where a splitting line's label goes: beside a point of the line (its middle first, then
@@ -230,8 +231,13 @@ fn line_label_at(
     (pa, pb): ((f32, f32), (f32, f32)),
     taken: &[Bounds],
     outlines: &[(f32, f32)],
+    lines: &[Drawn],
 ) -> Option<(f32, f32, Align)> {
-    let places = place::beside_segment(pa, pb);
+    // Only the places across none of the lines drawn (outlines and splitting lines).
+    let places: Vec<(f32, f32, Align)> = place::beside_segment(pa, pb)
+        .into_iter()
+        .filter(|p| !across(&label_bounds(text, p.0, p.1, p.2, style), lines))
+        .collect();
     let boxes: Vec<Bounds> = places.iter().map(|p| label_bounds(text, p.0, p.1, p.2, style)).collect();
     let area = g.bounds();
     let hidden = |b: &Bounds| {
@@ -242,6 +248,16 @@ fn line_label_at(
         cells * 10_000 + outlines.iter().filter(|p| b.contains(**p)).count()
     };
     place::best(&boxes, taken, &area, hidden).map(|i| places[i])
+}
+
+/// A line drawn on the picture, as its two ends on the canvas.
+type Drawn = ((f32, f32), (f32, f32));
+
+/// Whether any of `lines` runs through box `b` (by more than the two pixels the label test
+/// forgives).
+fn across(b: &Bounds, lines: &[Drawn]) -> bool {
+    let inner = b.grow(-2.0);
+    lines.iter().any(|l| place::crosses(l.0, l.1, &inner))
 }
 
 /// The radius of a paint-order number's disc.
@@ -267,24 +283,45 @@ fn name_at(centre: (f32, f32), r: f32) -> (f32, f32) {
 struct Layout {
     /// The centre of each painted piece's number, in paint order.
     numbers: Vec<(f32, f32)>,
+    /// Where each number would rather be (a pixel the piece kept, or its vertex average): a
+    /// number moved away from it keeps a thin leader to it.
+    anchors: Vec<(f32, f32)>,
     /// Each splitting line's label, one per line: its text, anchor and alignment, or `None`
     /// where no place is clear (the line is drawn without it).
     labels: Vec<Option<(String, f32, f32, Align)>>,
 }
 
 /// Lays out the picture's text: the paint-order numbers at the middle of the pixels each
-/// painted piece kept, then each splitting line's label clear of them and of the labels before.
+/// painted piece kept (at the pixel nearest it whose number and name the `lines` drawn do not
+/// cross), then each splitting line's label clear of them, of the lines and of the labels
+/// before.
 fn layout(
     g: &Grid,
     order: &[PaintedPiece],
     owner: &[Option<usize>],
     painted: usize,
     drawn: &[(Segment, Vec<&str>)],
+    lines: &[Drawn],
 ) -> Layout {
-    let mut numbers: Vec<(f32, f32)> = Vec::new();
+    let (mut numbers, mut anchors): (Vec<(f32, f32)>, Vec<(f32, f32)>) = (Vec::new(), Vec::new());
+    let r = radius(g);
     for (k, piece) in order.iter().enumerate().take(painted) {
-        let want = number_at(g, owner, k, piece);
-        numbers.push(clear_of(g, want, &marks(&numbers, order, radius(g)), &piece.name));
+        let places = number_places(g, owner, k, piece);
+        let taken = marks(&numbers, order, r);
+        let clear = |p: &&(f32, f32)| {
+            let (nx, ny) = name_at(**p, r);
+            let name = text_mid_bounds(&piece.name, nx, ny, Align::Centre, NAME).grow(2.0);
+            let disc = Bounds::around(**p, r + 3.0);
+            [disc, name].iter().all(|b| {
+                b.within(&g.bounds().grow(r)) && !taken.iter().any(|t| t.overlaps(b)) && !across(b, lines)
+            })
+        };
+        let at = match places.iter().find(clear) {
+            Some(p) => *p,
+            None => clear_of(g, places[0], &taken, &piece.name, lines),
+        };
+        numbers.push(at);
+        anchors.push(places[0]);
     }
     // The outlines drawn, as points a label should rather not hide.
     let area = g.bounds();
@@ -303,19 +340,19 @@ fn layout(
         let names: Vec<String> = by.iter().map(|b| format!("{b}'s plane")).collect();
         let text = names.join(", ");
         let ends = (at(g, a.0, a.1), at(g, b.0, b.1));
-        let place = line_label_at(g, &text, LINE_LABEL, ends, &taken, &outlines);
+        let place = line_label_at(g, &text, LINE_LABEL, ends, &taken, &outlines, lines);
         if let Some((x, y, align)) = place {
             taken.push(label_bounds(&text, x, y, align, LINE_LABEL));
         }
         labels.push(place.map(|(x, y, align)| (text, x, y, align)));
     }
-    Layout { numbers, labels }
+    Layout { numbers, anchors, labels }
 }
 
 /// Where a number whose place is `want` goes: there, or (a piece that kept no pixel of its
 /// own, e.g. one seen edge-on, lands on another's number) the nearest of a ring of places
 /// round it that overlaps none of the `taken` marks and stays in the grid.
-fn clear_of(g: &Grid, want: (f32, f32), taken: &[Bounds], name: &str) -> (f32, f32) {
+fn clear_of(g: &Grid, want: (f32, f32), taken: &[Bounds], name: &str, lines: &[Drawn]) -> (f32, f32) {
     let r = radius(g);
     let area = g.bounds().grow(r);
     // A piece that lies off the viewport still gets its number on the picture, at the edge
@@ -328,8 +365,9 @@ fn clear_of(g: &Grid, want: (f32, f32), taken: &[Bounds], name: &str) -> (f32, f
         let (nx, ny) = name_at(p, r);
         [Bounds::around(p, r + 3.0), text_mid_bounds(name, nx, ny, Align::Centre, NAME).grow(2.0)]
     };
-    let free =
-        |p: (f32, f32)| boxes(p).iter().all(|b| b.within(&area) && !taken.iter().any(|t| t.overlaps(b)));
+    let free = |p: (f32, f32)| {
+        boxes(p).iter().all(|b| b.within(&area) && !taken.iter().any(|t| t.overlaps(b)) && !across(b, lines))
+    };
     if free(want) {
         return want;
     }
@@ -428,13 +466,22 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
     });
     g.caption(c, &format!("the picture after {painted} of {} paints", order.len()), SMALL);
 
-    // Each piece's outline: solid once painted, dashed before.
+    // Each piece's outline within the picture (a piece may reach beyond the viewport): solid
+    // once painted, dashed before. Every line drawn on the picture is kept, for the text to
+    // keep clear of.
+    let area = g.bounds();
+    let mut lines: Vec<Drawn> = Vec::new();
+    let mut stroke = |c: &mut Canvas, pts: &[(f32, f32)], colour, width, dash| {
+        c.stroke_polygon_within(pts, colour, width, dash, &area);
+        let clip = (area.x0, area.y0, area.x1, area.y1);
+        lines.extend((0..pts.len()).filter_map(|i| clip_segment(pts[i], pts[(i + 1) % pts.len()], clip)));
+    };
     for (k, piece) in order.iter().enumerate() {
         let pts: Vec<(f32, f32)> = piece.vertices.iter().map(|v| at(&g, v.x, v.y)).collect();
         if k < painted {
-            c.stroke_polygon(&pts, INK, 2.0, None);
+            stroke(c, &pts, INK, 2.0, None);
         } else {
-            c.stroke_polygon(&pts, MUTED, 1.5, Some(8.0));
+            stroke(c, &pts, MUTED, 1.5, Some(8.0));
         }
     }
     // While stepping, the pair being tested: P's outline solid, Q's dashed, both thick in ink
@@ -455,22 +502,33 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
                 });
             if let Some(vs) = outline {
                 let pts: Vec<(f32, f32)> = vs.iter().map(|v| at(&g, v.x, v.y)).collect();
-                c.stroke_polygon(&pts, INK, 6.0, dash);
+                stroke(c, &pts, INK, 6.0, dash);
             }
         }
     }
-    // The splitting lines, across the polygon cut, and their labels.
+    // The splitting lines, across the polygon cut, within the picture, and their labels.
     let drawn = split_lines(&s);
-    let lay = layout(&g, &order[..], &owner, painted, &drawn);
-    for (((a, b), _), label) in drawn.iter().zip(&lay.labels) {
-        c.line(at(&g, a.0, a.1), at(&g, b.0, b.1), ACCENT, 5.0);
+    let clip = (area.x0, area.y0, area.x1, area.y1);
+    let cuts: Vec<Option<Drawn>> =
+        drawn.iter().map(|((a, b), _)| clip_segment(at(&g, a.0, a.1), at(&g, b.0, b.1), clip)).collect();
+    lines.extend(cuts.iter().flatten());
+    let lay = layout(&g, &order[..], &owner, painted, &drawn, &lines);
+    for (cut, label) in cuts.iter().zip(&lay.labels) {
+        if let Some((a, b)) = cut {
+            c.line(*a, *b, ACCENT, 5.0);
+        }
         if let Some((text, x, y, align)) = label {
             c.label_boxed(text, *x, *y, *align, LINE_LABEL);
         }
     }
-    for ((k, piece), centre) in order.iter().enumerate().zip(lay.numbers) {
+    for (((k, piece), centre), anchor) in order.iter().enumerate().zip(lay.numbers).zip(lay.anchors) {
         let swapped = s.swapped.contains(&piece.name);
         let r = radius(&g);
+        let (dx, dy) = (anchor.0 - centre.0, anchor.1 - centre.1);
+        let far = dx.hypot(dy);
+        if far > r + 4.0 && area.contains(anchor) {
+            c.line((centre.0 + dx / far * r, centre.1 + dy / far * r), anchor, MUTED, 1.5);
+        }
         c.disc(centre, r, WHITE);
         c.circle(centre, r, if swapped { ACCENT } else { INK }, if swapped { 4.0 } else { 2.0 });
         c.text_mid(
@@ -633,7 +691,7 @@ mod tests {
             let sorted = sorted(p, &case.trace().unwrap()).unwrap();
             let g = grid(scene.viewport.width, scene.viewport.height);
             let lines = split_lines(&sorted.s);
-            let lay = layout(&g, &sorted.order, &sorted.owner, sorted.painted, &lines);
+            let lay = layout(&g, &sorted.order, &sorted.owner, sorted.painted, &lines, &[]);
             // Every line is drawn; a label where a place is clear (not on a cramped grid).
             assert_eq!(lay.labels.len(), lines.len(), "{name}: a place or none per line");
             let area = g.bounds();

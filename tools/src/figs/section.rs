@@ -185,8 +185,8 @@ pub fn draw(c: &mut Canvas, scene: &Scene, row: u32, rect: (f32, f32, f32, f32),
     }
 }
 
-/// Places a boxed label at the first of `places` inside `area`, clear of `taken`, hiding the
-/// fewest points of `lines`; nothing when none is clear. Returns its box.
+/// Places a boxed label at the first of `places` inside `area`, clear of `taken` and across no
+/// line drawn, hiding the fewest points of `lines`; nothing when none is clear. Returns its box.
 fn place_label(
     c: &mut Canvas,
     text: &str,
@@ -196,6 +196,10 @@ fn place_label(
     area: &Bounds,
     lines: &[(f32, f32)],
 ) -> Option<Bounds> {
+    let places: Vec<&(f32, f32, Align)> = places
+        .iter()
+        .filter(|p| !c.crosses_line(&crate::draw::canvas::label_bounds(text, p.0, p.1, p.2, style)))
+        .collect();
     let boxes: Vec<Bounds> =
         places.iter().map(|p| crate::draw::canvas::label_bounds(text, p.0, p.1, p.2, style)).collect();
     let hidden = |b: &Bounds| lines.iter().filter(|p| b.contains(**p)).count();

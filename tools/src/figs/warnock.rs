@@ -20,7 +20,6 @@ use crate::draw::legend::{self, Entry, Swatch};
 use crate::draw::palette::{ACCENT, BLUE, GREEN, GREY, INK, MUTED, PURPLE, Rgb, WHITE, fill};
 use crate::draw::place::Bounds;
 use crate::draw::text::{self, Style};
-use crate::draw::view::clip_segment;
 use crate::draw::{Align, Canvas};
 
 /// One area as the trace gives it.
@@ -208,18 +207,13 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
         c.stroke_rect(x, y, aw, ah, INK, width);
     }
     // The polygons' outlines, in a dark colour each, within the viewport.
-    let bounds = (g.x as f32, g.y as f32, (g.x + g.width() as i32) as f32, (g.y + g.height() as i32) as f32);
     for (i, p) in scene.polygons.iter().enumerate() {
         let pts: Vec<(f32, f32)> = p
             .vertices
             .iter()
             .map(|v| (g.x as f32 + v.x as f32 * g.cell as f32, g.y as f32 + v.y as f32 * g.cell as f32))
             .collect();
-        for k in 0..pts.len() {
-            if let Some((a, b)) = clip_segment(pts[k], pts[(k + 1) % pts.len()], bounds) {
-                c.dashed(a, b, outline_colour(i), 3.0, 6.0 + 4.0 * (i % 4) as f32);
-            }
-        }
+        c.stroke_polygon_within(&pts, outline_colour(i), 3.0, Some(6.0 + 4.0 * (i % 4) as f32), &g.bounds());
     }
     // What each pixel of a decided leaf shows: the polygon's id, where the cells have room
     // (the picture is the library's own, `hidden::warnock` untraced, on the same scene).
@@ -238,7 +232,9 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
                         let (lx, ly) = [(0.0, 0.0), (-d, -d), (d, -d), (-d, d), (d, d), (0.0, -d), (0.0, d)]
                             .iter()
                             .map(|(dx, dy)| (cx + dx, cy + dy))
-                            .find(|(x, y)| !c.crosses_line(&text_mid_bounds(id, *x, *y, Align::Centre, letter)))
+                            .find(|(x, y)| {
+                                !c.crosses_line(&text_mid_bounds(id, *x, *y, Align::Centre, letter))
+                            })
                             .unwrap_or((cx, cy));
                         c.text_mid(id, lx, ly, Align::Centre, letter);
                     }
@@ -269,7 +265,8 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
                 b.within(&inside) && c.is_clear(&b)
             })
         };
-        let stacked = |top: f32| (0..lines.len()).map(|k| top + step * (k as f32 + 0.8)).collect::<Vec<f32>>();
+        let stacked =
+            |top: f32| (0..lines.len()).map(|k| top + step * (k as f32 + 0.8)).collect::<Vec<f32>>();
         let mut places = vec![(x + 10.0, stacked(y + 8.0), Align::Left)];
         let boundaries: Vec<f32> = (1..a.h).map(|k| y + (k * g.cell) as f32).take(lines.len()).collect();
         if boundaries.len() == lines.len() {
@@ -519,9 +516,15 @@ mod tests {
                     // The letter drawn in the pixel (moved off its centre when a line runs
                     // there). The fills are never white: a white pixel on it is a label's box.
                     let (px, py, side) = g.rect(i, j);
-                    let cell = Bounds::new(px as f32, py as f32, (px + side as i32) as f32, (py + side as i32) as f32);
+                    let cell = Bounds::new(
+                        px as f32,
+                        py as f32,
+                        (px + side as i32) as f32,
+                        (py + side as i32) as f32,
+                    );
                     let id = &scene.polygons[p].id;
-                    let Some(b) = c.labels().iter().find(|l| &l.text == id && l.bounds.within(&cell)).map(|l| l.bounds)
+                    let Some(b) =
+                        c.labels().iter().find(|l| &l.text == id && l.bounds.within(&cell)).map(|l| l.bounds)
                     else {
                         panic!("{name}: pixel ({i}, {j}) has no letter")
                     };

@@ -8,9 +8,9 @@ use chiaro::geom::{AreaPolygon, PixelArea, Relation};
 use chiaro::raster::Outline;
 use glam::DVec3;
 
+use crate::draw::canvas::label_bounds;
 use crate::draw::frame::{LABEL, SMALL, TOP};
 use crate::draw::palette::{INK, MUTED, RULE, fill};
-use crate::draw::canvas::label_bounds;
 use crate::draw::text::Style;
 use crate::draw::view::View;
 use crate::draw::{Align, Canvas};
@@ -84,7 +84,8 @@ pub fn draw(c: &mut Canvas) {
         c.stroke_polygon(&a, INK, 3.0, Some(12.0));
         // The name inside the polygon, at its middle or, when the area's edge runs there, at
         // the middle of a part clear of it.
-        let (x0, x1) = (p.iter().map(|q| q.0).fold(f32::MAX, f32::min), p.iter().map(|q| q.0).fold(f32::MIN, f32::max));
+        let (x0, x1) =
+            (p.iter().map(|q| q.0).fold(f32::MAX, f32::min), p.iter().map(|q| q.0).fold(f32::MIN, f32::max));
         let cy = p.iter().map(|q| q.1).sum::<f32>() / 4.0;
         let style = Style::new(LABEL, INK).bold();
         let at = [0.5f32, 0.75, 0.25]

@@ -98,10 +98,13 @@ pub fn stages(steps: &[Step]) -> Result<(u32, u32, Vec<String>, Vec<Stage>)> {
 /// The most grids drawn side by side; a longer trace shows the initial one and the last ones.
 const MOST: usize = 5;
 
+/// The gap between two grids side by side, in pixels.
+const GAP: f32 = 60.0;
+
 /// Where the grids go: one per stage, side by side, as large as they fit.
 pub fn layout(w: u32, h: u32, count: usize) -> Vec<Grid> {
     let count = count.clamp(1, MOST);
-    let gap = 60.0f32;
+    let gap = GAP;
     let avail_w = (1520.0 - gap * (count as f32 - 1.0)) / count as f32;
     // At most 340 pixels tall, leaving the bottom for the legend and the side view.
     let cell = (avail_w / w as f32).min(340.0 / h as f32).min(120.0).floor().max(4.0) as u32;
@@ -151,7 +154,8 @@ pub fn draw(c: &mut Canvas, case: &ZBufferCase, steps: &[Step], step: Option<usi
                 marked: stage.replaced[k],
             }
         });
-        grid.caption(c, &stage.title, LABEL);
+        // Each caption within its grid's share of the row (the grid and the gap to the next).
+        grid.caption_within(c, &stage.title, LABEL, grid.width() as f32 + GAP - 10.0);
         if grid.cell >= 40 {
             grid.index_labels(c, SMALL - 4.0);
         }

@@ -101,7 +101,12 @@ pub fn draw_phong_edge(
             c.arrow(o, tip(unit), NORMAL, 4.0, 14.0);
         } else {
             c.arrow(o, tip(unit), series(4), 4.0, 14.0);
-            c.arrow(o, tip(interp), ACCENT, 4.0, 14.0);
+            // An interpolated normal longer than 1.2 (a row beyond the ends, where it is
+            // extrapolated) is drawn at 1.2 in its direction, inside its diagram: its length
+            // is written under it.
+            let long = (*length as f32 / 1.2).max(1.0);
+            let (to, at) = (tip(interp), o);
+            c.arrow(o, (at.0 + (to.0 - at.0) / long, at.1 + (to.1 - at.1) / long), ACCENT, 4.0, 14.0);
         }
         let letter = char::from(b'a' + k as u8).to_string();
         c.text(

@@ -6,7 +6,7 @@ use chiaro::trace::{ShadeStep, Step};
 
 use super::polygon::vertex_label_at;
 use super::{sub, vec3};
-use crate::draw::canvas::text_mid_bounds;
+use crate::draw::canvas::{label_bounds, text_mid_bounds};
 use crate::draw::frame::{self, LABEL, SMALL, TOP};
 use crate::draw::legend::{self, Entry, Swatch};
 use crate::draw::palette::{INK, MUTED, RULE, series};
@@ -46,13 +46,9 @@ pub fn draw_vertex_normal(
     // of the arrows as it can.
     let mut taken = Vec::new();
     let axis_style = Style::new(SMALL - 6.0, MUTED);
-    for (axis, name) in [([1.0, 0.0, 0.0], "x"), ([0.0, 1.0, 0.0], "y"), ([0.0, 0.0, 1.0], "z")] {
-        let neg = proj([-axis[0], -axis[1], -axis[2]]);
-        let pos = proj(axis);
-        c.dashed(neg, pos, RULE, 1.5, 6.0);
-        let name = format!("+{name}");
-        c.text_mid(&name, pos.0 + 8.0, pos.1 + 22.0, Align::Left, axis_style);
-        taken.push(text_mid_bounds(&name, pos.0 + 8.0, pos.1 + 22.0, Align::Left, axis_style));
+    let axes = [([1.0, 0.0, 0.0], "x"), ([0.0, 1.0, 0.0], "y"), ([0.0, 0.0, 1.0], "z")];
+    for (axis, _) in axes {
+        c.dashed(proj([-axis[0], -axis[1], -axis[2]]), proj(axis), RULE, 1.5, 6.0);
     }
     let mut arrows: Vec<((f32, f32), String, Style)> = Vec::new();
     for (i, n) in case.normals.iter().enumerate() {
@@ -67,13 +63,54 @@ pub fn draw_vertex_normal(
         c.arrow(o, tip, INK, 6.0, 20.0);
         arrows.push((tip, format!("N_V = {}", vec3(normal, 4)), Style::new(SMALL - 4.0, INK).bold()));
     }
+    // The axes' names beside their ends, below or above, clear of the arrows drawn.
+    for (axis, name) in axes {
+        let pos = proj(axis);
+        let name = format!("+{name}");
+        let places = [
+            (8.0, 22.0, Align::Left),
+            (8.0, -22.0, Align::Left),
+            (-8.0, 22.0, Align::Right),
+            (-8.0, -22.0, Align::Right),
+        ]
+        .map(|(dx, dy, a)| (pos.0 + dx, pos.1 + dy, a));
+        let (x, y, align) = *places
+            .iter()
+            .find(|p| c.is_clear(&text_mid_bounds(&name, p.0, p.1, p.2, axis_style)))
+            .unwrap_or(&places[0]);
+        c.text_mid(&name, x, y, align, axis_style);
+        taken.push(text_mid_bounds(&name, x, y, align, axis_style));
+    }
     let area = Bounds::new(8.0, TOP, 1040.0, 992.0);
     let marks: Vec<(f32, f32)> =
         arrows.iter().flat_map(|(tip, ..)| place::along(o, *tip, 8.0, &area)).collect();
     for (tip, text, style) in &arrows {
-        let cost = |b: &Bounds| marks.iter().filter(|m| b.contains(**m)).count();
+        // An arrow through the label costs more than any amount of arrow merely hidden.
+        let cost = |b: &Bounds| {
+            marks.iter().filter(|m| b.contains(**m)).count() + if c.crosses_line(b) { 10_000 } else { 0 }
+        };
         let at = vertex_label_at(*tip, o, text, *style, &taken, &area, cost);
-        taken.push(c.label_boxed(text, at.0, at.1, at.2, *style));
+        if !c.crosses_line(&label_bounds(text, at.0, at.1, at.2, *style)) {
+            taken.push(c.label_boxed(text, at.0, at.1, at.2, *style));
+            continue;
+        }
+        // A long label may find every place round its tip across an arrow: then the clear
+        // place nearest the tip, running right, left or centred, with a leader to the tip.
+        let mut places: Vec<(f32, f32, Align)> = (-8..=8)
+            .flat_map(|j| {
+                [-120.0f32, -80.0, -40.0, 0.0, 40.0, 80.0, 120.0].into_iter().flat_map(move |dx| {
+                    [Align::Left, Align::Right, Align::Centre]
+                        .map(|a| (tip.0 + dx, tip.1 + 30.0 * j as f32, a))
+                })
+            })
+            .collect();
+        let gap = |p: &(f32, f32, Align)| {
+            let b = label_bounds(text, p.0, p.1, p.2, *style);
+            (tip.0.clamp(b.x0, b.x1) - tip.0).hypot(tip.1.clamp(b.y0, b.y1) - tip.1)
+        };
+        places.sort_by(|a, b| gap(a).total_cmp(&gap(b)));
+        places.insert(0, at);
+        taken.push(c.label_led(text, *tip, &places, *style, &area, 30.0));
     }
     let Some((sum, normal, polygons)) = result else {
         c.text(
