@@ -303,7 +303,8 @@ fn layout(
     drawn: &[(Segment, Vec<&str>)],
     lines: &[Drawn],
 ) -> Layout {
-    let (mut numbers, mut anchors): (Vec<(f32, f32)>, Vec<(f32, f32)>) = (Vec::new(), Vec::new());
+    let mut numbers: Vec<(f32, f32)> = Vec::new();
+    let mut anchors: Vec<(f32, f32)> = Vec::new();
     let r = radius(g);
     for (k, piece) in order.iter().enumerate().take(painted) {
         let places = number_places(g, owner, k, piece);

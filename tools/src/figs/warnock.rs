@@ -215,6 +215,26 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
             .collect();
         c.stroke_polygon_within(&pts, outline_colour(i), 3.0, Some(6.0 + 4.0 * (i % 4) as f32), &g.bounds());
     }
+    // The chosen level's areas framed; while stepping, the area being classified now (the last
+    // one the trace entered) framed thick in ink inside its boundary: both before the letters
+    // and the relations, which keep clear of them.
+    let chosen: Vec<&Area> = all.iter().filter(|a| a.level == level).collect();
+    for a in &chosen {
+        let (x, y, aw, ah) = rect(a);
+        c.stroke_rect(x + 3.0, y + 3.0, aw - 6.0, ah - 6.0, ACCENT, 3.0);
+    }
+    let current = steps.iter().rev().find_map(|s| match s {
+        Step::Warnock(WarnockStep::Area { x, y, width, height, .. }) if stepping => {
+            Some((*x, *y, *width, *height))
+        }
+        _ => None,
+    });
+    if let Some((ax, ay, aw, ah)) = current {
+        let (x, y, s) = g.rect(ax as usize, ay as usize);
+        let (aw, ah) = ((aw.min(w - ax) * s) as f32, (ah.min(h - ay) * s) as f32);
+        c.stroke_rect(x as f32 + 7.0, y as f32 + 7.0, aw - 14.0, ah - 14.0, INK, 4.0);
+    }
+
     // What each pixel of a decided leaf shows: the polygon's id, where the cells have room
     // (the picture is the library's own, `hidden::warnock` untraced, on the same scene).
     let letter = Style::new((g.cell as f32 * 0.3).clamp(12.0, 30.0), INK).bold();
@@ -242,16 +262,11 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
             }
         }
     }
-    // The chosen level: framed, and its classifications written in where they fit clear of
+    // The chosen level's classifications written in where they fit clear of
     // the pixels' letters, the outlines and the deeper areas' boundaries: stacked at its top
     // left, or a line on each boundary between its rows of pixels (between the rows of
     // letters), or stacked lower down or at the right.
-    let chosen: Vec<&Area> = all.iter().filter(|a| a.level == level).collect();
     let style = Style::new(SMALL - 6.0, INK);
-    for a in &chosen {
-        let (x, y, aw, ah) = rect(a);
-        c.stroke_rect(x + 3.0, y + 3.0, aw - 6.0, ah - 6.0, ACCENT, 3.0);
-    }
     let mut written = vec![false; chosen.len()];
     for (a, written) in chosen.iter().zip(&mut written) {
         let (x, y, aw, ah) = rect(a);
@@ -283,20 +298,6 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
             c.label_boxed(l, lx, ly, align, style);
         }
         *written = true;
-    }
-
-    // While stepping, the area being classified now (the last one the trace entered), framed
-    // thick in ink inside its boundary.
-    let current = steps.iter().rev().find_map(|s| match s {
-        Step::Warnock(WarnockStep::Area { x, y, width, height, .. }) if stepping => {
-            Some((*x, *y, *width, *height))
-        }
-        _ => None,
-    });
-    if let Some((ax, ay, aw, ah)) = current {
-        let (x, y, s) = g.rect(ax as usize, ay as usize);
-        let (aw, ah) = ((aw.min(w - ax) * s) as f32, (ah.min(h - ay) * s) as f32);
-        c.stroke_rect(x as f32 + 7.0, y as f32 + 7.0, aw - 14.0, ah - 14.0, INK, 4.0);
     }
 
     let mut entries = legend_entries(scene, &all, level);
