@@ -372,9 +372,9 @@ fn clear_of(g: &Grid, want: (f32, f32), taken: &[Bounds], name: &str, lines: &[D
     if free(want) {
         return want;
     }
-    for r in [60.0f32, 90.0, 120.0, 160.0, 200.0] {
-        for k in 0..12 {
-            let a = (k as f32 * 30.0).to_radians();
+    for r in [60.0f32, 90.0, 120.0, 160.0, 200.0, 250.0, 300.0] {
+        for k in 0..16 {
+            let a = (k as f32 * 22.5).to_radians();
             let p = (want.0 + r * a.cos(), want.1 + r * a.sin());
             if free(p) {
                 return p;
@@ -539,7 +539,12 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
             Align::Centre,
             Style::new((SMALL - 2.0).min(r * 1.1), INK).bold(),
         );
+        // The name under the number, unless a line runs through it (a crowded picture with no
+        // clear place): the story names the piece painted n-th.
         let (nx, ny) = name_at(centre, r);
+        if across(&text_mid_bounds(&piece.name, nx, ny, Align::Centre, NAME), &lines) {
+            continue;
+        }
         c.text_mid(&piece.name, nx, ny, Align::Centre, NAME);
     }
 

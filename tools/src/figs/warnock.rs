@@ -240,6 +240,11 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
     let letter = Style::new((g.cell as f32 * 0.3).clamp(12.0, 30.0), INK).bold();
     if g.cell >= 24 {
         let ids = chiaro::hidden::warnock::warnock(scene, &mut chiaro::trace::NoTrace).ids;
+        // Places in a pixel for its letter, nearest its centre first.
+        let step = g.cell as f32 * 0.09;
+        let mut offsets: Vec<(f32, f32)> =
+            (-3..=3).flat_map(|i| (-3..=3).map(move |j| (i as f32 * step, j as f32 * step))).collect();
+        offsets.sort_by(|a, b| a.0.hypot(a.1).total_cmp(&b.0.hypot(b.1)));
         for a in all.iter().filter(|a| a.is_leaf()) {
             for j in a.y..(a.y + a.h).min(h) {
                 for i in a.x..(a.x + a.w).min(w) {
@@ -247,16 +252,14 @@ pub fn draw(c: &mut Canvas, scene: &Scene, steps: &[Step], level: Option<u32>, s
                         let (cx, cy) = g.centre(i as usize, j as usize);
                         let id = &scene.polygons[p].id;
                         // At the pixel's centre, or where an outline or a boundary runs
-                        // there, nearer one of its corners.
-                        let d = g.cell as f32 * 0.27;
-                        let (lx, ly) = [(0.0, 0.0), (-d, -d), (d, -d), (-d, d), (d, d), (0.0, -d), (0.0, d)]
-                            .iter()
-                            .map(|(dx, dy)| (cx + dx, cy + dy))
-                            .find(|(x, y)| {
-                                !c.crosses_line(&text_mid_bounds(id, *x, *y, Align::Centre, letter))
-                            })
-                            .unwrap_or((cx, cy));
-                        c.text_mid(id, lx, ly, Align::Centre, letter);
+                        // there, the nearest place in the pixel clear of them; none when no
+                        // place is (the pixel's colour still shows its decision).
+                        let clear = offsets.iter().map(|(dx, dy)| (cx + dx, cy + dy)).find(|(x, y)| {
+                            !c.crosses_line(&text_mid_bounds(id, *x, *y, Align::Centre, letter))
+                        });
+                        if let Some((lx, ly)) = clear {
+                            c.text_mid(id, lx, ly, Align::Centre, letter);
+                        }
                     }
                 }
             }
