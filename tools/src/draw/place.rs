@@ -91,15 +91,22 @@ pub fn best(
 /// The places for a label beside the segment `a`–`b`, in order of preference: above, below,
 /// right and left of its middle, then of points nearer its ends (anchor and alignment).
 pub fn beside_segment(a: (f32, f32), b: (f32, f32)) -> Vec<(f32, f32, super::Align)> {
+    beside_segment_by(a, b, 1.0)
+}
+
+/// [`beside_segment`] with its gaps to the segment `scale` times as wide (farther places, for
+/// when the near ones are taken).
+pub fn beside_segment_by(a: (f32, f32), b: (f32, f32), scale: f32) -> Vec<(f32, f32, super::Align)> {
     use super::Align;
+    let (up, side) = (20.0 * scale, 14.0 * scale);
     let mut places = Vec::new();
     for t in [0.5, 0.35, 0.65, 0.2, 0.8] {
         let p = (a.0 + (b.0 - a.0) * t, a.1 + (b.1 - a.1) * t);
         places.extend([
-            (p.0, p.1 - 20.0, Align::Centre),
-            (p.0, p.1 + 20.0, Align::Centre),
-            (p.0 + 14.0, p.1, Align::Left),
-            (p.0 - 14.0, p.1, Align::Right),
+            (p.0, p.1 - up, Align::Centre),
+            (p.0, p.1 + up, Align::Centre),
+            (p.0 + side, p.1, Align::Left),
+            (p.0 - side, p.1, Align::Right),
         ]);
     }
     places

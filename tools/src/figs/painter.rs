@@ -218,8 +218,9 @@ fn number_places(g: &Grid, owner: &[Option<usize>], k: usize, piece: &PaintedPie
 }
 
 /// Where a splitting line's label goes: beside a point of the line (its middle first, then
-/// nearer its ends), above it, below it, or to either side, inside the picture and clear of
-/// the `taken` boxes (the numbers, their names, the labels placed before); of those the place
+/// nearer its ends), above it, below it, or to either side (farther when no near place
+/// is free), inside the picture, across none of the `lines` drawn and clear of the `taken`
+/// boxes (the numbers, their names, the labels placed before); of those the place
 /// that hides the fewest of the cells' [`probes`], then the fewest points of the `outlines`.
 /// When no place inside the picture is clear (a tiny viewport, a long list of planes), `None`:
 /// the line is drawn without its label (the legend names what a splitting line is), rather
@@ -233,12 +234,6 @@ fn line_label_at(
     outlines: &[(f32, f32)],
     lines: &[Drawn],
 ) -> Option<(f32, f32, Align)> {
-    // Only the places across none of the lines drawn (outlines and splitting lines).
-    let places: Vec<(f32, f32, Align)> = place::beside_segment(pa, pb)
-        .into_iter()
-        .filter(|p| !across(&label_bounds(text, p.0, p.1, p.2, style), lines))
-        .collect();
-    let boxes: Vec<Bounds> = places.iter().map(|p| label_bounds(text, p.0, p.1, p.2, style)).collect();
     let area = g.bounds();
     let hidden = |b: &Bounds| {
         let cells: usize = (0..g.rows)
@@ -247,7 +242,16 @@ fn line_label_at(
             .sum();
         cells * 10_000 + outlines.iter().filter(|p| b.contains(**p)).count()
     };
-    place::best(&boxes, taken, &area, hidden).map(|i| places[i])
+    // Only the places across none of the lines drawn (outlines and splitting lines): beside
+    // the line, or when those are all taken, farther from it.
+    [1.0, 1.5, 2.0, 2.5].into_iter().find_map(|scale| {
+        let places: Vec<(f32, f32, Align)> = place::beside_segment_by(pa, pb, scale)
+            .into_iter()
+            .filter(|p| !across(&label_bounds(text, p.0, p.1, p.2, style), lines))
+            .collect();
+        let boxes: Vec<Bounds> = places.iter().map(|p| label_bounds(text, p.0, p.1, p.2, style)).collect();
+        place::best(&boxes, taken, &area, &hidden).map(|i| places[i])
+    })
 }
 
 /// A line drawn on the picture, as its two ends on the canvas.
@@ -318,10 +322,11 @@ fn layout(
             })
         };
         let at = match places.iter().find(clear) {
-            Some(p) => *p,
+            Some(p) => Some(*p),
             None => clear_of(g, places[0], &taken, &piece.name, lines),
         };
-        numbers.push(at);
+        // A number with no clear place is left out; its slot stays, off the picture.
+        numbers.push(at.unwrap_or((f32::NAN, f32::NAN)));
         anchors.push(places[0]);
     }
     // The outlines drawn, as points a label should rather not hide.
@@ -352,8 +357,11 @@ fn layout(
 
 /// Where a number whose place is `want` goes: there, or (a piece that kept no pixel of its
 /// own, e.g. one seen edge-on, lands on another's number) the nearest of a ring of places
-/// round it that overlaps none of the `taken` marks and stays in the grid.
-fn clear_of(g: &Grid, want: (f32, f32), taken: &[Bounds], name: &str, lines: &[Drawn]) -> (f32, f32) {
+/// round it that overlaps none of the `taken` marks, lies across none of the `lines` and stays
+/// in the grid; failing that, the nearest such place for the number alone (its name is left
+/// out); `None` when there is none (a crowded picture: the story still says what was painted
+/// n-th).
+fn clear_of(g: &Grid, want: (f32, f32), taken: &[Bounds], name: &str, lines: &[Drawn]) -> Option<(f32, f32)> {
     let r = radius(g);
     let area = g.bounds().grow(r);
     // A piece that lies off the viewport still gets its number on the picture, at the edge
@@ -362,26 +370,26 @@ fn clear_of(g: &Grid, want: (f32, f32), taken: &[Bounds], name: &str, lines: &[D
         want.0.clamp(area.x0 + r + 3.0, (area.x1 - r - 3.0).max(area.x0 + r + 3.0)),
         want.1.clamp(area.y0 + r + 3.0, (area.y1 - r - 40.0).max(area.y0 + r + 3.0)),
     );
-    let boxes = |p: (f32, f32)| {
+    let boxes = |p: (f32, f32), named: bool| {
         let (nx, ny) = name_at(p, r);
-        [Bounds::around(p, r + 3.0), text_mid_bounds(name, nx, ny, Align::Centre, NAME).grow(2.0)]
+        let name = text_mid_bounds(name, nx, ny, Align::Centre, NAME).grow(2.0);
+        let disc = Bounds::around(p, r + 3.0);
+        if named { vec![disc, name] } else { vec![disc] }
     };
-    let free = |p: (f32, f32)| {
-        boxes(p).iter().all(|b| b.within(&area) && !taken.iter().any(|t| t.overlaps(b)) && !across(b, lines))
+    let free = |p: (f32, f32), named: bool| {
+        boxes(p, named)
+            .iter()
+            .all(|b| b.within(&area) && !taken.iter().any(|t| t.overlaps(b)) && !across(b, lines))
     };
-    if free(want) {
-        return want;
-    }
-    for r in [60.0f32, 90.0, 120.0, 160.0, 200.0, 250.0, 300.0] {
-        for k in 0..16 {
-            let a = (k as f32 * 22.5).to_radians();
-            let p = (want.0 + r * a.cos(), want.1 + r * a.sin());
-            if free(p) {
-                return p;
-            }
-        }
-    }
-    want
+    let ring = std::iter::once(want).chain(
+        [60.0f32, 90.0, 120.0, 160.0, 200.0, 250.0, 300.0].into_iter().flat_map(move |d| {
+            (0..16).map(move |k| {
+                let a = (k as f32 * 22.5).to_radians();
+                (want.0 + d * a.cos(), want.1 + d * a.sin())
+            })
+        }),
+    );
+    [true, false].into_iter().find_map(|named| ring.clone().find(|p| free(*p, named)))
 }
 
 /// The boxes of the numbers' discs and of the names under them.
@@ -523,6 +531,9 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
         }
     }
     for (((k, piece), centre), anchor) in order.iter().enumerate().zip(lay.numbers).zip(lay.anchors) {
+        if centre.0.is_nan() {
+            continue;
+        }
         let swapped = s.swapped.contains(&piece.name);
         let r = radius(&g);
         let (dx, dy) = (anchor.0 - centre.0, anchor.1 - centre.1);
@@ -539,10 +550,10 @@ pub fn draw(c: &mut Canvas, case: &PainterCase, steps: &[Step], step: Option<usi
             Align::Centre,
             Style::new((SMALL - 2.0).min(r * 1.1), INK).bold(),
         );
-        // The name under the number, unless a line runs through it (a crowded picture with no
-        // clear place): the story names the piece painted n-th.
+        // The name under the number, unless a line or a label is there (a crowded picture with
+        // no clear place): the story names the piece painted n-th.
         let (nx, ny) = name_at(centre, r);
-        if across(&text_mid_bounds(&piece.name, nx, ny, Align::Centre, NAME), &lines) {
+        if !c.is_clear(&text_mid_bounds(&piece.name, nx, ny, Align::Centre, NAME)) {
             continue;
         }
         c.text_mid(&piece.name, nx, ny, Align::Centre, NAME);
