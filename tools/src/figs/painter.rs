@@ -250,7 +250,7 @@ fn line_label_at(
             .filter(|p| !across(&label_bounds(text, p.0, p.1, p.2, style), lines))
             .collect();
         let boxes: Vec<Bounds> = places.iter().map(|p| label_bounds(text, p.0, p.1, p.2, style)).collect();
-        place::best(&boxes, taken, &area, &hidden).map(|i| places[i])
+        place::best(&boxes, taken, &area, hidden).map(|i| places[i])
     })
 }
 
