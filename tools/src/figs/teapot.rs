@@ -175,7 +175,7 @@ pub fn sphere_grid(c: &mut Canvas) {
     let y = paragraph(
         c,
         &format!(
-            "Mach bands: the ticks under Gouraud's spheres mark where its slope along the middle row (the arrow) \
+            "Mach bands: the ticks below Gouraud's spheres mark where its slope along the middle row (the arrow) \
              jumps by over twice the sphere's own largest change. \
              On the {}-triangle sphere the largest change of slope from one pixel to the next is {} for Gouraud against \
              {} for the sphere itself (Phong {}).",
@@ -212,7 +212,7 @@ pub fn sphere_grid(c: &mut Canvas) {
 
 /// Along the middle row of a sphere's image (within 0.8 R of the centre, as the study measures),
 /// the pixels where the change of slope |I(x+1) − 2I(x) + I(x−1)| is over twice the largest
-/// of the exact model's there: Gouraud's Mach bands. Ticks under the panel at (x, y),
+/// of the exact model's there: Gouraud's Mach bands. Ticks at the bottom of the panel at (x, y),
 /// drawn at `scale` 2, and an arrow at the row.
 fn mark_bands(c: &mut Canvas, (x, y): (f32, f32), scene: &SphereScene, image: &Image, truth: &Image) {
     let n = scene.size as usize;
@@ -227,7 +227,9 @@ fn mark_bands(c: &mut Canvas, (x, y): (f32, f32), scene: &SphereScene, image: &I
     let bottom = y + (2 * n) as f32;
     for i in columns().filter(|&i| second(image, i).is_some_and(|s| s > 2.0 * smooth)) {
         let px = x + (2 * i) as f32 + 1.0;
-        c.line((px, bottom + 2.0), (px, bottom + 11.0), ACCENT, 2.5);
+        // Inside the panel's bottom edge, on the background below the sphere, clear of the
+        // caption under the panel.
+        c.line((px, bottom - 12.0), (px, bottom - 2.0), ACCENT, 2.5);
     }
     let py = y + (2 * row) as f32 + 1.0;
     c.arrow((x - 24.0, py), (x - 3.0, py), ACCENT, 2.5, 8.0);
