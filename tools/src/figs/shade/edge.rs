@@ -138,13 +138,10 @@ pub fn draw_phong_edge(
         );
         c.text(&line, tx, ty + 32.0, Align::Left, crate::draw::text::fitted(&line, style, 1580.0 - tx));
     }
-    c.text(
-        "between the ends |N| < 1: renormalise before the model",
-        tx,
-        ty + 64.0,
-        Align::Left,
-        style.coloured(MUTED),
-    );
+    let renormalise =
+        "between the ends |N| < 1, beyond them (extrapolated) it can pass 1: renormalise before the model";
+    let muted = crate::draw::text::fitted(renormalise, style.coloured(MUTED), 1580.0 - tx);
+    c.text(renormalise, tx, ty + 64.0, Align::Left, muted);
     let entries = vec![
         Entry::new(NORMAL, Swatch::Line, "N₁, N₂ at the ends (unit)"),
         Entry::new(ACCENT, Swatch::Line, "N interpolated at the row's centre line"),
