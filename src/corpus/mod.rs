@@ -171,9 +171,9 @@ cases! {
     Painter(cases::painter::PainterCase),
     /// Warnock's area subdivision (notes, Area Subdivision (Warnock)).
     Warnock(cases::warnock::WarnockCase),
-    /// `--method auto`: the checks, the method chosen and its id buffer (issue 9).
+    /// The automatic method choice: the checks, the method chosen and its id buffer (issue 9).
     Auto(cases::auto::AutoCase),
-    /// `--shading auto`: the checks and the method chosen for each polygon (issue 9).
+    /// The automatic shading choice: the checks and the method chosen for each polygon (issue 9).
     AutoShading(cases::auto::AutoShadingCase),
 }
 

@@ -71,7 +71,7 @@ pub enum RunError {
     /// A halftone image is refused.
     #[error(transparent)]
     Image(#[from] crate::shade::ImageError),
-    /// `--shading auto`'s tolerance is refused.
+    /// The automatic shading choice's tolerance is refused.
     #[error(transparent)]
     AutoShading(#[from] crate::shade::auto::AutoShadingError),
 }

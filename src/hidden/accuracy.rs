@@ -223,7 +223,7 @@ pub fn differences(scene: &Scene, ids: &[u32], zbuffer: &[u32]) -> Differences {
 
 /// Back-face removal alone: the front faces painted in scene order, each pixel keeping the
 /// first face painted there, no depth at all. Exact for one convex solid (what
-/// `--method auto` checks before it takes this path); on other scenes it shows what depth
+/// the automatic method choice checks before it takes this path); on other scenes it shows what depth
 /// ordering adds.
 pub fn back_faces_alone(scene: &Scene) -> Frame {
     let front = crate::hidden::backface::front_faces(scene, &mut NoTrace);

@@ -1,4 +1,4 @@
-//! `--method auto`: analyse the scene and take the cheapest hidden-surface method that is
+//! The automatic method choice: analyse the scene and take the cheapest hidden-surface method that is
 //! exact for it (issue 9, "model no more than a scene needs"; the notes, Hidden Surfaces:
 //! back-face removal alone suffices for a single convex solid, and a depth sort needs no
 //! splitting when the depth order is already total).

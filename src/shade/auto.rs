@@ -1,4 +1,4 @@
-//! `--shading auto --tolerance E`: per polygon, the cheapest shading method that is exact, or
+//! The automatic shading choice within a tolerance E: per polygon, the cheapest shading method that is exact, or
 //! within E of Phong shading (issue 9, "model no more than a scene needs"; the notes,
 //! Gouraud shading and Phong Shading: Phong is the reference, Gouraud misses highlights
 //! inside a polygon, flat is exact for a plane under a light at infinity seen from infinity).
@@ -46,13 +46,13 @@ use crate::raster::{DepthPlane, Outline};
 use crate::scene::Scene;
 use crate::trace::{Facing, NoTrace, SceneStep, ShadingCheck, ShadingReason, Step, Tracer};
 
-/// The default tolerance of `--shading auto`: one 8-bit level.
+/// The default tolerance of the automatic shading choice: one 8-bit level.
 pub const DEFAULT_TOLERANCE: f64 = 1.0 / 255.0;
 
 /// A vertex normal within this distance of the plane's normal counts as planar.
 pub const PLANAR_NORMAL: f64 = 1e-12;
 
-/// Why `--shading auto` could not prepare a scene.
+/// Why the automatic shading choice could not prepare a scene.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AutoShadingError {
     /// The tolerance is negative or not finite.

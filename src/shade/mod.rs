@@ -4,7 +4,7 @@
 //! Interpolated shading: [`flat`], [`gouraud`], [`phong`], over [`interpolate`] (the notes'
 //! incremental edge and span walks) with [`vertex_normal`] (the notes' N_V), run as a stage of
 //! a renderer through [`stage`] (as every hidden-surface method's colour stage, [`renderer`]);
-//! [`auto`] chooses one per polygon (`--shading auto`); [`accuracy`] measures them on a
+//! [`auto`] chooses one per polygon (the automatic shading choice); [`accuracy`] measures them on a
 //! tessellated sphere, [`teapot`] on Newell's teapot through the render pipeline.
 //!
 //! Halftoning: [`halftone`] (the notes' 2×2 and 3×3 pixel patterns), [`dither`] (ordered

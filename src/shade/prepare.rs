@@ -24,7 +24,7 @@ pub struct Shading {
     /// The method (of every polygon, unless [`with_methods`](Self::with_methods) chose one
     /// per polygon).
     pub method: Method,
-    /// A method per polygon (`--shading auto`, [`super::auto`]).
+    /// A method per polygon (the automatic shading choice, [`super::auto`]).
     per_polygon: Option<Vec<Method>>,
     /// The validated lights, with the viewer and the overflow rule.
     pub lights: Lights,

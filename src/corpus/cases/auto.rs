@@ -1,4 +1,4 @@
-//! `--method auto`'s cases: a scene; the output is the method chosen and the id buffer, one
+//! The automatic method choice's cases: a scene; the output is the method chosen and the id buffer, one
 //! list per row from the top; the steps are the checks and their reasons.
 //!
 //! ```ron
@@ -60,7 +60,7 @@ family!(AutoCase, AutoOutput, |case, t| {
     Ok(AutoOutput { method: analysis.method, ids })
 });
 
-/// What `--shading auto` chose: each polygon's id and method, in scene order.
+/// What the automatic shading choice chose: each polygon's id and method, in scene order.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AutoShadingOutput {
@@ -68,7 +68,7 @@ pub struct AutoShadingOutput {
     pub methods: Vec<(String, ShadingMethod)>,
 }
 
-/// An `AutoShading` case: a lit scene and the tolerance E of `--shading auto`.
+/// An `AutoShading` case: a lit scene and the tolerance E of the automatic shading choice.
 ///
 /// ```ron
 /// AutoShading(

@@ -3,7 +3,7 @@ use serde::{Deserialize, Serialize};
 /// Scene preparation and the engine's choices.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum SceneStep {
-    /// `--method auto` ran one of its checks on the scene (see `hidden::auto`): which check,
+    /// The automatic method choice ran one of its checks on the scene (see `hidden::auto`): which check,
     /// whether it passed, and why.
     AutoCheck {
         /// Which check: a closed convex solid, or a total depth order.
@@ -13,12 +13,12 @@ pub enum SceneStep {
         /// What decided it: the edge, vertex or pair that failed it, or what was counted when it passed.
         reason: AutoReason,
     },
-    /// `--method auto` chose this method (the cheapest one whose check passed).
+    /// The automatic method choice chose this method (the cheapest one whose check passed).
     AutoChose {
         /// Back-face removal alone, the painter's sort without splitting, or the z-buffer.
         method: AutoMethod,
     },
-    /// `--shading auto` ran one of its checks on a polygon (see `shade::auto`).
+    /// The automatic shading choice ran one of its checks on a polygon (see `shade::auto`).
     ShadingCheck {
         /// The polygon's index in the scene.
         polygon: usize,
@@ -30,7 +30,7 @@ pub enum SceneStep {
         /// from Phong (and where it is beyond the tolerance).
         reason: ShadingReason,
     },
-    /// `--shading auto` chose this method for a polygon (the cheapest one whose check passed).
+    /// The automatic shading choice chose this method for a polygon (the cheapest one whose check passed).
     ShadingChose {
         /// The polygon's index in the scene.
         polygon: usize,
@@ -39,7 +39,7 @@ pub enum SceneStep {
     },
 }
 
-/// The checks of `--shading auto`, in the order it runs them on a polygon.
+/// The checks of the automatic shading choice, in the order it runs them on a polygon.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum ShadingCheck {
     /// Flat shading is exact: the same shade as Phong's at every pixel.
@@ -48,8 +48,8 @@ pub enum ShadingCheck {
     GouraudWithin,
 }
 
-/// A shading method of the notes (`--shading flat|gouraud|phong`; the choices of
-/// `--shading auto`, cheapest first). `shade::Method` is this type.
+/// A shading method of the notes (flat, Gouraud or Phong; the automatic shading choice takes them
+/// cheapest first). `shade::Method` is this type.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 pub enum ShadingMethod {
     /// One intensity per polygon.
@@ -80,7 +80,7 @@ impl ShadingMethod {
     }
 }
 
-/// Why a check of `--shading auto` passed or failed.
+/// Why a check of the automatic shading choice passed or failed.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum ShadingReason {
     /// The polygon covers no pixel (edge-on, culled, or off the viewport): nothing to shade.
@@ -128,7 +128,7 @@ pub enum ShadingReason {
     },
 }
 
-/// The checks of `--method auto`, in the order it runs them.
+/// The checks of the automatic method choice, in the order it runs them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum AutoCheck {
     /// One closed convex solid with its back faces removed: the front faces cannot overlap.
@@ -137,7 +137,7 @@ pub enum AutoCheck {
     DepthOrder,
 }
 
-/// The methods `--method auto` chooses between, cheapest first.
+/// The methods the automatic method choice chooses between, cheapest first.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum AutoMethod {
     /// Back-face removal alone: the front faces painted, no depth buffer, no sort.
@@ -148,7 +148,7 @@ pub enum AutoMethod {
     ZBuffer,
 }
 
-/// Why a check of `--method auto` passed or failed.
+/// Why a check of the automatic method choice passed or failed.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum AutoReason {
     /// Back faces are drawn (no culling asked), so they take part in what is visible.

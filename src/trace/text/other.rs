@@ -1,5 +1,5 @@
-//! Sentences for motion specification and for the engine's own choices (`--method auto`,
-//! `--shading auto`).
+//! Sentences for motion specification and for the engine's own choices (the automatic method choice,
+//! the automatic shading choice).
 
 use super::{num, vector};
 use crate::trace::{
