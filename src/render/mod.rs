@@ -407,13 +407,17 @@ fn answer<R>(
         }
         let far = zbuffer::initial_depth(scene.depth);
         let w = width as usize;
+        // Each polygon's depth plane once, not once a pixel.
+        let planes: Vec<Option<DepthPlane>> =
+            scene.polygons.iter().map(|p| DepthPlane::from_vertices(&p.vertices)).collect();
         ids.iter()
             .enumerate()
             .map(|(at, &id)| {
                 if id == BACKGROUND {
                     return far;
                 }
-                DepthPlane::from_vertices(&scene.polygons[id as usize].vertices)
+                planes[id as usize]
+                    .as_ref()
                     .map_or(far, |plane| plane.at_pixel((at % w) as u32, (at / w) as u32))
             })
             .collect()
