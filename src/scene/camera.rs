@@ -7,8 +7,8 @@
 
 use glam::DVec3;
 
+use super::SceneError;
 use super::spec::{Camera, Projection};
-use super::validate::SceneError;
 use super::{Polygon, Scene};
 use crate::geom::{Plane, split_by_plane};
 use crate::light::source::unit_and_length;

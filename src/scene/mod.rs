@@ -8,6 +8,7 @@
 //! [`teapot`] is a model rather than a file: Newell's teapot, tessellated into a scene's triangles.
 
 mod camera;
+mod error;
 mod plain;
 mod spec;
 pub mod teapot;
@@ -19,11 +20,11 @@ use std::path::Path;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
+pub use error::SceneError;
 pub use plain::read_plain;
 pub use spec::{Camera, PolygonSpec, Projection, SceneSpec, default_viewer};
 pub use validate::{
     MAX_COORDINATE, MAX_LIGHT_POINTS, MAX_SCREEN_COORDINATE, MAX_VERTICES, MAX_VIEWPORT, PLANARITY_TOLERANCE,
-    SceneError,
 };
 pub use winding::{SameWayEdge, same_way_edges};
 
