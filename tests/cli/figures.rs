@@ -197,6 +197,7 @@ fn figures_of_ones_own_cases_draw_each_with_its_source_and_an_index() {
     assert_eq!(files_in(&dir.join("out")), vec!["index.html", "swap.png", "wrong.png"]);
     let index = std::fs::read_to_string(dir.join("out/index.html")).unwrap();
     assert!(index.contains("my own calculation"), "the case's own source as its caption");
+    assert!(index.contains("(Source: my own calculation.)"), "not cited as the notes: {index}");
     assert!(index.contains("step 3b (swap P and Q)"), "{index}");
     // A folder with nothing to draw is an error, and writes nothing.
     let empty = dir.join("empty");

@@ -165,7 +165,9 @@ pub fn write_cases(cases: &Path, dir: &Path) -> Result<()> {
     let mut written = Vec::new();
     for (file, title, source, canvas) in drawn {
         files.push(plan.file("-o", &dir.join(&file), Format::PNG)?.bytes(&canvas.png()?)?);
-        written.push(Written { file, title, section: source.clone(), caption: source });
+        // The section as the figure names it: the notes' section, or "Source: …" for one's own.
+        let section = crate::draw::frame::section(&source);
+        written.push(Written { file, title, section, caption: source });
     }
     let index = dir.join("index.html");
     files.push(plan.file("-o", &index, Format::HTML)?.bytes(index_html(&written, &[]).as_bytes())?);
