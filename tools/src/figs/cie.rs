@@ -11,7 +11,7 @@
 use chiaro::colour::cie::locus::locus_at;
 use chiaro::colour::cie::{Dominance, Gamut, WhitePoint, complement, dominant_wavelength, spectral_locus};
 use chiaro::trace::NoTrace;
-use glam::DVec2;
+use glam::{DVec2, DVec3};
 
 use crate::draw::canvas::{label_bounds, text_mid_bounds};
 use crate::draw::chart::{Axis, Chart};
@@ -45,13 +45,19 @@ pub const O: (f64, f64) = (0.42, 0.45);
 /// D: light of 485 nm.
 pub const D_NM: f64 = 485.0;
 
+/// Linear sRGB of X, Y, Z (IEC 61966-2-1's matrix): how the figures show a colour of light.
+pub fn linear_srgb(xyz: DVec3) -> DVec3 {
+    DVec3::new(
+        3.2406 * xyz.x - 1.5372 * xyz.y - 0.4986 * xyz.z,
+        -0.9689 * xyz.x + 1.8758 * xyz.y + 0.0415 * xyz.z,
+        0.0557 * xyz.x - 0.2040 * xyz.y + 1.0570 * xyz.z,
+    )
+}
+
 /// An impression of the colour at chromaticity (x, y).
 fn impression(x: f64, y: f64) -> Rgb {
-    let (cx, cz) = (x / y, (1.0 - x - y) / y);
-    let r = 3.2406 * cx - 1.5372 - 0.4986 * cz;
-    let g = -0.9689 * cx + 1.8758 + 0.0415 * cz;
-    let b = 0.0557 * cx - 0.2040 + 1.0570 * cz;
-    let (r, g, b) = (r.max(0.0), g.max(0.0), b.max(0.0));
+    let lin = linear_srgb(DVec3::new(x / y, 1.0, (1.0 - x - y) / y)).max(DVec3::ZERO);
+    let (r, g, b) = (lin.x, lin.y, lin.z);
     let m = r.max(g).max(b).max(1e-9);
     let gamma = |c: f64| (c / m).powf(1.0 / 2.2);
     Rgb::from_unit(gamma(r), gamma(g), gamma(b)).tint(0.35)

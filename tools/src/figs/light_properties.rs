@@ -21,6 +21,7 @@ use crate::draw::frame::{LABEL, SMALL, TOP};
 use crate::draw::palette::{INK, MUTED, Rgb, series};
 use crate::draw::text::{self, Style};
 use crate::draw::{Align, Canvas};
+use crate::figs::cie::linear_srgb;
 
 /// A light's relative power at each wavelength (nm).
 type Spectrum = fn(f64) -> f64;
@@ -59,15 +60,6 @@ pub fn white() -> WhitePoint {
 /// The properties of the light with this spectrum.
 pub fn properties(power: impl Fn(f64) -> f64) -> LightProperties {
     properties_of_light(tristimulus(power), white(), &mut NoTrace).expect("a visible light")
-}
-
-/// Linear sRGB of X, Y, Z (IEC 61966-2-1's matrix).
-fn linear_srgb(xyz: DVec3) -> DVec3 {
-    DVec3::new(
-        3.2406 * xyz.x - 1.5372 * xyz.y - 0.4986 * xyz.z,
-        -0.9689 * xyz.x + 1.8758 * xyz.y + 0.0415 * xyz.z,
-        0.0557 * xyz.x - 0.2040 * xyz.y + 1.0570 * xyz.z,
-    )
 }
 
 /// The light X, Y, Z shown on a screen, to an eye adapted to white light: linear sRGB scaled
