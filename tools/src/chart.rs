@@ -192,18 +192,22 @@ fn point_label(c: &mut Canvas, chart: &Chart, (x, y): (f64, f64), text: &str, co
 
 /// A legend at a fraction (`fx`, `fy`) of the plot area (0, 0 top-left), where the data leave room.
 pub(crate) fn legend_at(c: &mut Canvas, chart: &Chart, entries: &[Entry], fx: f32, fy: f32) {
-    let size = LABEL * 0.9;
-    let (w, h) = legend::measure(entries, size);
-    let x = chart.left + 16.0 + fx * (chart.width - w - 32.0);
-    let y = chart.top + 16.0 + fy * (chart.height - h - 32.0);
-    legend::draw(c, entries, x, y, size);
+    let (x, y) = legend_origin(chart, legend::measure(entries, LEGEND), (fx, fy));
+    legend::draw(c, entries, x, y, LEGEND);
+}
+
+/// The legends' text size.
+const LEGEND: f32 = LABEL * 0.9;
+
+/// The top-left corner of a legend `w` × `h` at a fraction (`fx`, `fy`) of the plot area.
+fn legend_origin(chart: &Chart, (w, h): (f32, f32), (fx, fy): (f32, f32)) -> (f32, f32) {
+    (chart.left + 16.0 + fx * (chart.width - w - 32.0), chart.top + 16.0 + fy * (chart.height - h - 32.0))
 }
 
 /// The legend at the corner or edge of the plot area where it hides the least of `lines`
 /// (each a polyline in data coordinates, sampled every few pixels), the top right first.
 pub(crate) fn legend_clear(c: &mut Canvas, chart: &Chart, entries: &[Entry], lines: &[Vec<(f64, f64)>]) {
-    let size = LABEL * 0.9;
-    let (w, h) = legend::measure(entries, size);
+    let (w, h) = legend::measure(entries, LEGEND);
     let mut samples = Vec::new();
     for line in lines {
         let pts: Vec<(f32, f32)> = line.iter().filter_map(|&(x, y)| chart.map(x, y)).collect();
@@ -219,9 +223,8 @@ pub(crate) fn legend_clear(c: &mut Canvas, chart: &Chart, entries: &[Entry], lin
     }
     let places =
         [(1.0, 0.0), (0.0, 0.0), (1.0, 1.0), (0.0, 1.0), (0.5, 0.0), (1.0, 0.5), (0.5, 1.0), (0.0, 0.5)];
-    let hidden = |&(fx, fy): &(f32, f32)| {
-        let x = chart.left + 16.0 + fx * (chart.width - w - 32.0);
-        let y = chart.top + 16.0 + fy * (chart.height - h - 32.0);
+    let hidden = |&place: &(f32, f32)| {
+        let (x, y) = legend_origin(chart, (w, h), place);
         samples
             .iter()
             .filter(|&&(px, py)| px >= x - 8.0 && px <= x + w + 8.0 && py >= y - 8.0 && py <= y + h + 8.0)
