@@ -16,6 +16,7 @@ mod triangulate;
 
 pub use area::{AreaPolygon, PixelArea};
 pub use overlap::{Rect, Relation, projections_overlap};
+pub(crate) use overlap::{is_convex_xy, projections_overlap_convex};
 pub use plane::{Plane, SIDE_EPS, newell_normal, side_tolerance};
 pub use polygon::{bounds, centroid, signed_area_xy, xy};
 pub use simple::{EdgesMeet, self_intersection};

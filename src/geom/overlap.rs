@@ -98,6 +98,18 @@ fn separated(a: &[DVec3], b: &[DVec3]) -> bool {
 /// for overlapping ones. Polygons with fewer than three vertices or no projected area overlap
 /// nothing they only touch.
 pub fn projections_overlap(a: &[DVec3], b: &[DVec3]) -> bool {
+    projections_overlap_convex(a, b, || is_convex_xy(a), || is_convex_xy(b))
+}
+
+/// [`projections_overlap`] with each polygon's convexity ([`is_convex_xy`]) answered by the
+/// caller, who may know it already (the painter asks it of one pair after another); asked
+/// only when the separating axes leave the answer open.
+pub(crate) fn projections_overlap_convex(
+    a: &[DVec3],
+    b: &[DVec3],
+    convex_a: impl FnOnce() -> bool,
+    convex_b: impl FnOnce() -> bool,
+) -> bool {
     if a.is_empty() || b.is_empty() {
         return false;
     }
@@ -109,7 +121,7 @@ pub fn projections_overlap(a: &[DVec3], b: &[DVec3]) -> bool {
     if separated(a, b) {
         return false;
     }
-    let (convex_a, convex_b) = (is_convex_xy(a), is_convex_xy(b));
+    let (convex_a, convex_b) = (convex_a(), convex_b());
     if convex_a && convex_b {
         return true;
     }

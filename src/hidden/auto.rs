@@ -37,11 +37,12 @@
 use glam::DVec3;
 
 use crate::geom::Plane;
-use crate::hidden::frame::{BACKGROUND, Frame, PolygonCounts, drawn};
+use crate::hidden::drawn::Drawn;
+use crate::hidden::frame::{BACKGROUND, Frame, PolygonCounts};
 use crate::hidden::zbuffer::{self, Options, Shader, ZFrame};
-use crate::raster::{DepthPlane, Outline, walk};
+use crate::raster::walk;
 use crate::scene::Scene;
-use crate::trace::{AutoCheck, AutoMethod, AutoReason, SceneStep, Step, Tracer};
+use crate::trace::{AutoCheck, AutoMethod, AutoReason, NoTrace, SceneStep, Step, Tracer};
 
 /// What the analysis found: the method and the polygons to paint, in painting order.
 #[derive(Debug, Clone, PartialEq)]
@@ -67,7 +68,9 @@ struct Extent {
 
 /// Analyses the scene (traced: one `Scene(AutoCheck)` per check run, then `Scene(AutoChose)`).
 pub fn analyse<T: Tracer>(scene: &Scene, options: &Options, t: &mut T) -> Analysis {
-    let (mut drawn, counts) = drawn(scene, options.cull_back_faces, &mut crate::trace::NoTrace);
+    let drawn = Drawn::new(scene, options.cull_back_faces, &mut NoTrace);
+    let counts = drawn.counts();
+    let mut order: Vec<usize> = drawn.polygons().iter().map(|p| p.index).collect();
 
     let (convex, reason) = convex_solid(scene, options);
     t.emit(|| {
@@ -80,20 +83,20 @@ pub fn analyse<T: Tracer>(scene: &Scene, options: &Options, t: &mut T) -> Analys
     let (method, reason) = if convex {
         (AutoMethod::BackFaces, reason)
     } else {
-        let (order, reason) = depth_order(scene, &drawn);
-        let passed = order.is_some();
+        let (sorted, reason) = depth_order(scene, &drawn);
+        let passed = sorted.is_some();
         t.emit(|| {
             Step::Scene(SceneStep::AutoCheck { check: AutoCheck::DepthOrder, passed, reason: reason.clone() })
         });
-        if let Some(order) = order {
-            drawn = order;
+        if let Some(sorted) = sorted {
+            order = sorted;
             (AutoMethod::Painter, reason)
         } else {
             (AutoMethod::ZBuffer, reason)
         }
     };
     t.emit(|| Step::Scene(SceneStep::AutoChose { method }));
-    Analysis { method, reason, order: drawn, counts }
+    Analysis { method, reason, order, counts }
 }
 
 /// Check 1: back faces culled, one closed, consistently oriented, convex solid.
@@ -155,15 +158,15 @@ fn convex_solid(scene: &Scene, options: &Options) -> (bool, AutoReason) {
 }
 
 /// Check 2: the drawn polygons farthest first, or the first pair that overlaps in depth.
-fn depth_order(scene: &Scene, drawn: &[usize]) -> (Option<Vec<usize>>, AutoReason) {
+fn depth_order(scene: &Scene, drawn: &Drawn<'_>) -> (Option<Vec<usize>>, AutoReason) {
     let mut extents: Vec<Extent> = drawn
+        .polygons()
         .iter()
-        .map(|&index| {
-            let p = &scene.polygons[index];
-            let plane = DepthPlane::from_vertices(&p.vertices).expect("drawn polygons have a plane");
+        .map(|p| {
+            let (index, plane) = (p.index, p.depth);
             let mut lo = DVec3::splat(f64::INFINITY);
             let mut hi = DVec3::splat(f64::NEG_INFINITY);
-            for v in &p.vertices {
+            for v in p.vertices {
                 // Depth measured so that larger is farther, in either convention.
                 let v = DVec3::new(v.x, v.y, scene.depth.far_key(v.z));
                 lo = lo.min(v);
@@ -201,16 +204,28 @@ fn depth_order(scene: &Scene, drawn: &[usize]) -> (Option<Vec<usize>>, AutoReaso
 /// a pixel (front faces do not overlap; where a centre were claimed twice, the first listed
 /// wins, the tie rule). The frame's `depth` is empty. Not for `ZBuffer` (use [`render`]).
 pub fn paint<S: Shader, T: Tracer>(scene: &Scene, analysis: &Analysis, shader: &mut S, t: &mut T) -> Frame {
+    // The order's polygons, prepared (culled already by the analysis).
+    paint_of(scene, &Drawn::new(scene, false, &mut NoTrace), analysis, shader, t)
+}
+
+/// [`paint`] with the order's polygons prepared in `drawn` (made with the analysis' culling
+/// or none; a polygon of the order not in `drawn` is not painted).
+pub fn paint_of<S: Shader, T: Tracer>(
+    scene: &Scene,
+    drawn: &Drawn<'_>,
+    analysis: &Analysis,
+    shader: &mut S,
+    t: &mut T,
+) -> Frame {
     let width = scene.viewport.width;
     let mut frame: Frame = Frame::blank(width, scene.viewport.height, None, Some(scene.background));
     frame.counts = analysis.counts;
     let keep_first = analysis.method == AutoMethod::BackFaces;
-    for &index in &analysis.order {
-        let polygon = &scene.polygons[index];
-        let Some(plane) = DepthPlane::from_vertices(&polygon.vertices) else { continue };
-        let outline = Outline::new(&polygon.vertices);
+    for polygon in analysis.order.iter().filter_map(|&index| drawn.get(index)) {
+        let index = polygon.index;
         let Frame { colour, ids, .. } = &mut frame;
-        walk(scene, index, &outline, &plane, true, Some((&mut *shader, colour)), t, |x, y, _, _| {
+        let (outline, plane) = (polygon.outline(), &polygon.depth);
+        walk(scene, index, outline, plane, true, Some((&mut *shader, colour)), t, |x, y, _, _| {
             let at = y as usize * width as usize + x as usize;
             if keep_first && ids[at] != BACKGROUND {
                 return None;

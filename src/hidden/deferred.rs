@@ -14,18 +14,20 @@
 
 use glam::DVec3;
 
+use crate::hidden::drawn::Drawn;
 use crate::hidden::frame::BACKGROUND;
-use crate::raster::{DepthPlane, Outline, Shader, walk};
+use crate::raster::{Shader, walk};
 use crate::scene::Scene;
 use crate::trace::Tracer;
 
 /// The colour of every pixel (row-major from the top row) for the id buffer `ids` (the
 /// visible polygon's index, [`BACKGROUND`] for the background, which keeps the scene's
-/// background colour), each fragment's depth the polygon's plane at the pixel centre (the depth every
-/// method stores). Each polygon that shows at least one pixel is begun once; pixels are shaded
-/// once each.
+/// background colour) of the polygons `drawn`, each fragment's depth the polygon's plane at
+/// the pixel centre (the depth every method stores). Each polygon that shows at least one pixel
+/// is begun once; pixels are shaded once each.
 pub fn shade_visible<S: Shader, T: Tracer>(
     scene: &Scene,
+    drawn: &Drawn<'_>,
     ids: &[u32],
     shader: &mut S,
     t: &mut T,
@@ -36,15 +38,12 @@ pub fn shade_visible<S: Shader, T: Tracer>(
     for &i in ids.iter().filter(|&&i| i != BACKGROUND) {
         shows[i as usize] = true;
     }
-    for (index, polygon) in scene.polygons.iter().enumerate() {
-        if !shows[index] {
-            continue;
-        }
-        let Some(plane) = DepthPlane::from_vertices(&polygon.vertices) else { continue };
-        let outline = Outline::new(&polygon.vertices);
+    for polygon in drawn.polygons().iter().filter(|p| shows[p.index]) {
+        let index = polygon.index;
         // The method's rule: the pixels the id buffer gives this polygon. (Their depth is the
         // plane's at the centre, as Warnock stored it.)
-        walk(scene, index, &outline, &plane, false, Some((&mut *shader, &mut colour)), t, |x, y, _, _| {
+        let (outline, plane) = (polygon.outline(), &polygon.depth);
+        walk(scene, index, outline, plane, false, Some((&mut *shader, &mut colour)), t, |x, y, _, _| {
             let at = y as usize * w as usize + x as usize;
             (ids[at] == index as u32).then_some(at)
         });

@@ -5,16 +5,13 @@
 
 use glam::DVec3;
 
-use crate::hidden::backface;
-use crate::raster::DepthPlane;
 use crate::scene::Scene;
-use crate::trace::{Facing, Tracer};
 
 /// The id stored for a background pixel.
 pub const BACKGROUND: u32 = u32::MAX;
 
-/// What happened to the scene's polygons before hidden-surface removal: counted alike by
-/// every method.
+/// What happened to the scene's polygons before hidden-surface removal
+/// ([`Drawn`](crate::hidden::drawn::Drawn)): counted alike by every method.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct PolygonCounts {
     /// Polygons in the scene.
@@ -23,24 +20,6 @@ pub struct PolygonCounts {
     pub culled: u64,
     /// Polygons seen edge-on (no area on the screen), not drawn.
     pub edge_on: u64,
-}
-
-/// The polygons a method draws: not removed as back faces (each test traced into `t` when
-/// `cull_back_faces`), not edge-on (no depth plane); in scene order, with the counts of the
-/// rest.
-pub fn drawn<T: Tracer>(scene: &Scene, cull_back_faces: bool, t: &mut T) -> (Vec<usize>, PolygonCounts) {
-    let mut counts = PolygonCounts { polygons: scene.polygons.len() as u64, ..PolygonCounts::default() };
-    let mut drawn = Vec::with_capacity(scene.polygons.len());
-    for (i, p) in scene.polygons.iter().enumerate() {
-        if cull_back_faces && backface::facing(scene, i, t) == Facing::Back {
-            counts.culled += 1;
-        } else if DepthPlane::from_vertices(&p.vertices).is_none() {
-            counts.edge_on += 1;
-        } else {
-            drawn.push(i);
-        }
-    }
-    (drawn, counts)
 }
 
 /// A hidden-surface method's picture, row-major from the top row, with the method's own

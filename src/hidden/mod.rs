@@ -12,6 +12,7 @@ pub mod auto;
 pub mod backface;
 pub mod deferred;
 pub mod depth_precision;
+pub mod drawn;
 pub mod frame;
 pub mod painter;
 pub mod warnock;

@@ -21,7 +21,7 @@
 //!    each polygon covering it): the nearest wins, and at equal depth the polygon listed first
 //!    (the one tie rule of every method).
 //!
-//! Coverage is the rasteriser's ([`Outline::covers`]) and depth the plane at the pixel centre
+//! Coverage is the rasteriser's ([`Outline::covers`](crate::raster::Outline::covers)) and depth the plane at the pixel centre
 //! ([`DepthPlane::at_pixel`]), exactly as in the z-buffer, so on the same scene the two give the
 //! same picture. The recursion is bounded by the pixel size: a 1 × 1 area is never split, so its
 //! depth is at most ⌈log2 max(width, height)⌉.
@@ -44,8 +44,9 @@ use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 use crate::geom::{AreaPolygon, PixelArea, Rect, Relation};
+use crate::hidden::drawn::{Drawn, DrawnPolygon};
 use crate::hidden::frame::Frame;
-use crate::raster::{DepthPlane, Outline, for_each_span_in};
+use crate::raster::{DepthPlane, for_each_span_in};
 use crate::scene::Scene;
 use crate::trace::NoTrace;
 use crate::trace::{Decision, Step, Tracer, WarnockStep};
@@ -65,17 +66,16 @@ pub struct WarnockStats {
 /// enclosing one only; below it, by all of them (no list to keep).
 const MANY_EDGES: usize = 16;
 
-/// A polygon still in the running for an area: its index, its relation to the enclosing area,
+/// A polygon still in the running for an area: its place in the drawn list, its relation to the enclosing area,
 /// and for a polygon of many vertices the edges that crossed that area (`None`: every edge).
 type Candidate = (usize, Relation, Option<Vec<u32>>);
 
-/// A polygon prepared once.
-struct WarnockPolygon {
+/// A drawn polygon with what Warnock's areas ask of it, prepared once.
+struct WarnockPolygon<'d, 's> {
+    polygon: &'d DrawnPolygon<'s>,
     area: AreaPolygon,
     /// Every edge: what a small polygon is classified by in every area.
     edges: Vec<u32>,
-    outline: Outline,
-    depth: Option<DepthPlane>,
     /// Its z-extent in "far is large" units.
     kmin: f64,
 }
@@ -93,39 +93,37 @@ struct Area {
 /// each pixel, its depth that polygon's at the pixel centre (+∞ for `NearIsSmall`, −∞ for
 /// `NearIsLarge` where the background shows); it holds no colour.
 pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> Frame<DVec3, WarnockStats> {
-    warnock_of(scene, &(0..scene.polygons.len()).collect::<Vec<_>>(), t)
+    warnock_of(scene, &Drawn::new(scene, false, &mut NoTrace), t)
 }
 
-/// Warnock's algorithm on the polygons `drawn` only (scene indices, in scene order): the
-/// others, back faces removed before hidden-surface removal, are never classified. The frame's
-/// counts are left to the caller, who chose `drawn`.
-pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Frame<DVec3, WarnockStats> {
+/// Warnock's algorithm on the polygons `drawn` only: the others, back faces removed before
+/// hidden-surface removal and polygons seen edge-on, are never classified. The frame's counts
+/// are left to the caller, who made `drawn`.
+pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &Drawn<'_>, t: &mut T) -> Frame<DVec3, WarnockStats> {
     let convention = scene.depth;
     let key = move |z: f64| convention.far_key(z);
     let background = convention.farthest();
-    let prepared: Vec<WarnockPolygon> = scene
-        .polygons
+    let prepared: Vec<WarnockPolygon> = drawn
+        .polygons()
         .iter()
-        .map(|p| {
-            let outline = Outline::new(&p.vertices);
-            let area = AreaPolygon::new(outline.fixed());
+        .map(|polygon| {
+            let area = AreaPolygon::new(polygon.outline().fixed());
             WarnockPolygon {
+                polygon,
                 edges: area.all_edges(),
                 area,
-                outline,
-                depth: DepthPlane::from_vertices(&p.vertices),
-                kmin: p.vertices.iter().map(|v| key(v.z)).fold(f64::INFINITY, f64::min),
+                kmin: polygon.vertices.iter().map(|v| key(v.z)).fold(f64::INFINITY, f64::min),
             }
         })
         .collect();
     let (vw, vh) = (scene.viewport.width, scene.viewport.height);
     let mut frame: Frame<DVec3, WarnockStats> = Frame::blank(vw, vh, Some(background), None);
-    let name = |i: usize| scene.polygons[i].id.clone();
+    let name = |k: usize| scene.polygons[prepared[k].polygon.index].id.clone();
     let root = Area { x: 0, y: 0, w: vw, h: vh, level: 0 };
     // Each area with its candidates: each with its relation to the enclosing area and, for a
     // polygon of many vertices, the edges that crossed it (`None`: every edge). A polygon
     // surrounding an area surrounds its quadrants.
-    let all = drawn.iter().map(|&i| (i, Relation::Intersecting, None)).collect();
+    let all = (0..prepared.len()).map(|k| (k, Relation::Intersecting, None)).collect();
     let mut stack: Vec<(Area, Vec<Candidate>)> = vec![(root, all)];
     // A pixel-level decision's row crossings, one buffer for every pixel (no allocation per test).
     let mut crossings = Vec::new();
@@ -144,32 +142,32 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Frame
         let mut kept: Vec<(usize, Relation)> = Vec::new();
         let mut crossing: Vec<Option<Vec<u32>>> = Vec::new();
         let mut edges = Vec::new();
-        for (i, parent, from) in &candidates {
-            let (i, p) = (*i, &prepared[*i]);
+        for (k, parent, from) in &candidates {
+            let (k, p) = (*k, &prepared[*k]);
             edges.clear();
             let relation = match parent {
                 Relation::Surrounding => Relation::Surrounding,
                 _ => p.area.classify(from.as_deref().unwrap_or(&p.edges), &pixels, &mut edges),
             };
             stats.classifications += 1;
-            t.emit(|| Step::Warnock(WarnockStep::Classify { polygon: name(i), relation }));
+            t.emit(|| Step::Warnock(WarnockStep::Classify { polygon: name(k), relation }));
             if relation != Relation::Disjoint {
-                kept.push((i, relation));
+                kept.push((k, relation));
                 crossing.push((p.edges.len() > MANY_EDGES).then(|| edges.clone()));
             }
         }
         // Step 3: decide.
-        let fill = |frame: &mut Frame<DVec3, WarnockStats>, i: usize, only_covered: bool| {
-            let p = &prepared[i];
-            let Some(dp) = p.depth else { return };
+        let fill = |frame: &mut Frame<DVec3, WarnockStats>, k: usize, only_covered: bool| {
+            let p = prepared[k].polygon;
+            let (id, dp) = (p.index as u32, p.depth);
             let mut set = |k: u32, j: u32| {
                 let at = j as usize * vw as usize + k as usize;
-                frame.ids[at] = i as u32;
+                frame.ids[at] = id;
                 frame.depth[at] = dp.at_pixel(k, j);
             };
             if only_covered {
                 // The polygon's spans on the area's rows, clipped to its columns.
-                for_each_span_in(&p.outline, x + w, y..y + h, &mut NoTrace, |span| {
+                for_each_span_in(p.outline(), x + w, y..y + h, &mut NoTrace, |span| {
                     (span.x_first.max(x)..=span.x_last).for_each(|k| set(k, span.y));
                 });
             } else {
@@ -190,21 +188,20 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Frame
         } else if w == 1 && h == 1 {
             // Step 4: the depth at the pixel centre; strict `<` keeps the first-listed at a tie.
             let mut best: Option<(usize, f64)> = None;
-            for &(i, _) in &kept {
-                let p = &prepared[i];
-                let Some(dp) = p.depth else { continue };
-                if !p.outline.covers_with(i64::from(x), i64::from(y), &mut crossings) {
+            for &(k, _) in &kept {
+                let p = prepared[k].polygon;
+                if !p.outline().covers_with(i64::from(x), i64::from(y), &mut crossings) {
                     continue;
                 }
-                let z = dp.at_pixel(x, y);
-                t.emit(|| Step::Warnock(WarnockStep::CentreDepth { polygon: name(i), z }));
+                let z = p.depth.at_pixel(x, y);
+                t.emit(|| Step::Warnock(WarnockStep::CentreDepth { polygon: name(k), z }));
                 if best.is_none_or(|(_, b)| key(z) < key(b)) {
-                    best = Some((i, z));
+                    best = Some((k, z));
                 }
             }
-            if let Some((i, z)) = best {
+            if let Some((k, z)) = best {
                 let at = y as usize * vw as usize + x as usize;
-                frame.ids[at] = i as u32;
+                frame.ids[at] = prepared[k].polygon.index as u32;
                 frame.depth[at] = z;
             }
             (Decision::PixelCentre, best.map(|b| b.0))
@@ -246,13 +243,12 @@ fn surrounding_in_front(
     let (s, s_far) = kept
         .iter()
         .filter(|k| k.1 == Relation::Surrounding)
-        .filter_map(|&(i, _)| prepared[i].depth.map(|dp| (i, far(&dp))))
+        .map(|&(k, _)| (k, far(&prepared[k].polygon.depth)))
         .min_by(|a, b| a.1.total_cmp(&b.1))?;
-    let in_front = kept.iter().filter(|k| k.0 != s).all(|&(i, _)| {
-        let p = &prepared[i];
-        let near_plane = p.depth.map_or(f64::NEG_INFINITY, |dp| {
-            corners.iter().map(|c| key(dp.at(c.x, c.y))).fold(f64::INFINITY, f64::min)
-        });
+    let in_front = kept.iter().filter(|k| k.0 != s).all(|&(k, _)| {
+        let p = &prepared[k];
+        let dp = p.polygon.depth;
+        let near_plane = corners.iter().map(|c| key(dp.at(c.x, c.y))).fold(f64::INFINITY, f64::min);
         s_far < p.kmin.max(near_plane)
     });
     in_front.then_some(s)

@@ -9,8 +9,8 @@
 //! 2. For each polygon, in scene order (`Z(Polygon)`; removed back faces `Z(Culled)`, edge-on
 //!    polygons `Z(EdgeOn)`), scan-convert it (`Raster(Span)`, see [`crate::raster`]) and
 //!    calculate the depth at each pixel centre of each span. The notes step it along the span,
-//!    z(x + 1) = z(x) − A/C ([`DepthPlane::incremental`], the same to rounding, tested); the
-//!    renderer evaluates the plane at each centre ([`DepthPlane::at_pixel`]), as every other
+//!    z(x + 1) = z(x) − A/C ([`DepthPlane::incremental`](crate::raster::DepthPlane::incremental), the same to rounding, tested); the
+//!    renderer evaluates the plane at each centre ([`DepthPlane::at_pixel`](crate::raster::DepthPlane::at_pixel)), as every other
 //!    method and the fast path do, so no two methods decide a depth differently.
 //! 3. Compare it with the stored depth: **strictly** nearer (z < stored with `NearIsSmall`,
 //!    z > stored with `NearIsLarge`) replaces the stored depth, the polygon id and the colour;
@@ -38,11 +38,12 @@ pub mod fast;
 use glam::DVec3;
 
 use crate::hidden::backface;
+use crate::hidden::drawn::{Drawn, Fate};
 pub use crate::hidden::frame::{BACKGROUND, Frame, Rgba8, rgba8};
-use crate::raster::{DepthPlane, Outline, walk};
+use crate::raster::walk;
 pub use crate::raster::{Fragment, OwnColour, Shader};
 use crate::scene::{DepthConvention, Scene};
-use crate::trace::{DepthVerdict, Step, Tracer, ZStep};
+use crate::trace::{DepthVerdict, NoTrace, Step, Tracer, ZStep};
 
 /// The options of a render.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -83,6 +84,18 @@ pub fn depth_test(convention: DepthConvention, z: f64, stored: f64) -> DepthVerd
 
 /// Renders the scene with the depth buffer (the reference path: traced, f64 throughout).
 pub fn render<S: Shader, T: Tracer>(scene: &Scene, options: &Options, shader: &mut S, t: &mut T) -> ZFrame {
+    render_of(scene, &Drawn::new(scene, options.cull_back_faces, &mut NoTrace), shader, t)
+}
+
+/// [`render`] of the polygons `drawn` prepared (culled as it says), each traced in its turn as
+/// the notes take it: `Z(Polygon)`, its back-face test when culling, then `Z(Culled)`,
+/// `Z(EdgeOn)` or its spans and depth tests.
+pub fn render_of<S: Shader, T: Tracer>(
+    scene: &Scene,
+    drawn: &Drawn<'_>,
+    shader: &mut S,
+    t: &mut T,
+) -> ZFrame {
     let (width, height) = (scene.viewport.width, scene.viewport.height);
     let convention = scene.depth;
 
@@ -90,24 +103,29 @@ pub fn render<S: Shader, T: Tracer>(scene: &Scene, options: &Options, shader: &m
     let init = initial_depth(convention);
     t.emit(|| Step::Z(ZStep::Init { width, height, depth: init, background: scene.background.to_array() }));
     let mut frame = ZFrame::new(width, height, scene.background, init);
-    frame.counts.polygons = scene.polygons.len() as u64;
+    frame.counts = drawn.counts();
 
     for (index, polygon) in scene.polygons.iter().enumerate() {
         // Step 2: each polygon in turn (back faces first removed when asked).
         t.emit(|| Step::Z(ZStep::Polygon { polygon: index, id: polygon.id.clone() }));
-        if options.cull_back_faces && backface::facing(scene, index, t) == crate::trace::Facing::Back {
-            t.emit(|| Step::Z(ZStep::Culled { polygon: index }));
-            frame.counts.culled += 1;
-            continue;
+        if drawn.culls_back_faces() && t.enabled() {
+            // The drawn set decided it untraced; its test is traced here, in the polygon's turn.
+            backface::facing(scene, index, t);
         }
-        let Some(plane) = DepthPlane::from_vertices(&polygon.vertices) else {
-            t.emit(|| Step::Z(ZStep::EdgeOn { polygon: index }));
-            frame.counts.edge_on += 1;
-            continue;
+        let prepared = match drawn.fate(index) {
+            Fate::Drawn(prepared) => prepared,
+            Fate::Culled => {
+                t.emit(|| Step::Z(ZStep::Culled { polygon: index }));
+                continue;
+            }
+            Fate::EdgeOn => {
+                t.emit(|| Step::Z(ZStep::EdgeOn { polygon: index }));
+                continue;
+            }
         };
-        let outline = Outline::new(&polygon.vertices);
         let Frame { colour, ids, depth, report: stats, .. } = &mut frame;
-        walk(scene, index, &outline, &plane, true, Some((shader, colour)), t, |x, y, z, t| {
+        let (outline, plane) = (prepared.outline(), &prepared.depth);
+        walk(scene, index, outline, plane, true, Some((shader, colour)), t, |x, y, z, t| {
             // The depth at each pixel centre, from the plane (as every method decides it; the
             // notes' z(x + 1) = z(x) − A/C gives the same to rounding, `DepthPlane::incremental`).
             let at = y as usize * width as usize + x as usize;

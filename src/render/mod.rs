@@ -28,17 +28,16 @@ pub use halftone::{halftone, luminance};
 use glam::DVec3;
 
 use crate::hidden::auto::Analysis;
-use crate::hidden::frame::{PolygonCounts, drawn};
+use crate::hidden::drawn::Drawn;
+use crate::hidden::frame::PolygonCounts;
 use crate::hidden::painter::{PainterOptions, PainterStats};
 use crate::hidden::warnock::WarnockStats;
-use crate::hidden::zbuffer::{
-    self, BACKGROUND, Fragment, Frame, Options, OwnColour, Rgba8, Shader, fast, rgba8,
-};
+use crate::hidden::zbuffer::{self, BACKGROUND, Fragment, Frame, OwnColour, Rgba8, Shader, fast, rgba8};
 use crate::hidden::{auto, deferred, painter, warnock};
-use crate::raster::{DepthPlane, Span};
+use crate::raster::Span;
 use crate::scene::Scene;
 use crate::shade::{Shading, StageShader};
-use crate::trace::{AutoMethod, Tracer};
+use crate::trace::{AutoMethod, NoTrace, Tracer};
 
 /// The hidden-surface method of a render, with its options.
 #[derive(Debug, Clone, Copy)]
@@ -215,56 +214,61 @@ pub struct Answer {
 /// Renders `scene` as `request` asks, traced into `t` (the fast path when `t` is `NoTrace` and
 /// the colouring is the polygons' own).
 pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Answer {
-    let options = Options { cull_back_faces: request.cull_back_faces };
     let shaded = matches!(request.colouring, Colouring::Shaded(_));
     let fast = takes_fast_path(request.path, t.enabled(), shaded);
     let outputs = request.outputs;
+    // Step 1, the drawn polygons, prepared once for the method and the answer. The painter's
+    // and Warnock's back-face tests are traced here, before their own steps; the z-buffer
+    // traces each in its polygon's turn, and auto's analysis culled untraced.
+    let cull = request.cull_back_faces;
+    let drawn = match request.method {
+        Method::Painter(_) | Method::Warnock => Drawn::new(scene, cull, t),
+        Method::ZBuffer | Method::Auto(_) => Drawn::new(scene, cull, &mut NoTrace),
+    };
     match request.method {
-        Method::ZBuffer if fast => fast_zbuffer(scene, &options, request, None),
+        Method::ZBuffer if fast => fast_zbuffer(scene, &drawn, request, None),
         Method::ZBuffer => {
-            let frame = zbuffer::render(scene, &options, &mut Stage::of(scene, request.colouring), t);
-            answer(scene, frame, outputs, |s| Report::ZBuffer {
+            let frame = zbuffer::render_of(scene, &drawn, &mut Stage::of(scene, request.colouring), t);
+            answer(scene, &drawn, frame, outputs, |s| Report::ZBuffer {
                 depth_tests: s.depth_tests,
                 replacements: s.replacements,
             })
         }
         Method::Auto(a) if a.method == AutoMethod::ZBuffer && fast => {
-            fast_zbuffer(scene, &options, request, Some(a.method))
+            fast_zbuffer(scene, &drawn, request, Some(a.method))
         }
         Method::Auto(a) => {
             let chosen = a.method;
             if chosen == AutoMethod::ZBuffer {
-                let frame = zbuffer::render(scene, &options, &mut Stage::of(scene, request.colouring), t);
-                answer(scene, frame, outputs, |s| Report::Auto { chosen, depth_tests: s.depth_tests })
+                let frame = zbuffer::render_of(scene, &drawn, &mut Stage::of(scene, request.colouring), t);
+                answer(scene, &drawn, frame, outputs, |s| Report::Auto { chosen, depth_tests: s.depth_tests })
             } else {
                 let frame = if fast {
                     let mut frame = Frame::new(0, 0, scene.background, 0.0);
-                    fast::TiledScene::ordered(scene, &a.order, a.counts)
+                    fast::TiledScene::ordered(scene, &drawn, &a.order)
                         .paint_into(chosen == AutoMethod::BackFaces, &mut frame);
                     frame
                 } else {
-                    auto::paint(scene, a, &mut Stage::of(scene, request.colouring), t)
+                    auto::paint_of(scene, &drawn, a, &mut Stage::of(scene, request.colouring), t)
                 };
-                answer(scene, frame, outputs, |()| Report::Auto { chosen, depth_tests: 0 })
+                answer(scene, &drawn, frame, outputs, |()| Report::Auto { chosen, depth_tests: 0 })
             }
         }
         Method::Painter(popts) => {
-            let (drawn, counts) = drawn(scene, request.cull_back_faces, t);
             let mut stage = Stage::of(scene, request.colouring);
             let shader = shaded.then_some(&mut stage);
             let mut frame = painter::painter_of(scene, &popts, &drawn, shader, t);
-            frame.counts = counts;
-            answer(scene, frame, outputs, |r| Report::Painter(r.stats))
+            frame.counts = drawn.counts();
+            answer(scene, &drawn, frame, outputs, |r| Report::Painter(r.stats))
         }
         Method::Warnock => {
-            let (drawn, counts) = drawn(scene, request.cull_back_faces, t);
             let mut frame = warnock::warnock_of(scene, &drawn, t);
-            frame.counts = counts;
+            frame.counts = drawn.counts();
             if shaded {
                 let stage = &mut Stage::of(scene, request.colouring);
-                frame.colour = deferred::shade_visible(scene, &frame.ids, stage, t);
+                frame.colour = deferred::shade_visible(scene, &drawn, &frame.ids, stage, t);
             }
-            answer(scene, frame, outputs, Report::Warnock)
+            answer(scene, &drawn, frame, outputs, Report::Warnock)
         }
     }
 }
@@ -352,8 +356,8 @@ impl Shader for Stage<'_> {
 
 /// The z-buffer's fast path (or auto's choice of it): straight into 8-bit colour when no f64
 /// colour is wanted, on the request's threads.
-fn fast_zbuffer(scene: &Scene, options: &Options, request: &Request<'_>, auto: Option<AutoMethod>) -> Answer {
-    let prepared = fast::TiledScene::new(scene, options);
+fn fast_zbuffer(scene: &Scene, drawn: &Drawn<'_>, request: &Request<'_>, auto: Option<AutoMethod>) -> Answer {
+    let prepared = fast::TiledScene::of(scene, drawn);
     let report = |s: zbuffer::Stats| match auto {
         Some(chosen) => Report::Auto { chosen, depth_tests: s.depth_tests },
         None => Report::ZBuffer { depth_tests: s.depth_tests, replacements: s.replacements },
@@ -361,7 +365,7 @@ fn fast_zbuffer(scene: &Scene, options: &Options, request: &Request<'_>, auto: O
     if request.outputs.colour {
         let mut frame = Frame::new(0, 0, scene.background, 0.0);
         prepared.render_bands_into(request.threads, &mut frame);
-        answer(scene, frame, request.outputs, report)
+        answer(scene, drawn, frame, request.outputs, report)
     } else {
         let mut frame: Frame<Rgba8, zbuffer::Stats> = Frame::new(0, 0, rgba8(scene.background), 0.0);
         prepared.render_bands_into(request.threads, &mut frame);
@@ -391,10 +395,11 @@ impl Counts {
 
 /// The answer holding the buffers `outputs` asks for, from a method's finished f64 frame and
 /// its report in the pipeline's terms. What the method kept no buffer of is made here: a depth
-/// (auto's painting) from the visible polygon's plane at the pixel centre, a colour (the
-/// painter's and Warnock's unshaded) from each polygon's own colour.
+/// (auto's painting) from the visible polygon's plane (`drawn`'s) at the pixel centre, a colour
+/// (the painter's and Warnock's unshaded) from each polygon's own colour.
 fn answer<R>(
     scene: &Scene,
+    drawn: &Drawn<'_>,
     frame: Frame<DVec3, R>,
     outputs: Outputs,
     report: impl FnOnce(R) -> Report,
@@ -407,18 +412,13 @@ fn answer<R>(
         }
         let far = zbuffer::initial_depth(scene.depth);
         let w = width as usize;
-        // Each polygon's depth plane once, not once a pixel.
-        let planes: Vec<Option<DepthPlane>> =
-            scene.polygons.iter().map(|p| DepthPlane::from_vertices(&p.vertices)).collect();
         ids.iter()
             .enumerate()
             .map(|(at, &id)| {
                 if id == BACKGROUND {
                     return far;
                 }
-                planes[id as usize]
-                    .as_ref()
-                    .map_or(far, |plane| plane.at_pixel((at % w) as u32, (at / w) as u32))
+                drawn.get(id as usize).map_or(far, |p| p.depth.at_pixel((at % w) as u32, (at / w) as u32))
             })
             .collect()
     });
@@ -450,6 +450,7 @@ fn answer<R>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::hidden::zbuffer::Options;
     use crate::scene::{DepthConvention, SceneSpec};
 
     /// The bytes of the buffers an answer hands back.

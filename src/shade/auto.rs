@@ -40,11 +40,10 @@ use std::ops::ControlFlow;
 use super::Method;
 use super::prepare::Shading;
 use super::stage::{PolygonShader, shade_pixels};
-use crate::hidden::backface;
+use crate::hidden::drawn::{Drawn, DrawnPolygon};
 use crate::light::{FieldError, Overflow, Source};
-use crate::raster::{DepthPlane, Outline};
 use crate::scene::Scene;
-use crate::trace::{Facing, NoTrace, SceneStep, ShadingCheck, ShadingReason, Step, Tracer};
+use crate::trace::{NoTrace, SceneStep, ShadingCheck, ShadingReason, Step, Tracer};
 
 /// The default tolerance of the automatic shading choice: one 8-bit level.
 pub const DEFAULT_TOLERANCE: f64 = 1.0 / 255.0;
@@ -93,19 +92,22 @@ pub fn choose_methods<T: Tracer>(
     // Phong's preparation: the vertex normals Gouraud and Phong use (none averaged unlit).
     let shading = Shading::new(scene, Method::Phong, overflow, t)?;
     let mut choices = Vec::with_capacity(scene.polygons.len());
-    for (i, p) in scene.polygons.iter().enumerate() {
-        let hidden = (cull_back_faces && backface::facing(scene, i, &mut NoTrace) == Facing::Back)
-            || DepthPlane::from_vertices(&p.vertices).is_none();
-        let (flat, reason) =
-            if hidden { (true, ShadingReason::NoPixels) } else { flat_exact(scene, &shading, i) };
+    let drawn = Drawn::new(scene, cull_back_faces, &mut NoTrace);
+    for i in 0..scene.polygons.len() {
+        let polygon = drawn.get(i);
+        let (flat, reason) = match polygon {
+            None => (true, ShadingReason::NoPixels),
+            Some(_) => flat_exact(scene, &shading, i),
+        };
         check(t, i, ShadingCheck::FlatExact, flat, &reason);
         let choice = if flat {
             Choice { method: Method::Flat, reason }
         } else {
-            let (within, reason) = if shading.lights.is_empty() {
-                (true, ShadingReason::Unlit)
-            } else {
-                gouraud_within(scene, &shading, i, tolerance)
+            let (within, reason) = match polygon {
+                Some(polygon) if !shading.lights.is_empty() => {
+                    gouraud_within(scene, &shading, polygon, tolerance)
+                }
+                _ => (true, ShadingReason::Unlit),
             };
             check(t, i, ShadingCheck::GouraudWithin, within, &reason);
             Choice { method: if within { Method::Gouraud } else { Method::Phong }, reason }
@@ -148,17 +150,21 @@ fn flat_exact(scene: &Scene, shading: &Shading, i: usize) -> (bool, ShadingReaso
     (true, ShadingReason::Exact)
 }
 
-/// Check 2, lit: Gouraud against Phong at every pixel of polygon `i`, both walked over the
+/// Check 2, lit: Gouraud against Phong at every pixel of a drawn polygon, both walked over the
 /// same pixels ([`shade_pixels`]) until the first beyond the tolerance.
-fn gouraud_within(scene: &Scene, shading: &Shading, i: usize, tolerance: f64) -> (bool, ShadingReason) {
-    let p = shading.polygon(scene, i);
+fn gouraud_within(
+    scene: &Scene,
+    shading: &Shading,
+    polygon: &DrawnPolygon<'_>,
+    tolerance: f64,
+) -> (bool, ShadingReason) {
+    let p = shading.polygon(scene, polygon.index);
     let lights = &shading.lights;
     let gouraud = PolygonShader::new(Method::Gouraud, &p, lights, &mut NoTrace);
     let phong = PolygonShader::new(Method::Phong, &p, lights, &mut NoTrace);
     let (mut max_error, mut pixels, mut beyond) = (0.0_f64, 0_u64, None);
-    let outline = Outline::new(p.vertices);
     let (w, h) = (scene.viewport.width, scene.viewport.height);
-    let _ = shade_pixels(&mut [gouraud, phong], &outline, w, h, &mut NoTrace, |x, y, [g, f]| {
+    let _ = shade_pixels(&mut [gouraud, phong], polygon.outline(), w, h, &mut NoTrace, |x, y, [g, f]| {
         let error = (g - f).abs().max_element();
         pixels += 1;
         if error > tolerance {

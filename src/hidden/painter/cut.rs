@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{SLIVER_AREA, Sorter, plane_tolerance};
 use crate::geom::{Side, newell_normal, side_tolerance, split_by_plane_within};
-use crate::raster::{DepthPlane, Outline, Visit, visit_pixels};
+use crate::raster::{Visit, visit_pixels};
 use crate::trace::{NoTrace, PainterStep, PieceStep, Step, Tracer};
 
 /// A half-plane of the screen, `a x + b y + c >= 0` (or the rest of the screen when
@@ -57,9 +57,8 @@ impl<T: Tracer> Sorter<'_, T> {
     /// would be lost.
     fn owns_a_pixel(&self, source: usize, cuts: &[Cut]) -> bool {
         let (w, h) = (self.scene.viewport.width, self.scene.viewport.height);
-        let outline = Outline::new(&self.scene.polygons[source].vertices);
         // The walk stops at the first pixel the piece keeps.
-        visit_pixels(&outline, w, h, false, &mut NoTrace, |visit, _| match visit {
+        visit_pixels(self.source(source).outline(), w, h, false, &mut NoTrace, |visit, _| match visit {
             Visit::Pixel(span, x)
                 if cuts.iter().all(|c| c.keeps(f64::from(x) + 0.5, f64::from(span.y) + 0.5)) =>
             {
@@ -82,17 +81,12 @@ impl<T: Tracer> Sorter<'_, T> {
         // The screen line where the cutting plane meets x's source plane: on x's plane
         // z = z0 + dz_dx·x + dz_dy·y, so the signed distance is linear in (x, y).
         let n = plane.normal;
-        let cut = match DepthPlane::from_vertices(&self.scene.polygons[ex.source].vertices) {
-            Some(dp) => {
-                let (a, b, c) = (n.x + n.z * dp.dz_dx, n.y + n.z * dp.dz_dy, n.z * dp.z0 + plane.d);
-                let (w, h) = (f64::from(self.scene.viewport.width), f64::from(self.scene.viewport.height));
-                // The terms of a x + b y + c over the viewport, and of c's own sum.
-                let terms = (a * w).abs() + (b * h).abs() + (n.z * dp.z0).abs() + plane.d.abs();
-                Cut { a, b, c, tol: side_tolerance(terms), negative: false }
-            }
-            // An edge-on source covers no pixel: any cut will do.
-            None => Cut { a: 0.0, b: 0.0, c: 0.0, tol: 0.0, negative: false },
-        };
+        let dp = self.source(ex.source).depth;
+        let (a, b, c) = (n.x + n.z * dp.dz_dx, n.y + n.z * dp.dz_dy, n.z * dp.z0 + plane.d);
+        let (w, h) = (f64::from(self.scene.viewport.width), f64::from(self.scene.viewport.height));
+        // The terms of a x + b y + c over the viewport, and of c's own sum.
+        let terms = (a * w).abs() + (b * h).abs() + (n.z * dp.z0).abs() + plane.d.abs();
+        let cut = Cut { a, b, c, tol: side_tolerance(terms), negative: false };
         // Q.1 is the piece on the far side of the plane from the viewer, Q.2 the near one.
         let far_is_back = self.viewer_side(&plane) >= 0.0;
         let (far, near) = if far_is_back { (&split.back, &split.front) } else { (&split.front, &split.back) };

@@ -1,6 +1,8 @@
 //! The list being sorted: entries kept in a `BTreeSet` by the far end of their z-extent,
 //! the swapped ones at its head, and the sweep that finds the Q a P may obscure (steps 1–2).
 
+use std::cell::OnceCell;
+
 use glam::{DVec2, DVec3};
 
 use super::{Cut, Entry, Found, Key, PaintedPiece, Sorter};
@@ -22,7 +24,19 @@ impl<T: Tracer> Sorter<'_, T> {
             hi = hi.max(DVec2::new(v.x, v.y));
         }
         let plane = self.scene.polygons[source].plane;
-        Entry { source, name, vertices, plane, cuts, kmin, kmax, lo, hi, swapped: false }
+        Entry {
+            source,
+            name,
+            vertices,
+            plane,
+            cuts,
+            kmin,
+            kmax,
+            lo,
+            hi,
+            swapped: false,
+            convex: OnceCell::new(),
+        }
     }
 
     fn key(&self, i: usize) -> Key {

@@ -77,6 +77,7 @@ mod order_tests;
 mod paint;
 mod resolve;
 
+use std::cell::OnceCell;
 use std::collections::BTreeSet;
 
 use glam::{DVec2, DVec3};
@@ -85,10 +86,10 @@ use serde::{Deserialize, Serialize};
 pub use cut::Cut;
 pub use paint::{PainterReport, paint, painter, painter_of, painter_with};
 
-use crate::geom::{Plane, side_tolerance};
-use crate::raster::DepthPlane;
+use crate::geom::{Plane, is_convex_xy, side_tolerance};
+use crate::hidden::drawn::{Drawn, DrawnPolygon};
 use crate::scene::Scene;
-use crate::trace::{PainterStep, Step, Tracer};
+use crate::trace::{NoTrace, PainterStep, Step, Tracer};
 
 /// Pieces of a split with a smaller area (in square pixels, in 3-D) are dropped as slivers.
 pub const SLIVER_AREA: f64 = 1e-9;
@@ -181,6 +182,16 @@ struct Entry {
     lo: DVec2,
     hi: DVec2,
     swapped: bool,
+    /// Whether its projection is convex (test (f)), found when first asked: once a polygon
+    /// or piece.
+    convex: OnceCell<bool>,
+}
+
+impl Entry {
+    /// Whether its projection is convex.
+    fn is_convex(&self) -> bool {
+        *self.convex.get_or_init(|| is_convex_xy(&self.vertices))
+    }
 }
 
 /// The sort key: far end of the z-extent descending, then the later-listed polygon first, then
@@ -214,6 +225,8 @@ enum Found {
 
 struct Sorter<'s, T: Tracer> {
     scene: &'s Scene,
+    /// The polygons sorted, prepared: each piece is painted as its source's pixels.
+    drawn: &'s Drawn<'s>,
     entries: Vec<Entry>,
     sorted: BTreeSet<Key>,
     /// The swapped entries, the head of the list last.
@@ -237,40 +250,37 @@ pub fn depth_sort_with<T: Tracer>(
     options: &PainterOptions,
     t: &mut T,
 ) -> (Vec<PaintedPiece>, PainterStats) {
-    let all: Vec<usize> = (0..scene.polygons.len()).collect();
-    depth_sort_of(scene, options, &all, t)
+    depth_sort_of(scene, options, &Drawn::new(scene, false, &mut NoTrace), t)
 }
 
-/// [`depth_sort_with`] of the polygons `drawn` only (scene indices, in scene order): the
-/// others, back faces removed before hidden-surface removal, are neither sorted nor painted.
+/// [`depth_sort_with`] of the polygons `drawn` only: the others, back faces removed before
+/// hidden-surface removal and polygons seen edge-on, are neither sorted nor painted.
 pub fn depth_sort_of<T: Tracer>(
     scene: &Scene,
     options: &PainterOptions,
-    drawn: &[usize],
+    drawn: &Drawn<'_>,
     t: &mut T,
 ) -> (Vec<PaintedPiece>, PainterStats) {
     let view = scene.depth.towards_viewer();
+    let n = drawn.polygons().len();
     let mut s = Sorter {
         scene,
-        entries: Vec::with_capacity(drawn.len()),
+        drawn,
+        entries: Vec::with_capacity(n),
         sorted: BTreeSet::new(),
         front: Vec::new(),
         view,
-        bound: options.max_splits.unwrap_or_else(|| split_bound(drawn.len())),
-        out: Vec::with_capacity(drawn.len()),
+        bound: options.max_splits.unwrap_or_else(|| split_bound(n)),
+        out: Vec::with_capacity(n),
         stats: PainterStats::default(),
         t,
     };
     // Step 1: sort by decreasing depth. A polygon edge-on to the screen (no depth plane) is
-    // left out, as every method leaves it out: seen as a line it covers no pixel and obscures
+    // not drawn, as every method leaves it out: seen as a line it covers no pixel and obscures
     // nothing, while its plane, parallel to the view, has no viewer's side to order by (kept,
     // it could close a false cycle that no split resolves: the fuzzer's seed 82718).
-    for &i in drawn {
-        let p = &scene.polygons[i];
-        if DepthPlane::from_vertices(&p.vertices).is_none() {
-            continue;
-        }
-        let e = s.entry(i, p.id.clone(), p.vertices.clone(), Vec::new());
+    for p in drawn.polygons() {
+        let e = s.entry(p.index, scene.polygons[p.index].id.clone(), p.vertices.to_vec(), Vec::new());
         s.insert(e);
     }
     if s.t.enabled() {
@@ -285,4 +295,11 @@ pub fn depth_sort_of<T: Tracer>(
         }
     }
     (s.out, s.stats)
+}
+
+impl<'s, T: Tracer> Sorter<'s, T> {
+    /// The drawn polygon an entry was cut from.
+    fn source(&self, source: usize) -> &'s DrawnPolygon<'s> {
+        self.drawn.get(source).expect("every entry comes from a drawn polygon")
+    }
 }

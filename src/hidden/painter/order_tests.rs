@@ -1,8 +1,8 @@
 //! The notes' tests (a)–(f) of one pair P, Q, in order, and the plane sides (d) and (e) ask.
 
 use super::{Entry, Sorter, plane_tolerance};
-use crate::geom::{Plane, projections_overlap, side_tolerance};
-use crate::raster::{Outline, for_each_span_in};
+use crate::geom::{Plane, projections_overlap_convex, side_tolerance};
+use crate::raster::for_each_span_in;
 use crate::trace::{NoTrace, PainterTest, Tracer};
 
 impl<T: Tracer> Sorter<'_, T> {
@@ -23,7 +23,8 @@ impl<T: Tracer> Sorter<'_, T> {
             (PainterTest::D, &|| self.behind(ep, eq, ep.source >= eq.source)),
             (PainterTest::E, &|| self.in_front(eq, ep, ep.source >= eq.source)),
             (PainterTest::F, &|| {
-                !projections_overlap(&ep.vertices, &eq.vertices) && !self.share_a_pixel(ep, eq)
+                !projections_overlap_convex(&ep.vertices, &eq.vertices, || ep.is_convex(), || eq.is_convex())
+                    && !self.share_a_pixel(ep, eq)
             }),
         ];
         let mut outcome = Vec::with_capacity(6);
@@ -67,8 +68,9 @@ impl<T: Tracer> Sorter<'_, T> {
             return false;
         }
         let mut first = Vec::new();
-        let outline = Outline::new(&self.scene.polygons[a.source].vertices);
-        for_each_span_in(&outline, w, top..bottom, &mut NoTrace, |s| first.push((s.y, s.x_first, s.x_last)));
+        for_each_span_in(self.source(a.source).outline(), w, top..bottom, &mut NoTrace, |s| {
+            first.push((s.y, s.x_first, s.x_last))
+        });
         if first.is_empty() {
             return false;
         }
@@ -77,8 +79,7 @@ impl<T: Tracer> Sorter<'_, T> {
             e.cuts.iter().all(|c| c.keeps(xc, yc))
         };
         let mut shared = false;
-        let outline = Outline::new(&self.scene.polygons[b.source].vertices);
-        for_each_span_in(&outline, w, top..bottom, &mut NoTrace, |s| {
+        for_each_span_in(self.source(b.source).outline(), w, top..bottom, &mut NoTrace, |s| {
             let from = first.partition_point(|f| f.0 < s.y);
             for &(y, x0, x1) in first[from..].iter().take_while(|f| f.0 == s.y) {
                 shared = shared

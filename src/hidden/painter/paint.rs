@@ -4,8 +4,9 @@
 use glam::DVec3;
 
 use super::{PaintedPiece, PainterOptions, PainterStats, depth_sort_of};
+use crate::hidden::drawn::Drawn;
 use crate::hidden::frame::{BACKGROUND, Frame};
-use crate::raster::{DepthPlane, Outline, OwnColour, Shader, walk};
+use crate::raster::{OwnColour, Shader, walk};
 use crate::scene::Scene;
 use crate::trace::{NoTrace, Tracer};
 
@@ -33,15 +34,15 @@ pub fn painter_with<T: Tracer>(
     options: &PainterOptions,
     t: &mut T,
 ) -> Frame<DVec3, PainterReport> {
-    let all: Vec<usize> = (0..scene.polygons.len()).collect();
-    painter_of(scene, options, &all, None::<&mut OwnColour>, t)
+    painter_of(scene, options, &Drawn::new(scene, false, &mut NoTrace), None::<&mut OwnColour>, t)
 }
 
 /// Paints `order` (farthest first) over the background, unshaded: at each pixel the index in
 /// `order` of the piece painted last there, and that piece's depth at the pixel centre. A
 /// prefix of the order gives the picture part-way through (the lecture figure's `--step`).
 pub fn paint(scene: &Scene, order: &[PaintedPiece]) -> (Vec<Option<usize>>, Vec<f64>) {
-    let frame = paint_pieces(scene, order, None::<&mut OwnColour>, &mut NoTrace);
+    let drawn = Drawn::new(scene, false, &mut NoTrace);
+    let frame = paint_pieces(scene, &drawn, order, None::<&mut OwnColour>, &mut NoTrace);
     let pieces = frame.ids.iter().map(|&k| (k != BACKGROUND).then_some(k as usize)).collect();
     (pieces, frame.depth)
 }
@@ -55,12 +56,12 @@ pub fn paint(scene: &Scene, order: &[PaintedPiece]) -> (Vec<Option<usize>>, Vec<
 pub fn painter_of<S: Shader, T: Tracer>(
     scene: &Scene,
     options: &PainterOptions,
-    drawn: &[usize],
+    drawn: &Drawn<'_>,
     shader: Option<&mut S>,
     t: &mut T,
 ) -> Frame<DVec3, PainterReport> {
     let (order, stats) = depth_sort_of(scene, options, drawn, t);
-    let mut frame = paint_pieces(scene, &order, shader, t);
+    let mut frame = paint_pieces(scene, drawn, &order, shader, t);
     // Each pixel's piece to the scene polygon it was cut from.
     for k in frame.ids.iter_mut().filter(|k| **k != BACKGROUND) {
         *k = order[*k as usize].source as u32;
@@ -68,10 +69,12 @@ pub fn painter_of<S: Shader, T: Tracer>(
     frame.map_report(|()| PainterReport { order, stats })
 }
 
-/// Paints `order` farthest first: the piece (its index in `order`) and depth at each pixel,
-/// and colours when there is a shader (else the frame holds none).
+/// Paints `order` farthest first, each piece as its source's pixels in `drawn`: the piece (its
+/// index in `order`) and depth at each pixel, and colours when there is a shader (else the
+/// frame holds none).
 fn paint_pieces<S: Shader, T: Tracer>(
     scene: &Scene,
+    drawn: &Drawn<'_>,
     order: &[PaintedPiece],
     mut shader: Option<&mut S>,
     t: &mut T,
@@ -80,16 +83,13 @@ fn paint_pieces<S: Shader, T: Tracer>(
     let (far, background) = (scene.depth.farthest(), shader.is_some().then_some(scene.background));
     let mut frame: Frame = Frame::blank(scene.viewport.width, scene.viewport.height, Some(far), background);
     let Frame { ids, depth, colour, .. } = &mut frame;
-    let mut outlines: Vec<Option<Outline>> = vec![None; scene.polygons.len()];
     for (k, piece) in order.iter().enumerate() {
-        let source = &scene.polygons[piece.source];
-        // An edge-on source covers no pixel: nothing to paint.
-        let Some(plane) = DepthPlane::from_vertices(&source.vertices) else { continue };
-        let outline = outlines[piece.source].get_or_insert_with(|| Outline::new(&source.vertices));
+        // A source not drawn (edge-on) covers no pixel: nothing to paint.
+        let Some(source) = drawn.get(piece.source) else { continue };
         let shading = shader.as_deref_mut().map(|s| (s, colour.as_mut_slice()));
         // The spans are not traced here: the paint order is the painter's story. The method's
         // rule: the piece's side of every cut.
-        walk(scene, piece.source, outline, &plane, false, shading, t, |x, y, z, _| {
+        walk(scene, piece.source, source.outline(), &source.depth, false, shading, t, |x, y, z, _| {
             let (xc, yc) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
             piece.cuts.iter().all(|c| c.keeps(xc, yc)).then(|| {
                 let i = y as usize * w + x as usize;

@@ -52,12 +52,12 @@ mod tile;
 use glam::DVec3;
 
 use super::{BACKGROUND, Frame, Options, Rgba8, Stats, ZFrame, initial_depth, rgba8};
-use crate::hidden::backface;
+use crate::hidden::drawn::{Drawn, DrawnPolygon};
 use crate::hidden::frame::PolygonCounts;
 use crate::raster::triangle::{TriangleSpans, first_row, sorted_by_y};
 use crate::raster::{DepthPlane, Outline, for_each_span_in, snap};
 use crate::scene::{DepthConvention, Scene};
-use crate::trace::{Facing, NoTrace};
+use crate::trace::NoTrace;
 use tile::Tile;
 
 /// Rows per tile: at 1920 pixels a row, a tile's depths and ids (1.5 MB) stay in cache (a
@@ -148,30 +148,31 @@ impl Pixel for Rgba8 {
 impl TiledScene {
     /// Prepares `scene`: back faces removed when asked, edge-on polygons dropped.
     pub fn new(scene: &Scene, options: &Options) -> TiledScene {
-        let counts = PolygonCounts { polygons: scene.polygons.len() as u64, ..PolygonCounts::default() };
-        let mut prepared = TiledScene::empty(scene, counts);
-        for (i, p) in scene.polygons.iter().enumerate() {
-            // The palette is filled in the same pass (a second walk over the scene's polygons
-            // missed the cache on each one's colours).
-            prepared.colours.push(p.colours[0]);
-            if options.cull_back_faces && backface::facing(scene, i, &mut NoTrace) == Facing::Back {
-                prepared.counts.culled += 1;
-            } else if !prepared.add(scene, i) {
-                prepared.counts.edge_on += 1;
-            }
-        }
-        prepared.finish_palettes();
-        prepared
+        TiledScene::of(scene, &Drawn::new(scene, options.cull_back_faces, &mut NoTrace))
     }
 
-    /// Prepares the polygons `order` (scene indices, none edge-on) in that order, for
-    /// [`paint_into`](Self::paint_into); `counts` are the counts reported (`hidden::auto`'s).
-    pub fn ordered(scene: &Scene, order: &[usize], counts: PolygonCounts) -> TiledScene {
+    /// Prepares the polygons `drawn` of `scene`, in scene order.
+    pub fn of(scene: &Scene, drawn: &Drawn<'_>) -> TiledScene {
+        TiledScene::prepare(scene, drawn.counts(), drawn.polygons().iter())
+    }
+
+    /// Prepares the polygons `order` (scene indices of polygons `drawn`; any other is left out)
+    /// in that order, for [`paint_into`](Self::paint_into) (`hidden::auto`'s painting order).
+    pub fn ordered(scene: &Scene, drawn: &Drawn<'_>, order: &[usize]) -> TiledScene {
+        TiledScene::prepare(scene, drawn.counts(), order.iter().filter_map(|&i| drawn.get(i)))
+    }
+
+    /// The palette of `scene`, then `polygons` added in their order; `counts` reported.
+    fn prepare<'d, 's: 'd>(
+        scene: &Scene,
+        counts: PolygonCounts,
+        polygons: impl Iterator<Item = &'d DrawnPolygon<'s>>,
+    ) -> TiledScene {
         let mut prepared = TiledScene::empty(scene, counts);
         prepared.colours.extend(scene.polygons.iter().map(|p| p.colours[0]));
         prepared.finish_palettes();
-        for &i in order {
-            prepared.add(scene, i);
+        for p in polygons {
+            prepared.add(p);
         }
         prepared
     }
@@ -208,12 +209,9 @@ impl TiledScene {
         TiledScene { vectors, ..self }
     }
 
-    /// Adds polygon `i` of `scene` to the tiles its rows reach; false when it is edge-on.
-    fn add(&mut self, scene: &Scene, i: usize) -> bool {
-        let vertices = &scene.polygons[i].vertices;
-        let Some(plane) = DepthPlane::from_vertices(vertices) else {
-            return false;
-        };
+    /// Adds a drawn polygon to the tiles its rows reach.
+    fn add(&mut self, polygon: &DrawnPolygon<'_>) {
+        let vertices = polygon.vertices;
         let inside = vertices.iter().all(|v| v.x.abs() < GUARD && v.y.abs() < GUARD);
         let (shape, rows) = if vertices.len() == 3 && inside {
             // Within the guard band a snapped coordinate is below 2^23: i32 holds it.
@@ -223,19 +221,18 @@ impl TiledScene {
             let rows = clip(first_row(v[0][1].into()))..clip(first_row(v[2][1].into()));
             (TileShape::Triangle(v), rows)
         } else {
-            let outline = Outline::new(vertices);
+            let outline = polygon.outline_owned();
             let rows = outline.rows(self.height);
             self.outlines.push(outline);
             (TileShape::General(self.outlines.len() as u32 - 1), rows)
         };
         if !rows.is_empty() {
-            let entry = TileEntry { plane, shape, id: i as u32 };
+            let entry = TileEntry { plane: polygon.depth, shape, id: polygon.index as u32 };
             let tiles = (rows.start / TILE_ROWS) as usize..=((rows.end - 1) / TILE_ROWS) as usize;
             for tile in &mut self.tiles[tiles] {
                 tile.push(entry);
             }
         }
-        true
     }
 
     /// Renders into `frame` (resized to this scene; its buffers are reused).
