@@ -31,7 +31,27 @@ pub struct DrawnPolygon<'s> {
     outline: OnceCell<Box<Outline>>,
 }
 
-impl DrawnPolygon<'_> {
+impl<'s> DrawnPolygon<'s> {
+    /// Polygon `index` of `scene` prepared, or why it is not drawn: a back face (when
+    /// `cull_back_faces`; the test traced into `t`), or edge-on (no depth plane). The one
+    /// decision of the first step: [`Drawn::new`] makes it of every polygon, and the z-buffer's
+    /// fast path in its own one pass over the scene, into its tiles.
+    pub fn prepare<T: Tracer>(
+        scene: &'s Scene,
+        index: usize,
+        cull_back_faces: bool,
+        t: &mut T,
+    ) -> Fate<DrawnPolygon<'s>> {
+        if cull_back_faces && backface::facing(scene, index, t) == Facing::Back {
+            return Fate::Culled;
+        }
+        let vertices = &scene.polygons[index].vertices;
+        match DepthPlane::from_vertices(vertices) {
+            Some(depth) => Fate::Drawn(DrawnPolygon { index, vertices, depth, outline: OnceCell::new() }),
+            None => Fate::EdgeOn,
+        }
+    }
+
     /// Its outline on the screen, made on the first call.
     pub fn outline(&self) -> &Outline {
         self.outline.get_or_init(|| Box::new(Outline::new(self.vertices)))
@@ -44,11 +64,12 @@ impl DrawnPolygon<'_> {
     }
 }
 
-/// What the first step did with one polygon of the scene.
+/// What the first step did with one polygon of the scene: drawn (`P`, the polygon prepared or a
+/// reference to it), culled or edge-on.
 #[derive(Debug, Clone, Copy)]
-pub enum Fate<'d, 's> {
+pub enum Fate<P> {
     /// Drawn, prepared.
-    Drawn(&'d DrawnPolygon<'s>),
+    Drawn(P),
     /// Removed as a back face.
     Culled,
     /// Seen edge-on: no area on the screen, not drawn.
@@ -78,18 +99,17 @@ impl<'s> Drawn<'s> {
         let mut counts = PolygonCounts { polygons: n as u64, ..PolygonCounts::default() };
         let mut polygons = Vec::with_capacity(n);
         let mut places = Vec::with_capacity(n);
-        for (index, p) in scene.polygons.iter().enumerate() {
-            let place = if cull_back_faces && backface::facing(scene, index, t) == Facing::Back {
-                counts.culled += 1;
-                CULLED
-            } else if let Some(depth) = DepthPlane::from_vertices(&p.vertices) {
-                polygons.push(DrawnPolygon { index, vertices: &p.vertices, depth, outline: OnceCell::new() });
-                polygons.len() as u32 - 1
-            } else {
-                counts.edge_on += 1;
-                EDGE_ON
-            };
-            places.push(place);
+        for index in 0..n {
+            let fate = DrawnPolygon::prepare(scene, index, cull_back_faces, t);
+            counts.count(&fate);
+            places.push(match fate {
+                Fate::Drawn(polygon) => {
+                    polygons.push(polygon);
+                    polygons.len() as u32 - 1
+                }
+                Fate::Culled => CULLED,
+                Fate::EdgeOn => EDGE_ON,
+            });
         }
         Drawn { polygons, places, counts, cull_back_faces }
     }
@@ -109,7 +129,7 @@ impl<'s> Drawn<'s> {
     /// # Panics
     ///
     /// When `index` is not a polygon of the scene.
-    pub fn fate(&self, index: usize) -> Fate<'_, 's> {
+    pub fn fate(&self, index: usize) -> Fate<&DrawnPolygon<'s>> {
         match self.places[index] {
             CULLED => Fate::Culled,
             EDGE_ON => Fate::EdgeOn,
@@ -125,6 +145,17 @@ impl<'s> Drawn<'s> {
     /// Whether back faces were removed.
     pub fn culls_back_faces(&self) -> bool {
         self.cull_back_faces
+    }
+}
+
+impl PolygonCounts {
+    /// Counts one polygon's fate: culled or edge-on (every fate is one of the polygons).
+    pub(crate) fn count<P>(&mut self, fate: &Fate<P>) {
+        match fate {
+            Fate::Drawn(_) => {}
+            Fate::Culled => self.culled += 1,
+            Fate::EdgeOn => self.edge_on += 1,
+        }
     }
 }
 

@@ -5,9 +5,10 @@
 //! the charts, the benchmarks — renders through [`render`], so the methods cannot drift apart.
 //!
 //! What the pipeline does, in order:
-//! 1. **The drawn polygons**: back faces removed when culling is asked (for every method;
-//!    traced as each method traces it), and polygons seen edge-on (no depth plane) set aside.
-//!    The painter's and Warnock's algorithms then see only the drawn polygons.
+//! 1. **The drawn polygons** ([`Drawn`]): back faces removed when culling is asked (for every
+//!    method; traced as each method traces it), and polygons seen edge-on (no depth plane) set
+//!    aside; each drawn polygon keeps its depth plane and, once asked, its outline. Made once
+//!    per render and borrowed by the method and by the answer: no method recomputes them.
 //! 2. **The method**: untraced and unshaded, the z-buffer takes its fast path
 //!    ([`zbuffer::fast`]) on `threads` bands, and auto's painting choices the same rasteriser
 //!    without a depth buffer; traced or shaded, the reference paths. Both paths give the same
@@ -32,7 +33,9 @@ use crate::hidden::drawn::Drawn;
 use crate::hidden::frame::PolygonCounts;
 use crate::hidden::painter::{PainterOptions, PainterStats};
 use crate::hidden::warnock::WarnockStats;
-use crate::hidden::zbuffer::{self, BACKGROUND, Fragment, Frame, OwnColour, Rgba8, Shader, fast, rgba8};
+use crate::hidden::zbuffer::{
+    self, BACKGROUND, Fragment, Frame, Options, OwnColour, Rgba8, Shader, fast, rgba8,
+};
 use crate::hidden::{auto, deferred, painter, warnock};
 use crate::raster::Span;
 use crate::scene::Scene;
@@ -217,31 +220,38 @@ pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Ans
     let shaded = matches!(request.colouring, Colouring::Shaded(_));
     let fast = takes_fast_path(request.path, t.enabled(), shaded);
     let outputs = request.outputs;
+    let cull = request.cull_back_faces;
+    match request.method {
+        // The fast path prepares each polygon as step 1 does, into its tiles in the same pass.
+        Method::ZBuffer if fast => return fast_zbuffer(scene, request, None),
+        Method::Auto(a) if a.method == AutoMethod::ZBuffer && fast => {
+            return fast_zbuffer(scene, request, Some(a.method));
+        }
+        _ => {}
+    }
     // Step 1, the drawn polygons, prepared once for the method and the answer. The painter's
     // and Warnock's back-face tests are traced here, before their own steps; the z-buffer
     // traces each in its polygon's turn, and auto's analysis culled untraced.
-    let cull = request.cull_back_faces;
     let drawn = match request.method {
         Method::Painter(_) | Method::Warnock => Drawn::new(scene, cull, t),
         Method::ZBuffer | Method::Auto(_) => Drawn::new(scene, cull, &mut NoTrace),
     };
     match request.method {
-        Method::ZBuffer if fast => fast_zbuffer(scene, &drawn, request, None),
         Method::ZBuffer => {
             let frame = zbuffer::render_of(scene, &drawn, &mut Stage::of(scene, request.colouring), t);
-            answer(scene, &drawn, frame, outputs, |s| Report::ZBuffer {
+            answer(scene, Some(&drawn), frame, outputs, |s| Report::ZBuffer {
                 depth_tests: s.depth_tests,
                 replacements: s.replacements,
             })
-        }
-        Method::Auto(a) if a.method == AutoMethod::ZBuffer && fast => {
-            fast_zbuffer(scene, &drawn, request, Some(a.method))
         }
         Method::Auto(a) => {
             let chosen = a.method;
             if chosen == AutoMethod::ZBuffer {
                 let frame = zbuffer::render_of(scene, &drawn, &mut Stage::of(scene, request.colouring), t);
-                answer(scene, &drawn, frame, outputs, |s| Report::Auto { chosen, depth_tests: s.depth_tests })
+                answer(scene, Some(&drawn), frame, outputs, |s| Report::Auto {
+                    chosen,
+                    depth_tests: s.depth_tests,
+                })
             } else {
                 let frame = if fast {
                     let mut frame = Frame::new(0, 0, scene.background, 0.0);
@@ -251,7 +261,7 @@ pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Ans
                 } else {
                     auto::paint_of(scene, &drawn, a, &mut Stage::of(scene, request.colouring), t)
                 };
-                answer(scene, &drawn, frame, outputs, |()| Report::Auto { chosen, depth_tests: 0 })
+                answer(scene, Some(&drawn), frame, outputs, |()| Report::Auto { chosen, depth_tests: 0 })
             }
         }
         Method::Painter(popts) => {
@@ -259,7 +269,7 @@ pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Ans
             let shader = shaded.then_some(&mut stage);
             let mut frame = painter::painter_of(scene, &popts, &drawn, shader, t);
             frame.counts = drawn.counts();
-            answer(scene, &drawn, frame, outputs, |r| Report::Painter(r.stats))
+            answer(scene, Some(&drawn), frame, outputs, |r| Report::Painter(r.stats))
         }
         Method::Warnock => {
             let mut frame = warnock::warnock_of(scene, &drawn, t);
@@ -268,7 +278,7 @@ pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Ans
                 let stage = &mut Stage::of(scene, request.colouring);
                 frame.colour = deferred::shade_visible(scene, &drawn, &frame.ids, stage, t);
             }
-            answer(scene, &drawn, frame, outputs, Report::Warnock)
+            answer(scene, Some(&drawn), frame, outputs, Report::Warnock)
         }
     }
 }
@@ -356,8 +366,8 @@ impl Shader for Stage<'_> {
 
 /// The z-buffer's fast path (or auto's choice of it): straight into 8-bit colour when no f64
 /// colour is wanted, on the request's threads.
-fn fast_zbuffer(scene: &Scene, drawn: &Drawn<'_>, request: &Request<'_>, auto: Option<AutoMethod>) -> Answer {
-    let prepared = fast::TiledScene::of(scene, drawn);
+fn fast_zbuffer(scene: &Scene, request: &Request<'_>, auto: Option<AutoMethod>) -> Answer {
+    let prepared = fast::TiledScene::new(scene, &Options { cull_back_faces: request.cull_back_faces });
     let report = |s: zbuffer::Stats| match auto {
         Some(chosen) => Report::Auto { chosen, depth_tests: s.depth_tests },
         None => Report::ZBuffer { depth_tests: s.depth_tests, replacements: s.replacements },
@@ -365,7 +375,8 @@ fn fast_zbuffer(scene: &Scene, drawn: &Drawn<'_>, request: &Request<'_>, auto: O
     if request.outputs.colour {
         let mut frame = Frame::new(0, 0, scene.background, 0.0);
         prepared.render_bands_into(request.threads, &mut frame);
-        answer(scene, drawn, frame, request.outputs, report)
+        // The fast frame keeps its depths: the answer needs no plane.
+        answer(scene, None, frame, request.outputs, report)
     } else {
         let mut frame: Frame<Rgba8, zbuffer::Stats> = Frame::new(0, 0, rgba8(scene.background), 0.0);
         prepared.render_bands_into(request.threads, &mut frame);
@@ -395,11 +406,12 @@ impl Counts {
 
 /// The answer holding the buffers `outputs` asks for, from a method's finished f64 frame and
 /// its report in the pipeline's terms. What the method kept no buffer of is made here: a depth
-/// (auto's painting) from the visible polygon's plane (`drawn`'s) at the pixel centre, a colour
-/// (the painter's and Warnock's unshaded) from each polygon's own colour.
+/// (auto's painting) from the visible polygon's plane (`drawn`'s: given wherever a frame may
+/// keep no depth) at the pixel centre, a colour (the painter's and Warnock's unshaded) from
+/// each polygon's own colour.
 fn answer<R>(
     scene: &Scene,
-    drawn: &Drawn<'_>,
+    drawn: Option<&Drawn<'_>>,
     frame: Frame<DVec3, R>,
     outputs: Outputs,
     report: impl FnOnce(R) -> Report,
@@ -418,7 +430,8 @@ fn answer<R>(
                 if id == BACKGROUND {
                     return far;
                 }
-                drawn.get(id as usize).map_or(far, |p| p.depth.at_pixel((at % w) as u32, (at / w) as u32))
+                let plane = drawn.and_then(|d| d.get(id as usize)).map(|p| p.depth);
+                plane.map_or(far, |plane| plane.at_pixel((at % w) as u32, (at / w) as u32))
             })
             .collect()
     });
@@ -450,7 +463,6 @@ fn answer<R>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::hidden::zbuffer::Options;
     use crate::scene::{DepthConvention, SceneSpec};
 
     /// The bytes of the buffers an answer hands back.

@@ -52,7 +52,7 @@ mod tile;
 use glam::DVec3;
 
 use super::{BACKGROUND, Frame, Options, Rgba8, Stats, ZFrame, initial_depth, rgba8};
-use crate::hidden::drawn::{Drawn, DrawnPolygon};
+use crate::hidden::drawn::{Drawn, DrawnPolygon, Fate};
 use crate::hidden::frame::PolygonCounts;
 use crate::raster::triangle::{TriangleSpans, first_row, sorted_by_y};
 use crate::raster::{DepthPlane, Outline, for_each_span_in, snap};
@@ -146,33 +146,35 @@ impl Pixel for Rgba8 {
 }
 
 impl TiledScene {
-    /// Prepares `scene`: back faces removed when asked, edge-on polygons dropped.
+    /// Prepares `scene`: back faces removed when asked, edge-on polygons dropped. Each polygon
+    /// is prepared as the pipeline's first step prepares it ([`DrawnPolygon::prepare`]) and
+    /// added to the tiles in the same pass, with its palette entry: a second pass over the
+    /// scene's polygons (or over a list of them prepared first, `hidden::drawn::Drawn`) misses
+    /// the cache on each one's vertices and colours again (measured in BENCHMARKS.md, "The
+    /// command line").
     pub fn new(scene: &Scene, options: &Options) -> TiledScene {
-        TiledScene::of(scene, &Drawn::new(scene, options.cull_back_faces, &mut NoTrace))
-    }
-
-    /// Prepares the polygons `drawn` of `scene`, in scene order.
-    pub fn of(scene: &Scene, drawn: &Drawn<'_>) -> TiledScene {
-        TiledScene::prepare(scene, drawn.counts(), drawn.polygons().iter())
+        let counts = PolygonCounts { polygons: scene.polygons.len() as u64, ..PolygonCounts::default() };
+        let mut prepared = TiledScene::empty(scene, counts);
+        for (i, p) in scene.polygons.iter().enumerate() {
+            prepared.colours.push(p.colours[0]);
+            let fate = DrawnPolygon::prepare(scene, i, options.cull_back_faces, &mut NoTrace);
+            prepared.counts.count(&fate);
+            if let Fate::Drawn(polygon) = fate {
+                prepared.add(&polygon);
+            }
+        }
+        prepared.finish_palettes();
+        prepared
     }
 
     /// Prepares the polygons `order` (scene indices of polygons `drawn`; any other is left out)
     /// in that order, for [`paint_into`](Self::paint_into) (`hidden::auto`'s painting order).
     pub fn ordered(scene: &Scene, drawn: &Drawn<'_>, order: &[usize]) -> TiledScene {
-        TiledScene::prepare(scene, drawn.counts(), order.iter().filter_map(|&i| drawn.get(i)))
-    }
-
-    /// The palette of `scene`, then `polygons` added in their order; `counts` reported.
-    fn prepare<'d, 's: 'd>(
-        scene: &Scene,
-        counts: PolygonCounts,
-        polygons: impl Iterator<Item = &'d DrawnPolygon<'s>>,
-    ) -> TiledScene {
-        let mut prepared = TiledScene::empty(scene, counts);
+        let mut prepared = TiledScene::empty(scene, drawn.counts());
         prepared.colours.extend(scene.polygons.iter().map(|p| p.colours[0]));
         prepared.finish_palettes();
-        for p in polygons {
-            prepared.add(p);
+        for polygon in order.iter().filter_map(|&i| drawn.get(i)) {
+            prepared.add(polygon);
         }
         prepared
     }
