@@ -8,7 +8,8 @@
 //! 1. **The drawn polygons** ([`Drawn`]): back faces removed when culling is asked (for every
 //!    method; traced as each method traces it), and polygons seen edge-on (no depth plane) set
 //!    aside; each drawn polygon keeps its depth plane and, once asked, its outline. Made once
-//!    per render and borrowed by the method and by the answer: no method recomputes them.
+//!    per render and borrowed by the method and by the answer: no method recomputes them. (The
+//!    z-buffer's fast path prepares each polygon the same way straight into its tiles.)
 //! 2. **The method**: untraced and unshaded, the z-buffer takes its fast path
 //!    ([`zbuffer::fast`]) on `threads` bands, and auto's painting choices the same rasteriser
 //!    without a depth buffer; traced or shaded, the reference paths. Both paths give the same
