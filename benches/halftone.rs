@@ -6,8 +6,9 @@
 
 use std::hint::black_box;
 
+use chiaro::lab::test_images;
 use chiaro::shade::dither::BayerSize;
-use chiaro::shade::{BilevelImage, BilevelMethod, GreyImage, Layout, test_images};
+use chiaro::shade::{BilevelImage, BilevelMethod, GreyImage, Layout};
 use chiaro::trace::NoTrace;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 

@@ -1,5 +1,5 @@
 //! The integrators' accuracy against their speed, side by side in one run: semi-implicit Euler
-//! and RK4 on the spring of `motion::accuracy` (k = 4π², m = 1, 2.2 s), each at a coarse and a
+//! and RK4 on the spring of `lab::motion_accuracy` (k = 4π², m = 1, 2.2 s), each at a coarse and a
 //! fine step, the errors printed beside them. Before measuring, the error
 //! table of `accuracy::error_table()` (error against the closed form versus the step, with the
 //! fitted order) and each configuration's error are printed, so the figures in BENCHMARKS.md
@@ -9,7 +9,7 @@
 
 use std::hint::black_box;
 
-use chiaro::motion::accuracy::{self, error_table};
+use chiaro::lab::motion_accuracy::{self as accuracy, error_table};
 use chiaro::motion::physical::Simulation;
 use chiaro::motion::{Integrator, Physical};
 use chiaro::trace::NoTrace;

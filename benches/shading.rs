@@ -7,8 +7,8 @@
 
 use std::hint::black_box;
 
+use chiaro::lab::shade_accuracy::{SphereScene, shade_mesh, uv_sphere};
 use chiaro::shade::Method;
-use chiaro::shade::accuracy::{SphereScene, shade_mesh, uv_sphere};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec3;
 

@@ -24,6 +24,7 @@ pub mod colour;
 pub mod corpus;
 pub mod geom;
 pub mod hidden;
+pub mod lab;
 pub mod light;
 pub mod motion;
 pub mod number;
@@ -33,7 +34,6 @@ pub mod render;
 pub mod ron_io;
 pub mod scene;
 pub mod shade;
-pub mod stability;
 pub mod trace;
 pub(crate) mod value;
 

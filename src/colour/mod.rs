@@ -34,7 +34,6 @@ mod hsv;
 mod hue;
 mod model;
 mod rgb;
-pub mod storage;
 mod vocabulary;
 mod yiq;
 

@@ -7,11 +7,9 @@
 //! painter's and Warnock's algorithms follow the same rule, so the three give identical id
 //! buffers.
 
-pub mod accuracy;
 pub mod auto;
 pub mod backface;
 pub mod deferred;
-pub mod depth_precision;
 pub mod frame;
 pub mod painter;
 pub mod warnock;

@@ -9,7 +9,8 @@
 //!   that cause them, in closed form;
 //! - [`physical`] — "method based on physical info": mass and forces (gravity, springs, drag),
 //!   integrated at a fixed step by a named integrator (semi-implicit Euler or RK4), with the
-//!   energy drift reported and a closed form to measure the integrators against ([`accuracy`]);
+//!   energy drift reported and a closed form to measure the integrators against
+//!   ([`crate::lab::motion_accuracy`]);
 //! - [`procedural`] — "procedural motion": rules between objects (follow, orbit, keep distance),
 //!   "various elements of the model communicate in order to determine their properties".
 //!
@@ -31,7 +32,6 @@
 //! baked into keys). The notes' point is that the four are different *specifications* of the same
 //! motion; baking them would lose the closed form, the integrator and the rules from the trace.
 
-pub mod accuracy;
 pub mod animation;
 pub mod geometric;
 pub mod kinematic;

@@ -12,7 +12,7 @@
 //!
 //! Intensities match along a shared edge, so there is no step between polygons — but the
 //! derivative still jumps there (Mach bands), and a highlight that falls inside a polygon, away
-//! from its vertices, is missed entirely: both are measured in [`super::accuracy`].
+//! from its vertices, is missed entirely: both are measured in [`crate::lab::shade_accuracy`].
 //!
 //! Rejected: interpolating the colour and lighting it afterwards — that is neither Gouraud nor
 //! Phong, and it breaks the specular term's independence of colour.

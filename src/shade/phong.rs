@@ -10,7 +10,7 @@
 //!
 //! Why renormalise: a linear blend of unit vectors is shorter than unit between them (by
 //! cos(θ/2) half-way between normals θ apart), which dims the diffuse term and, through the
-//! exponent n, the highlight far more; [`super::accuracy`] measures the loss.
+//! exponent n, the highlight far more; [`crate::lab::shade_accuracy`] measures the loss.
 //!
 //! Limits: the normal is interpolated in screen space, not perspective-correct (the notes'
 //! scan-line form; with a camera's perspective the error grows with depth range).

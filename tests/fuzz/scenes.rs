@@ -118,7 +118,7 @@ pub fn scene() -> impl Strategy<Value = SceneSpec> {
     // arbitrary double, as the chart's scenes: silhouette edges (a front face and the back
     // face behind it share an edge) and solids that pass through each other.
     let solids = (6u32..=24, 1usize..=4, any::<u64>()).prop_map(|(size, cubes, seed)| {
-        let cube = chiaro::hidden::accuracy::CubeScene { cubes, size, seed }.spec(1);
+        let cube = chiaro::lab::hidden_accuracy::CubeScene { cubes, size, seed }.spec(1);
         let polygons = cube.polygons.into_iter().map(|p| p.vertices).collect();
         spec(size, size, DepthConvention::NearIsSmall, polygons)
     });

@@ -1,12 +1,12 @@
 //! Stability where methods fail: the bounds that STABILITY.md shows, asserted.
 
 use chiaro::colour::cie::Dominance;
-use chiaro::stability::*;
+use chiaro::lab::stability::*;
 
 #[test]
 fn hue_conversions_are_continuous_across_every_sector_boundary() {
     for eps in [1e-12, 1e-9, 1e-6, 1e-3, 1e-1] {
-        let (jump, round_trip) = chiaro::stability::hue_sector_boundary_errors(eps);
+        let (jump, round_trip) = chiaro::lab::stability::hue_sector_boundary_errors(eps);
         // The hexcone's components change at 1/60 per degree; rounding adds at most 2 ulp/(2ε).
         assert!(jump <= 1.0 / 60.0 + 4.0 * f64::EPSILON / (2.0 * eps), "ε = {eps}: jump {jump}");
         assert!(round_trip < 1e-9, "ε = {eps}: round trip {round_trip}");
@@ -16,7 +16,7 @@ fn hue_conversions_are_continuous_across_every_sector_boundary() {
 #[test]
 fn near_grey_the_hue_swings_but_rgb_survives_the_round_trip() {
     for eps in [1e-15, 1e-12, 1e-9, 1e-6, 1e-3] {
-        let (s, err, spread) = chiaro::stability::near_grey_errors(eps);
+        let (s, err, spread) = chiaro::lab::stability::near_grey_errors(eps);
         assert!(s <= 2.0 * eps / 0.5 + 1e-15, "ε = {eps}: S = {s}");
         assert!(err <= 2.0 * f64::EPSILON, "ε = {eps}: RGB round trip {err}");
         assert!(spread >= 179.0, "ε = {eps}: six nudges should give opposite hues, spread {spread}");
@@ -54,8 +54,8 @@ fn the_red_end_returns_the_wavelength_up_to_699_nm_and_never_nonsense_beyond() {
 
 #[test]
 fn the_highlight_is_cut_at_the_terminator_and_the_diffuse_term_is_not() {
-    let (ndl, diffuse, spec_above) = chiaro::stability::grazing_terms(1e-3, true);
-    let (_, diffuse_below, spec_below) = chiaro::stability::grazing_terms(1e-3, false);
+    let (ndl, diffuse, spec_above) = chiaro::lab::stability::grazing_terms(1e-3, true);
+    let (_, diffuse_below, spec_below) = chiaro::lab::stability::grazing_terms(1e-3, false);
     assert!(ndl > 0.0 && diffuse < 1e-4 && diffuse_below == 0.0);
     assert!(spec_above > 0.99, "specular just above the horizon {spec_above}");
     assert_eq!(spec_below, 0.0);
@@ -65,7 +65,7 @@ fn the_highlight_is_cut_at_the_terminator_and_the_diffuse_term_is_not() {
 fn large_exponents_narrow_the_highlight_and_never_give_nan() {
     let mut last = f64::INFINITY;
     for n in [1.0, 10.0, 100.0, 1e3, 1e4, 1e6, 1e9, 1e300] {
-        let (half, at_one) = chiaro::stability::highlight_half_width(n);
+        let (half, at_one) = chiaro::lab::stability::highlight_half_width(n);
         assert!(half.is_finite() && at_one.is_finite(), "n = {n}");
         assert!(half < last, "n = {n}: {half} !< {last}");
         last = half;
@@ -150,7 +150,7 @@ fn warnock_never_subdivides_below_a_pixel_however_many_small_polygons() {
 }
 
 mod random {
-    use chiaro::stability::*;
+    use chiaro::lab::stability::*;
     use proptest::prelude::*;
 
     use crate::config;

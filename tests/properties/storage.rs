@@ -1,8 +1,8 @@
 //! Depth-buffer and colour storage: quantisation is monotone and within half a step.
 
-use chiaro::colour::storage::{RoundTrip, Storage};
 use chiaro::colour::{Model, Rgb};
-use chiaro::hidden::depth_precision::DepthFormat;
+use chiaro::lab::colour_storage::{RoundTrip, Storage};
+use chiaro::lab::depth_precision::DepthFormat;
 use proptest::prelude::*;
 
 use crate::config;

@@ -3,12 +3,12 @@
 //! all or nothing through [`crate::output`]:
 //!
 //! - `shading`: RMSE against the exact per-pixel truth versus time per frame, flat, Gouraud and
-//!   Phong on the UV sphere at 8 … 1 024 triangles (`chiaro::shade::accuracy`), with the Pareto
+//!   Phong on the UV sphere at 8 … 1 024 triangles (`chiaro::lab::shade_accuracy`), with the Pareto
 //!   front;
 //! - `halftone`: perceptual error versus Mpixels/s for every bilevel method (the measurement of
 //!   `chiaro halftone --compare`);
 //! - `motion`: the integrators' error against the closed form versus time step
-//!   (`chiaro::motion::accuracy::error_table`).
+//!   (`chiaro::lab::motion_accuracy::error_table`).
 //!
 //! Times are medians of `--repeat` runs (7 by default: a short run; the criterion benches give
 //! steadier figures). Log scales where the values span decades; axis ranges are whole decades
@@ -22,9 +22,9 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
-use chiaro::motion::accuracy;
+use chiaro::lab::motion_accuracy as accuracy;
+use chiaro::lab::shade_accuracy::{SphereScene, TESSELLATIONS, compare, shade_mesh, sphere_truth, uv_sphere};
 use chiaro::shade::Method;
-use chiaro::shade::accuracy::{SphereScene, TESSELLATIONS, compare, shade_mesh, sphere_truth, uv_sphere};
 use clap::Args;
 use glam::DVec3;
 
@@ -322,7 +322,7 @@ fn shading(repeat: usize) -> (Canvas, String) {
 /// measured with `--repeat` runs).
 fn teapot(repeat: usize) -> (Canvas, String) {
     use crate::figs::teapot;
-    let points = teapot::measure(&chiaro::shade::teapot::TeapotScene::default(), repeat);
+    let points = teapot::measure(&chiaro::lab::teapot_shading::TeapotScene::default(), repeat);
     let mut c = Canvas::new(1600, 1000);
     frame::title(
         &mut c,

@@ -15,8 +15,9 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
-use chiaro::shade::quality::{Accuracy, accuracy};
-use chiaro::shade::{BilevelImage, BilevelMethod, GreyImage, Layout, test_images};
+use chiaro::lab::halftone_quality::{Accuracy, accuracy};
+use chiaro::lab::test_images;
+use chiaro::shade::{BilevelImage, BilevelMethod, GreyImage, Layout};
 use chiaro::trace::NoTrace;
 use image::ImageDecoder;
 

@@ -26,7 +26,7 @@ pub fn run(args: StabilityArgs) -> Result<ExitCode> {
          probes one place where a method of the notes is known to be fragile. The property \
          tests (`tests/properties/stability.rs`) assert the bounds these tables show.\n\n",
     );
-    for table in chiaro::stability::all_tables() {
+    for table in chiaro::lab::stability::all_tables() {
         text.push_str(&table.to_markdown());
         text.push('\n');
     }

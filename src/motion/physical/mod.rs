@@ -27,7 +27,7 @@
 //! [`Physical::closed_form`] solves the same motion exactly when every spring has rest length 0
 //! (the force is then linear: `x″ + β·x′ + K·x = c` per component, under-, critically or
 //! over-damped, or without a spring the exponential approach to terminal velocity): the
-//! reference for [`accuracy`](super::accuracy). Rotation is kinematic: a constant angular
+//! reference for [`motion_accuracy`](crate::lab::motion_accuracy). Rotation is kinematic: a constant angular
 //! velocity (no torques, no inertia tensor — the scenes are flat polygons moved whole).
 //!
 //! Rejected: explicit (forward) Euler — it gains energy on every spring step, and the notes'
@@ -99,7 +99,7 @@ impl Integrator {
         }
     }
 
-    /// Force evaluations per step (the cost measure of [`accuracy`](super::accuracy)).
+    /// Force evaluations per step (the cost measure of [`motion_accuracy`](crate::lab::motion_accuracy)).
     pub(crate) fn evaluations_per_step(self) -> u64 {
         match self {
             Integrator::SemiImplicitEuler => 1,

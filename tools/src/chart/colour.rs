@@ -1,8 +1,8 @@
 //! The colour chart: the round trip RGB → model → RGB through 8-bit (and 16-bit) storage
-//! against the f64 path, error versus speed ([`chiaro::colour::storage`]).
+//! against the f64 path, error versus speed ([`chiaro::lab::colour_storage`]).
 
-use chiaro::colour::storage::RoundTrip;
 use chiaro::colour::{Model, Rgb};
+use chiaro::lab::colour_storage::RoundTrip;
 
 use super::{area, canvas, decades, legend_at, median_secs};
 use crate::draw::Canvas;

@@ -1,9 +1,9 @@
 //! The depth-precision chart: the z-fighting rate of a decal over a floor against the far/near
 //! ratio of the perspective camera, for each depth-buffer format
-//! ([`chiaro::hidden::depth_precision`]).
+//! ([`chiaro::lab::depth_precision`]).
 
 use anyhow::Result;
-use chiaro::hidden::depth_precision::{DepthFormat, FightScene, z_fighting_in};
+use chiaro::lab::depth_precision::{DepthFormat, FightScene, z_fighting_in};
 
 use super::{area, canvas, decades, legend_at};
 use crate::draw::Canvas;

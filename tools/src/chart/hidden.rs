@@ -1,9 +1,9 @@
 //! The hidden-surface charts: time against scene size for each method, and correctness (the
 //! fraction of pixels equal to a 4×4-supersampled z-buffer reference) against time, on the
-//! random-cube scenes of [`chiaro::hidden::accuracy`].
+//! random-cube scenes of [`chiaro::lab::hidden_accuracy`].
 
 use anyhow::Result;
-use chiaro::hidden::accuracy::{
+use chiaro::lab::hidden_accuracy::{
     CubeScene, Differences, agreement, back_faces_alone, back_faces_alone_fast, differences, reference_ids,
 };
 use chiaro::render::{self, Path, Report, Request};

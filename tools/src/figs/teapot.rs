@@ -4,18 +4,18 @@
 //! more than a scene needs"); and the teapot by the z-buffer, the painter's and Warnock's
 //! algorithms with their times.
 //!
-//! Every picture is the engine's: the teapot through `chiaro::render` (`chiaro::shade::teapot`),
-//! the sphere through the sphere study (`chiaro::shade::accuracy`), whose known failures give
+//! Every picture is the engine's: the teapot through `chiaro::render` (`chiaro::lab::teapot_shading`),
+//! the sphere through the sphere study (`chiaro::lab::shade_accuracy`), whose known failures give
 //! the numbers the sphere figure quotes. Times are measured when the figure is drawn, the median
 //! of a few runs (one in a debug build, where they are only placeholders for the label test).
 
 use chiaro::hidden::painter::PainterOptions;
+use chiaro::lab::shade_accuracy::{
+    self as accuracy, Image, SphereScene, TESSELLATIONS, known_failures, shade_mesh, uv_sphere,
+};
+use chiaro::lab::teapot_shading::{self as study, LEVELS, METHODS, TeapotRow, TeapotScene};
 use chiaro::render::{self, Colouring, Outputs, Report, Request};
 use chiaro::shade::Method;
-use chiaro::shade::accuracy::{
-    self, Image, SphereScene, TESSELLATIONS, known_failures, shade_mesh, uv_sphere,
-};
-use chiaro::shade::teapot::{self as study, LEVELS, METHODS, TeapotRow, TeapotScene};
 use chiaro::trace::NoTrace;
 use glam::DVec3;
 

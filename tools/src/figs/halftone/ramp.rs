@@ -1,8 +1,9 @@
 //! A grey ramp through every bilevel method side by side, as a print shows them (on is
 //! white, off a black printed dot), each with the eye's average error.
 
-use chiaro::shade::quality::accuracy;
-use chiaro::shade::{BilevelImage, BilevelMethod, GreyImage, Layout, test_images};
+use chiaro::lab::halftone_quality::accuracy;
+use chiaro::lab::test_images;
+use chiaro::shade::{BilevelImage, BilevelMethod, GreyImage, Layout};
 use chiaro::trace::NoTrace;
 
 use super::{outline, pixel_colour};

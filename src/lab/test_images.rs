@@ -7,7 +7,7 @@
 
 use glam::DVec3;
 
-use super::image::GreyImage;
+use crate::shade::image::GreyImage;
 
 /// A horizontal grey ramp: pixel (x, y) has intensity (x + 0.5) / width.
 pub fn ramp(width: usize, height: usize) -> GreyImage {

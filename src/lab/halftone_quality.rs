@@ -7,7 +7,7 @@
 //! (an image that grew n× by the patterns is compared with the input at n×). The blur is
 //! separable, truncated at 3σ, with the edge pixels repeated beyond the border.
 
-use super::image::{BilevelImage, GreyImage};
+use crate::shade::image::{BilevelImage, GreyImage};
 
 /// The accuracy of one bilevel rendition of a grey image.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]

@@ -26,10 +26,10 @@ use std::ops::ControlFlow;
 use glam::DVec3;
 use serde::Serialize;
 
-use super::Method;
-use super::stage::{PolygonShader, ShadePolygon, shade_pixels};
 use crate::light::{Intensity, Light, Lights, Material, Overflow};
 use crate::raster::{Outline, each_pixel};
+use crate::shade::Method;
+use crate::shade::stage::{PolygonShader, ShadePolygon, shade_pixels};
 use crate::trace::NoTrace;
 
 /// The study's scene: a sphere in a square viewport, one light, one material.

@@ -20,8 +20,8 @@
 //! the storage with its own shortcuts; here the conversion is the f64 one, and only the
 //! storage differs.
 
-use super::model::{Model, Range};
-use super::rgb::Rgb;
+use crate::colour::Rgb;
+use crate::colour::{Model, Range};
 use crate::trace::NoTrace;
 
 /// How one component is stored: its codes and the scales between code and value.

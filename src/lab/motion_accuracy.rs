@@ -15,7 +15,7 @@ use std::f64::consts::PI;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use super::physical::{Force, Integrator, Physical, Simulation};
+use crate::motion::physical::{Force, Integrator, Physical, Simulation};
 use crate::trace::NoTrace;
 
 /// A motion with a closed form, integrated from 0 to `until`.

@@ -22,13 +22,13 @@
 use glam::{DVec2, DVec3};
 use serde::Serialize;
 
-use super::accuracy::Image;
-use super::{Method, Shading};
+use super::shade_accuracy::Image;
 use crate::hidden::zbuffer::BACKGROUND;
 use crate::light::{Intensity, Light, Material, Overflow};
 use crate::render::{self, Colouring, Outputs, Request};
 use crate::scene::teapot::{Tessellation, View, tessellate};
 use crate::scene::{DepthConvention, PolygonSpec, Scene, SceneSpec, Viewport};
+use crate::shade::{Method, Shading};
 use crate::trace::NoTrace;
 
 /// The tessellation levels of the study: 2 … 16 squares a side per patch (240 … 16 256 triangles).
@@ -243,7 +243,7 @@ pub fn compare(a: &Picture, truth: &Picture) -> (f64, f64, usize) {
     let keep = |p: &Picture| -> Image {
         p.intensity.iter().enumerate().map(|(i, v)| if same(i) { *v } else { None }).collect()
     };
-    super::accuracy::compare(&keep(a), &keep(truth))
+    super::shade_accuracy::compare(&keep(a), &keep(truth))
 }
 
 impl TeapotRow {
