@@ -131,24 +131,34 @@ pub fn walk<S: Shader, T: Tracer>(
         shader.begin_polygon(scene, index, t);
     }
     let (w, h) = (scene.viewport.width, scene.viewport.height);
-    let walked = visit_pixels(outline, w, h, trace_spans, t, |visit, t| {
-        match visit {
-            Visit::Span(span) => {
-                if let Some((shader, _)) = shading.as_mut() {
-                    shader.begin_span(scene, span, t);
+    // Inlined into the walk's pixel loop: called a pixel, it cost the painter's paint pass and the
+    // shaded z-buffer a fifth of their instructions (BENCHMARKS.md, "The drawn polygons").
+    let walked = visit_pixels(
+        outline,
+        w,
+        h,
+        trace_spans,
+        t,
+        #[inline(always)]
+        |visit, t| {
+            match visit {
+                Visit::Span(span) => {
+                    if let Some((shader, _)) = shading.as_mut() {
+                        shader.begin_span(scene, span, t);
+                    }
+                }
+                Visit::Pixel(span, x) => {
+                    let z = plane.at_pixel(x, span.y);
+                    if let Some(at) = rule(x, span.y, z, t)
+                        && let Some((shader, colour)) = shading.as_mut()
+                    {
+                        let fragment = Fragment { polygon: index, x, y: span.y, z, span };
+                        colour[at] = shader.shade(scene, &fragment, t);
+                    }
                 }
             }
-            Visit::Pixel(span, x) => {
-                let z = plane.at_pixel(x, span.y);
-                if let Some(at) = rule(x, span.y, z, t)
-                    && let Some((shader, colour)) = shading.as_mut()
-                {
-                    let fragment = Fragment { polygon: index, x, y: span.y, z, span };
-                    colour[at] = shader.shade(scene, &fragment, t);
-                }
-            }
-        }
-        ControlFlow::Continue(())
-    });
+            ControlFlow::Continue(())
+        },
+    );
     debug_assert!(walked.is_continue(), "a method's walk is never stopped");
 }
