@@ -149,9 +149,8 @@ impl TiledScene {
     /// Prepares `scene`: back faces removed when asked, edge-on polygons dropped. Each polygon
     /// is prepared as the pipeline's first step prepares it ([`DrawnPolygon::prepare`]) and
     /// added to the tiles in the same pass, with its palette entry: a second pass over the
-    /// scene's polygons (or over a list of them prepared first, `hidden::drawn::Drawn`) misses
-    /// the cache on each one's vertices and colours again (measured in BENCHMARKS.md, "The
-    /// command line").
+    /// scene's polygons (or over a list of them prepared first, `hidden::drawn::Drawn`) missed
+    /// the cache (BENCHMARKS.md, "The drawn polygons").
     pub fn new(scene: &Scene, options: &Options) -> TiledScene {
         let counts = PolygonCounts { polygons: scene.polygons.len() as u64, ..PolygonCounts::default() };
         let mut prepared = TiledScene::empty(scene, counts);
