@@ -210,7 +210,7 @@ pub fn paint<S: Shader, T: Tracer>(scene: &Scene, analysis: &Analysis, shader: &
 
 /// [`paint`] with the order's polygons prepared in `drawn` (made with the analysis' culling
 /// or none; a polygon of the order not in `drawn` is not painted).
-pub fn paint_of<S: Shader, T: Tracer>(
+pub(crate) fn paint_of<S: Shader, T: Tracer>(
     scene: &Scene,
     drawn: &Drawn<'_>,
     analysis: &Analysis,

@@ -25,7 +25,7 @@ use crate::trace::Tracer;
 /// background colour) of the polygons `drawn`, each fragment's depth the polygon's plane at
 /// the pixel centre (the depth every method stores). Each polygon that shows at least one pixel
 /// is begun once; pixels are shaded once each.
-pub fn shade_visible<S: Shader, T: Tracer>(
+pub(crate) fn shade_visible<S: Shader, T: Tracer>(
     scene: &Scene,
     drawn: &Drawn<'_>,
     ids: &[u32],

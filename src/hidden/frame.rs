@@ -11,7 +11,7 @@ use crate::scene::Scene;
 pub const BACKGROUND: u32 = u32::MAX;
 
 /// What happened to the scene's polygons before hidden-surface removal
-/// ([`Drawn`](crate::hidden::drawn::Drawn)): counted alike by every method.
+/// (the pipeline's drawn polygons): counted alike by every method.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct PolygonCounts {
     /// Polygons in the scene.

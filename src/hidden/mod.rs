@@ -10,7 +10,7 @@
 pub mod auto;
 pub mod backface;
 pub mod deferred;
-pub mod drawn;
+pub(crate) mod drawn;
 pub mod frame;
 pub mod painter;
 pub mod warnock;

@@ -99,7 +99,11 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> Frame<DVec3, WarnockStats
 /// Warnock's algorithm on the polygons `drawn` only: the others, back faces removed before
 /// hidden-surface removal and polygons seen edge-on, are never classified. The frame's counts
 /// are left to the caller, who made `drawn`.
-pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &Drawn<'_>, t: &mut T) -> Frame<DVec3, WarnockStats> {
+pub(crate) fn warnock_of<T: Tracer>(
+    scene: &Scene,
+    drawn: &Drawn<'_>,
+    t: &mut T,
+) -> Frame<DVec3, WarnockStats> {
     let convention = scene.depth;
     let key = move |z: f64| convention.far_key(z);
     let background = convention.farthest();

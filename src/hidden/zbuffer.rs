@@ -90,7 +90,7 @@ pub fn render<S: Shader, T: Tracer>(scene: &Scene, options: &Options, shader: &m
 /// [`render`] of the polygons `drawn` prepared (culled as it says), each traced in its turn as
 /// the notes take it: `Z(Polygon)`, its back-face test when culling, then `Z(Culled)`,
 /// `Z(EdgeOn)` or its spans and depth tests.
-pub fn render_of<S: Shader, T: Tracer>(
+pub(crate) fn render_of<S: Shader, T: Tracer>(
     scene: &Scene,
     drawn: &Drawn<'_>,
     shader: &mut S,

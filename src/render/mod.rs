@@ -5,7 +5,7 @@
 //! the charts, the benchmarks — renders through [`render`], so the methods cannot drift apart.
 //!
 //! What the pipeline does, in order:
-//! 1. **The drawn polygons** ([`Drawn`]): back faces removed when culling is asked (for every
+//! 1. **The drawn polygons** (`hidden::drawn`): back faces removed when culling is asked (for every
 //!    method; traced as each method traces it), and polygons seen edge-on (no depth plane) set
 //!    aside; each drawn polygon keeps its depth plane and, once asked, its outline. Made once
 //!    per render and borrowed by the method and by the answer: no method recomputes them. (The

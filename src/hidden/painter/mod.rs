@@ -84,7 +84,8 @@ use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
 pub use cut::Cut;
-pub use paint::{PainterReport, paint, painter, painter_of, painter_with};
+pub(crate) use paint::painter_of;
+pub use paint::{PainterReport, paint, painter, painter_with};
 
 use crate::geom::{Plane, is_convex_xy, side_tolerance};
 use crate::hidden::drawn::{Drawn, DrawnPolygon};
@@ -255,7 +256,7 @@ pub fn depth_sort_with<T: Tracer>(
 
 /// [`depth_sort_with`] of the polygons `drawn` only: the others, back faces removed before
 /// hidden-surface removal and polygons seen edge-on, are neither sorted nor painted.
-pub fn depth_sort_of<T: Tracer>(
+pub(crate) fn depth_sort_of<T: Tracer>(
     scene: &Scene,
     options: &PainterOptions,
     drawn: &Drawn<'_>,

@@ -147,7 +147,7 @@ impl Pixel for Rgba8 {
 
 impl TiledScene {
     /// Prepares `scene`: back faces removed when asked, edge-on polygons dropped. Each polygon
-    /// is prepared as the pipeline's first step prepares it ([`DrawnPolygon::prepare`]) and
+    /// is prepared as the pipeline's first step prepares it (`DrawnPolygon::prepare`) and
     /// added to the tiles in the same pass, with its palette entry: a second pass over the
     /// scene's polygons (or over a list of them prepared first, `hidden::drawn::Drawn`) missed
     /// the cache (BENCHMARKS.md, "The drawn polygons").
@@ -168,7 +168,7 @@ impl TiledScene {
 
     /// Prepares the polygons `order` (scene indices of polygons `drawn`; any other is left out)
     /// in that order, for [`paint_into`](Self::paint_into) (`hidden::auto`'s painting order).
-    pub fn ordered(scene: &Scene, drawn: &Drawn<'_>, order: &[usize]) -> TiledScene {
+    pub(crate) fn ordered(scene: &Scene, drawn: &Drawn<'_>, order: &[usize]) -> TiledScene {
         let mut prepared = TiledScene::empty(scene, drawn.counts());
         prepared.colours.extend(scene.polygons.iter().map(|p| p.colours[0]));
         prepared.finish_palettes();
