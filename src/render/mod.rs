@@ -516,4 +516,40 @@ mod tests {
         assert_eq!(bytes_per_pixel(MethodKind::Auto, false, image, Path::Fastest, false), 4 + 24 + 4);
         assert_eq!(bytes_per_pixel(MethodKind::ZBuffer, false, image, Path::Reference, false), 36 + 4);
     }
+
+    #[test]
+    fn culling_traces_each_back_face_test_once_where_the_method_traces_it() {
+        use crate::trace::{Recorder, Step, ZStep};
+        // A front face and, behind it, the same square wound the other way: a back face.
+        let front =
+            [[1.0, 1.0], [1.0, 5.0], [7.0, 5.0], [7.0, 1.0]].map(|[x, y]| DVec3::new(x, y, 1.0)).to_vec();
+        let back: Vec<DVec3> = front.iter().rev().map(|v| DVec3::new(v.x, v.y, 2.0)).collect();
+        let spec = SceneSpec::from_polygons(8, 6, DepthConvention::NearIsSmall, [front, back]);
+        let scene = Scene::from_spec(&spec).unwrap();
+        for method in [Method::ZBuffer, Method::Painter(PainterOptions::default()), Method::Warnock] {
+            let mut t = Recorder::new();
+            let request = Request { cull_back_faces: true, ..Request::new(method).ids_only() };
+            let answer = render(&scene, &request, &mut t);
+            assert_eq!((answer.counts.culled, answer.counts.visible), (1, 24), "{method:?}");
+            let tested: Vec<usize> = t
+                .steps()
+                .iter()
+                .enumerate()
+                .filter_map(|(at, s)| matches!(s, Step::BackFace(_)).then_some(at))
+                .collect();
+            assert_eq!(tested.len(), 2, "{method:?}: one test a polygon");
+            if let Method::ZBuffer = method {
+                // In each polygon's turn, right after its `Z(Polygon)`.
+                for at in tested {
+                    assert!(
+                        matches!(t.steps()[at - 1], Step::Z(ZStep::Polygon { .. })),
+                        "{:?}",
+                        t.steps()[at - 1]
+                    );
+                }
+            } else {
+                assert_eq!(tested, [0, 1], "{method:?}: before the method's own steps");
+            }
+        }
+    }
 }
