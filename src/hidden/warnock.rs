@@ -45,9 +45,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::geom::{AreaPolygon, PixelArea, Rect, Relation};
 use crate::hidden::frame::Frame;
-use crate::raster::{DepthPlane, Outline, for_each_span_in};
+use crate::raster::{DepthPlane, Outline, Window, each_pixel_in};
 use crate::scene::Scene;
-use crate::trace::NoTrace;
 use crate::trace::{Decision, Step, Tracer, WarnockStep};
 
 /// What the subdivision did, counted (the `--stats` of `chiaro render`).
@@ -168,10 +167,8 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Frame
                 frame.depth[at] = dp.at_pixel(k, j);
             };
             if only_covered {
-                // The polygon's spans on the area's rows, clipped to its columns.
-                for_each_span_in(&p.outline, x + w, y..y + h, &mut NoTrace, |span| {
-                    (span.x_first.max(x)..=span.x_last).for_each(|k| set(k, span.y));
-                });
+                // The polygon's pixels within the area.
+                each_pixel_in(&p.outline, Window { columns: x..x + w, rows: y..y + h }, set);
             } else {
                 (y..y + h).for_each(|j| (x..x + w).for_each(|k| set(k, j)));
             }

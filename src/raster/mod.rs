@@ -51,4 +51,7 @@ pub use crate::trace::SpanEnd;
 pub use depth::DepthPlane;
 pub use outline::{Outline, SUBPIXEL_BITS, snap};
 pub use span::{Span, covers, for_each_span, for_each_span_in, spans};
-pub use walk::{Fragment, OwnColour, Shader, Shading, Visit, each_pixel, visit_pixels, walk};
+pub use walk::{
+    Fragment, OwnColour, Shader, Shading, Visit, Window, each_pixel, each_pixel_in, visit_pixels,
+    visit_pixels_in, walk,
+};

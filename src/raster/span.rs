@@ -1,6 +1,8 @@
 //! The spans of a polygon: for each covered row, the runs of covered pixels and where the row's
 //! centre line meets the polygon's edges at their ends.
 
+use std::ops::{ControlFlow, Range};
+
 use glam::DVec3;
 
 use super::outline::{Crossing, Outline};
@@ -68,10 +70,28 @@ pub fn for_each_span<T: Tracer>(outline: &Outline, width: u32, height: u32, t: &
 pub fn for_each_span_in<T: Tracer>(
     outline: &Outline,
     width: u32,
-    rows: std::ops::Range<u32>,
+    rows: Range<u32>,
     t: &mut T,
     mut f: impl FnMut(&Span),
 ) {
+    let all = spans_within(outline, 0..width, rows, t, |s| {
+        f(s);
+        ControlFlow::<()>::Continue(())
+    });
+    debug_assert!(all.is_continue());
+}
+
+/// The spans of `outline` on the pixels `columns` × `rows`, each clipped to the columns as a
+/// span is to the viewport (its crossings kept), offered to `f` row by row from the top, left
+/// to right within a row, until `f` stops (`Break`, then the answer). Traced: one
+/// `Raster(Span)` step per span, as offered.
+pub(super) fn spans_within<T: Tracer, B>(
+    outline: &Outline,
+    columns: Range<u32>,
+    rows: Range<u32>,
+    t: &mut T,
+    mut f: impl FnMut(&Span) -> ControlFlow<B>,
+) -> ControlFlow<B> {
     let mut crossings = Vec::with_capacity(outline.len());
     let mine = outline.rows(rows.end);
     for y in mine.start.max(rows.start)..mine.end {
@@ -79,8 +99,8 @@ pub fn for_each_span_in<T: Tracer>(
         // Parity: crossings 0–1, 2–3, ... bound the runs; each covers ceil(x_l − ½)..ceil(x_r − ½).
         for pair in crossings.chunks_exact(2) {
             let (l, r) = (&pair[0], &pair[1]);
-            let first = l.p.max(0);
-            let end = r.p.min(i64::from(width));
+            let first = l.p.max(i64::from(columns.start));
+            let end = r.p.min(i64::from(columns.end));
             if first >= end {
                 continue;
             }
@@ -92,9 +112,10 @@ pub fn for_each_span_in<T: Tracer>(
                 right: span_end(r),
             };
             t.emit(|| span.step());
-            f(&span);
+            f(&span)?;
         }
     }
+    ControlFlow::Continue(())
 }
 
 /// The spans of a polygon's screen projection, untraced.

@@ -10,13 +10,16 @@
 //! begun whatever the rule hides (a shade never depends on which pixels a method found
 //! hidden), and a polygon seen edge-on, with no depth plane, is never walked: both hold by
 //! construction, for every method. The shading studies (auto's check of Gouraud against
-//! Phong, the accuracy study, the figures) walk the same pixels through [`visit_pixels`].
+//! Phong, the accuracy study, the figures) walk the same pixels through [`visit_pixels`], and
+//! the methods' coverage questions (Warnock's fill of an area, the painter's test (f): do two
+//! pieces share a pixel?) through [`visit_pixels_in`], the walk within a [`Window`].
 
-use std::ops::ControlFlow;
+use std::ops::{ControlFlow, Range};
 
 use glam::DVec3;
 
-use super::{DepthPlane, Outline, Span, for_each_span};
+use super::span::spans_within;
+use super::{DepthPlane, Outline, Span};
 use crate::scene::Scene;
 use crate::trace::{NoTrace, Tracer};
 
@@ -69,6 +72,23 @@ pub enum Visit<'a> {
     Pixel(&'a Span, u32),
 }
 
+/// The pixels a walk covers: `columns` × `rows`, the viewport or an area or band of it. A span
+/// is clipped to the window's columns as it is to the viewport's (its crossings kept).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Window {
+    /// The columns, left to right.
+    pub columns: Range<u32>,
+    /// The rows, top to bottom.
+    pub rows: Range<u32>,
+}
+
+impl Window {
+    /// The whole of a `width` × `height` viewport.
+    pub fn viewport(width: u32, height: u32) -> Window {
+        Window { columns: 0..width, rows: 0..height }
+    }
+}
+
 /// The one walk over a polygon's pixels: the spans of `outline` on a `width` × `height` grid
 /// (traced into `t` when `trace_spans`), top to bottom, each offered to `visit` before its
 /// pixels, then each of its pixels left to right. `visit` may stop the walk (`Break`), which is
@@ -79,27 +99,47 @@ pub fn visit_pixels<T: Tracer>(
     height: u32,
     trace_spans: bool,
     t: &mut T,
+    visit: impl FnMut(Visit<'_>, &mut T) -> ControlFlow<()>,
+) -> ControlFlow<()> {
+    visit_pixels_in(outline, Window::viewport(width, height), trace_spans, t, visit)
+}
+
+/// [`visit_pixels`] within `window` only (an area of Warnock's, the rows two pieces of the
+/// painter's could share).
+pub fn visit_pixels_in<T: Tracer>(
+    outline: &Outline,
+    window: Window,
+    trace_spans: bool,
+    t: &mut T,
     mut visit: impl FnMut(Visit<'_>, &mut T) -> ControlFlow<()>,
 ) -> ControlFlow<()> {
-    let mut spans = Vec::new();
-    if trace_spans {
-        for_each_span(outline, width, height, t, |s| spans.push(*s));
-    } else {
-        for_each_span(outline, width, height, &mut NoTrace, |s| spans.push(*s));
-    }
-    for span in &spans {
+    let Window { columns, rows } = window;
+    let mut visit_span = |span: &Span, t: &mut T| {
         visit(Visit::Span(span), t)?;
-        for x in span.xs() {
-            visit(Visit::Pixel(span, x), t)?;
-        }
+        span.xs().try_for_each(|x| visit(Visit::Pixel(span, x), t))
+    };
+    if trace_spans {
+        // Every span's step comes before what the visits trace, so the spans are gathered first.
+        let mut spans = Vec::new();
+        let _ = spans_within(outline, columns, rows, t, |s| {
+            spans.push(*s);
+            ControlFlow::<()>::Continue(())
+        });
+        spans.iter().try_for_each(|span| visit_span(span, t))
+    } else {
+        spans_within(outline, columns, rows, &mut NoTrace, |span| visit_span(span, t))
     }
-    ControlFlow::Continue(())
 }
 
 /// Each pixel (column, row) of a polygon with `vertices` on a `width` × `height` grid, by the
 /// walk, untraced: coverage alone, for a measurement that needs no shade or depth rule.
-pub fn each_pixel(vertices: &[DVec3], width: u32, height: u32, mut pixel: impl FnMut(u32, u32)) {
-    let _ = visit_pixels(&Outline::new(vertices), width, height, false, &mut NoTrace, |visit, _| {
+pub fn each_pixel(vertices: &[DVec3], width: u32, height: u32, pixel: impl FnMut(u32, u32)) {
+    each_pixel_in(&Outline::new(vertices), Window::viewport(width, height), pixel);
+}
+
+/// Each pixel (column, row) of `outline` within `window`, by the walk, untraced.
+pub fn each_pixel_in(outline: &Outline, window: Window, mut pixel: impl FnMut(u32, u32)) {
+    let _ = visit_pixels_in(outline, window, false, &mut NoTrace, |visit, _| {
         if let Visit::Pixel(span, x) = visit {
             pixel(x, span.y);
         }
@@ -151,4 +191,59 @@ pub fn walk<S: Shader, T: Tracer>(
         ControlFlow::Continue(())
     });
     debug_assert!(walked.is_continue(), "a method's walk is never stopped");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_window_walks_exactly_the_viewports_pixels_inside_it() {
+        // A triangle and a U shape (two spans on a row), in windows at the edges and inside.
+        let v = |x: f64, y: f64| DVec3::new(x, y, 0.0);
+        let shapes = [
+            vec![v(0.3, 0.2), v(9.7, 2.1), v(3.1, 7.9)],
+            vec![
+                v(0.0, 0.0),
+                v(2.0, 0.0),
+                v(2.0, 2.0),
+                v(4.0, 2.0),
+                v(4.0, 0.0),
+                v(6.0, 0.0),
+                v(6.0, 4.0),
+                v(0.0, 4.0),
+            ],
+        ];
+        let windows = [(0..10, 0..8), (2..5, 1..4), (3..4, 0..1), (7..10, 5..8), (4..4, 0..8)];
+        for shape in &shapes {
+            let mut all = Vec::new();
+            each_pixel(shape, 10, 8, |x, y| all.push((x, y)));
+            assert!(!all.is_empty());
+            for (columns, rows) in windows.clone() {
+                let inside: Vec<(u32, u32)> =
+                    all.iter().copied().filter(|(x, y)| columns.contains(x) && rows.contains(y)).collect();
+                let mut walked = Vec::new();
+                each_pixel_in(&Outline::new(shape), Window { columns, rows }, |x, y| walked.push((x, y)));
+                assert_eq!(walked, inside);
+            }
+        }
+    }
+
+    #[test]
+    fn a_walk_stops_where_its_visitor_breaks() {
+        let square =
+            [DVec3::ZERO, DVec3::new(4.0, 0.0, 0.0), DVec3::new(4.0, 4.0, 0.0), DVec3::new(0.0, 4.0, 0.0)];
+        let mut seen = 0;
+        let walked =
+            visit_pixels(&Outline::new(&square), 8, 8, false, &mut NoTrace, |visit, _| match visit {
+                Visit::Pixel(span, 1) if span.y == 2 => ControlFlow::Break(()),
+                _ => {
+                    seen += 1;
+                    ControlFlow::Continue(())
+                }
+            });
+        // Rows 0 and 1: a span and 4 pixels each; row 2: its span and pixel 0.
+        assert!(walked.is_break());
+        assert_eq!(seen, 5 + 5 + 2);
+    }
 }

@@ -1,8 +1,10 @@
 //! The notes' tests (a)–(f) of one pair P, Q, in order, and the plane sides (d) and (e) ask.
 
+use std::ops::ControlFlow;
+
 use super::{Entry, Sorter, plane_tolerance};
 use crate::geom::{Plane, projections_overlap, side_tolerance};
-use crate::raster::{Outline, for_each_span_in};
+use crate::raster::{Outline, Visit, Window, visit_pixels_in};
 use crate::trace::{NoTrace, PainterTest, Tracer};
 
 impl<T: Tracer> Sorter<'_, T> {
@@ -60,15 +62,26 @@ impl<T: Tracer> Sorter<'_, T> {
     /// no pixel is shared, and then the order of the two cannot show.
     fn share_a_pixel(&self, a: &Entry, b: &Entry) -> bool {
         let (w, h) = (self.scene.viewport.width, self.scene.viewport.height);
-        // The pieces' boxes, widened by a pixel for the snap, bound the rows both can paint.
-        let top = (a.lo.y.max(b.lo.y).floor() - 1.0).clamp(0.0, f64::from(h)) as u32;
-        let bottom = (a.hi.y.min(b.hi.y).ceil() + 1.0).clamp(0.0, f64::from(h)) as u32;
-        if top >= bottom {
+        // The pieces' boxes, widened by a pixel for the snap, bound the pixels both can paint.
+        let bound = |lo: f64, hi: f64, size: u32| {
+            let clip = |v: f64| v.clamp(0.0, f64::from(size)) as u32;
+            clip(lo.floor() - 1.0)..clip(hi.ceil() + 1.0)
+        };
+        let window = Window {
+            columns: bound(a.lo.x.max(b.lo.x), a.hi.x.min(b.hi.x), w),
+            rows: bound(a.lo.y.max(b.lo.y), a.hi.y.min(b.hi.y), h),
+        };
+        if window.columns.is_empty() || window.rows.is_empty() {
             return false;
         }
         let mut first = Vec::new();
         let outline = Outline::new(&self.scene.polygons[a.source].vertices);
-        for_each_span_in(&outline, w, top..bottom, &mut NoTrace, |s| first.push((s.y, s.x_first, s.x_last)));
+        let _ = visit_pixels_in(&outline, window.clone(), false, &mut NoTrace, |visit, _| {
+            if let Visit::Span(s) = visit {
+                first.push((s.y, s.x_first, s.x_last));
+            }
+            ControlFlow::Continue(())
+        });
         if first.is_empty() {
             return false;
         }
@@ -76,16 +89,27 @@ impl<T: Tracer> Sorter<'_, T> {
             let (xc, yc) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
             e.cuts.iter().all(|c| c.keeps(xc, yc))
         };
-        let mut shared = false;
+        // The walk over b's pixels stops at the first that a's spans on its row hold too and
+        // both pieces keep.
+        let mut row: &[(u32, u32, u32)] = &[];
         let outline = Outline::new(&self.scene.polygons[b.source].vertices);
-        for_each_span_in(&outline, w, top..bottom, &mut NoTrace, |s| {
-            let from = first.partition_point(|f| f.0 < s.y);
-            for &(y, x0, x1) in first[from..].iter().take_while(|f| f.0 == s.y) {
-                shared = shared
-                    || (x0.max(s.x_first)..=x1.min(s.x_last)).any(|x| keeps(a, x, y) && keeps(b, x, y));
+        visit_pixels_in(&outline, window, false, &mut NoTrace, |visit, _| match visit {
+            Visit::Span(s) => {
+                let from = first.partition_point(|f| f.0 < s.y);
+                let to = from + first[from..].iter().take_while(|f| f.0 == s.y).count();
+                row = &first[from..to];
+                ControlFlow::Continue(())
             }
-        });
-        shared
+            Visit::Pixel(s, x)
+                if row.iter().any(|&(_, x0, x1)| (x0..=x1).contains(&x))
+                    && keeps(a, x, s.y)
+                    && keeps(b, x, s.y) =>
+            {
+                ControlFlow::Break(())
+            }
+            Visit::Pixel(..) => ControlFlow::Continue(()),
+        })
+        .is_break()
     }
 
     /// The sign of the viewer's side of a plane (0 for a plane edge-on to the screen).
