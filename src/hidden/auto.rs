@@ -23,8 +23,8 @@
 //! 3. Otherwise the depth buffer. → [`AutoMethod::ZBuffer`].
 //!
 //! No depth buffer is allocated for the first two: [`paint`] writes colours and ids only
-//! (the [`Frame`]'s `depth` is empty). Both paint through the raster's spans
-//! ([`crate::raster::for_each_span`]), the same pixels as the z-buffer's.
+//! (the [`Frame`]'s `depth` is empty). Both paint through the raster's one walk
+//! ([`crate::raster::walk`]), the same pixels as the z-buffer's.
 //!
 //! Why back faces must be removed for check 1: a drawn back face shares the silhouette edge
 //! with a front face, and the raster snaps vertices to 1/256 pixel while depths come from the
@@ -38,7 +38,7 @@ use glam::DVec3;
 
 use crate::geom::Plane;
 use crate::hidden::frame::{BACKGROUND, Frame, PolygonCounts, drawn};
-use crate::hidden::zbuffer::{self, Options, Shader, ZFrame};
+use crate::hidden::zbuffer::{Options, Shader};
 use crate::raster::{DepthPlane, Outline, walk};
 use crate::scene::Scene;
 use crate::trace::{AutoCheck, AutoMethod, AutoReason, SceneStep, Step, Tracer};
@@ -199,7 +199,8 @@ fn depth_order(scene: &Scene, drawn: &[usize]) -> (Option<Vec<usize>>, AutoReaso
 /// Paints the analysis' polygons in its order through the raster's spans, without a depth
 /// buffer: `Painter` overwrites (nearer last), `BackFaces` keeps the first polygon painted at
 /// a pixel (front faces do not overlap; where a centre were claimed twice, the first listed
-/// wins, the tie rule). The frame's `depth` is empty. Not for `ZBuffer` (use [`render`]).
+/// wins, the tie rule). The frame's `depth` is empty. Not for `ZBuffer`: [`crate::render::render`]
+/// with [`Method::Auto`](crate::render::Method::Auto) renders every choice.
 pub fn paint<S: Shader, T: Tracer>(scene: &Scene, analysis: &Analysis, shader: &mut S, t: &mut T) -> Frame {
     let width = scene.viewport.width;
     let mut frame: Frame = Frame::blank(width, scene.viewport.height, None, Some(scene.background));
@@ -220,23 +221,4 @@ pub fn paint<S: Shader, T: Tracer>(scene: &Scene, analysis: &Analysis, shader: &
         });
     }
     frame
-}
-
-/// Analyses the scene and renders it by the method chosen (the z-buffer's traced reference
-/// path when it is the z-buffer; painted, its report counts no depth test). The id buffer
-/// equals the z-buffer's with the same options.
-pub fn render<S: Shader, T: Tracer>(
-    scene: &Scene,
-    options: &Options,
-    shader: &mut S,
-    t: &mut T,
-) -> (ZFrame, Analysis) {
-    let analysis = analyse(scene, options, t);
-    let frame = match analysis.method {
-        AutoMethod::ZBuffer => zbuffer::render(scene, options, shader, t),
-        AutoMethod::BackFaces | AutoMethod::Painter => {
-            paint(scene, &analysis, shader, t).map_report(|()| zbuffer::Stats::default())
-        }
-    };
-    (frame, analysis)
 }

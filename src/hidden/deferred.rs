@@ -3,7 +3,7 @@
 //! fills areas (a whole quadrant at a time, in no span order), not spans.
 //!
 //! The pixels are visited polygon by polygon along the polygon's own raster spans
-//! ([`crate::raster::for_each_span`]), left to right, and each pixel the id buffer gives to
+//! (the one walk, [`crate::raster::walk`]), left to right, and each pixel the id buffer gives to
 //! that polygon gets the shader's colour for that span and pixel — the same span and pixel the
 //! z-buffer hands its shader, so where the two show the same polygon they show the same
 //! colour. Coverage is `raster::Outline`'s for every method, so each visible pixel lies on

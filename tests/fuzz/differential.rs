@@ -23,6 +23,7 @@ use chiaro::hidden::auto;
 use chiaro::hidden::painter::painter;
 use chiaro::hidden::warnock::warnock;
 use chiaro::hidden::zbuffer::{self, OwnColour, fast};
+use chiaro::render::{Method, Path, Request, render};
 use chiaro::scene::{Scene, SceneError, SceneSpec};
 use chiaro::trace::NoTrace;
 use glam::{DVec2, DVec3};
@@ -155,7 +156,11 @@ fn check(spec: &SceneSpec, refusals: &Cell<u64>) -> Result<(), TestCaseError> {
         &ids(&zbuffer::render(&scene, &options, &mut OwnColour, &mut NoTrace).ids),
     )?;
     compare("Warnock", &ids(&warnock(&scene, &mut NoTrace).ids))?;
-    compare("auto", &ids(&auto::render(&scene, &options, &mut OwnColour, &mut NoTrace).0.ids))?;
+    let analysis = auto::analyse(&scene, &options, &mut NoTrace);
+    for (name, path) in [("auto (traced)", Path::Reference), ("auto (fast)", Path::Fastest)] {
+        let request = Request { path, ..Request::new(Method::Auto(&analysis)).ids_only() };
+        compare(name, &ids(&render(&scene, &request, &mut NoTrace).ids.unwrap_or_default()))?;
+    }
     let pf = painter(&scene, &mut NoTrace);
     // At its split bound, or with a pair it could not order, the command line refuses it.
     if pf.report.stats.split_bound_reached || pf.report.stats.unresolved > 0 {

@@ -4,6 +4,7 @@
 
 use chiaro::hidden::auto;
 use chiaro::hidden::zbuffer::{Options, OwnColour, fast, render};
+use chiaro::render::{Method, Outputs, Path, Request};
 use chiaro::scene::{DepthConvention, Scene, SceneSpec};
 use chiaro::trace::{AutoMethod, NoTrace};
 use glam::{DMat3, DVec3};
@@ -18,16 +19,36 @@ fn scene(polygons: &[Vec<DVec3>], depth: DepthConvention) -> Option<Scene> {
     Scene::from_spec(&SceneSpec::from_polygons(W, H, depth, polygons.iter().cloned())).ok()
 }
 
-/// Auto's frame and method; asserts its ids equal the traced z-buffer's and the fast path's.
+/// Auto's method; asserts its ids and colours through the pipeline, on the reference path and
+/// the fast one, equal the traced z-buffer's (whose ids equal the fast path's).
 fn check(scene: &Scene, cull: bool) -> Result<AutoMethod, TestCaseError> {
     let options = Options { cull_back_faces: cull };
-    let (frame, analysis) = auto::render(scene, &options, &mut OwnColour, &mut NoTrace);
+    let analysis = auto::analyse(scene, &options, &mut NoTrace);
     let reference = render(scene, &options, &mut OwnColour, &mut NoTrace);
-    prop_assert_eq!(&frame.ids, &reference.ids, "auto ({:?}) against the z-buffer", analysis.method);
-    prop_assert_eq!(&frame.ids, &fast::render(scene, &options).ids);
-    prop_assert_eq!(&frame.colour, &reference.colour);
+    prop_assert_eq!(&reference.ids, &fast::render(scene, &options).ids);
+    let outputs = Outputs { ids: true, colour: true, ..Outputs::default() };
+    for path in [Path::Reference, Path::Fastest] {
+        let request =
+            Request { cull_back_faces: cull, outputs, path, ..Request::new(Method::Auto(&analysis)) };
+        let answer = chiaro::render::render(scene, &request, &mut NoTrace);
+        prop_assert_eq!(
+            answer.ids.as_ref(),
+            Some(&reference.ids),
+            "auto ({:?}, {:?})",
+            analysis.method,
+            path
+        );
+        prop_assert_eq!(
+            answer.colour.as_ref(),
+            Some(&reference.colour),
+            "auto ({:?}, {:?})",
+            analysis.method,
+            path
+        );
+    }
     if analysis.method != AutoMethod::ZBuffer {
-        prop_assert!(frame.depth.is_empty(), "no depth buffer when painting");
+        let painted = auto::paint(scene, &analysis, &mut OwnColour, &mut NoTrace);
+        prop_assert!(painted.depth.is_empty(), "no depth buffer when painting");
     }
     Ok(analysis.method)
 }

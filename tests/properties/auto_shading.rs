@@ -95,10 +95,9 @@ fn agree(scene: &Scene, method: Method, same_ids: bool) -> Result<(), TestCaseEr
     let z = render(scene, &Options::default(), &mut stage(), &mut NoTrace);
     let (pids, pc) = rendered(scene, chiaro::render::Method::Painter(Default::default()), Some(&shading));
     let (wids, wc) = rendered(scene, chiaro::render::Method::Warnock, Some(&shading));
-    let (af, _) = auto::render(scene, &Options::default(), &mut stage(), &mut NoTrace);
-    for (name, ids, colour) in
-        [("painter", &pids, &pc), ("warnock", &wids, &wc), ("auto", &af.ids, &af.colour)]
-    {
+    let analysis = auto::analyse(scene, &Options::default(), &mut NoTrace);
+    let (aids, ac) = rendered(scene, chiaro::render::Method::Auto(&analysis), Some(&shading));
+    for (name, ids, colour) in [("painter", &pids, &pc), ("warnock", &wids, &wc), ("auto", &aids, &ac)] {
         if same_ids {
             prop_assert_eq!(ids, &z.ids, "{} ids", name);
         }

@@ -32,9 +32,20 @@ fn ids_by(scene: &Scene, name: &str, cull_back_faces: bool) -> Vec<u32> {
 /// The id buffer of `scene` by `method` through the pipeline, unculled, and the colours when
 /// `shading` is given (else none): what the shading properties compare with the z-buffer's.
 pub fn rendered(scene: &Scene, method: Method<'_>, shading: Option<&Shading>) -> (Vec<u32>, Vec<DVec3>) {
+    rendered_culled(scene, method, false, shading)
+}
+
+/// [`rendered`] with back faces culled as asked.
+pub fn rendered_culled(
+    scene: &Scene,
+    method: Method<'_>,
+    cull_back_faces: bool,
+    shading: Option<&Shading>,
+) -> (Vec<u32>, Vec<DVec3>) {
     let outputs = Outputs { ids: true, colour: shading.is_some(), ..Outputs::default() };
     let colouring = shading.map_or(Colouring::Own, Colouring::Shaded);
-    let answer = render::render(scene, &Request { colouring, outputs, ..Request::new(method) }, &mut NoTrace);
+    let request = Request { cull_back_faces, colouring, outputs, ..Request::new(method) };
+    let answer = render::render(scene, &request, &mut NoTrace);
     (answer.ids.expect("ids were asked for"), answer.colour.unwrap_or_default())
 }
 

@@ -15,7 +15,7 @@ use glam::DVec3;
 use proptest::prelude::*;
 
 use crate::config;
-use crate::render::rendered;
+use crate::render::{rendered, rendered_culled};
 
 const W: u32 = 24;
 const H: u32 = 20;
@@ -122,18 +122,14 @@ fn pictures(scene: &Scene, shading: Option<Method>) -> Vec<(String, Vec<u32>, Ve
     let mut out = Vec::new();
     for cull in [false, true] {
         let options = Options { cull_back_faces: cull };
-        let (z, a) = match &prepared {
-            Some(s) => (
-                zbuffer::render(scene, &options, &mut StageShader::new(scene, s), &mut NoTrace),
-                auto::render(scene, &options, &mut StageShader::new(scene, s), &mut NoTrace).0,
-            ),
-            None => (
-                zbuffer::render(scene, &options, &mut OwnColour, &mut NoTrace),
-                auto::render(scene, &options, &mut OwnColour, &mut NoTrace).0,
-            ),
+        let z = match &prepared {
+            Some(s) => zbuffer::render(scene, &options, &mut StageShader::new(scene, s), &mut NoTrace),
+            None => zbuffer::render(scene, &options, &mut OwnColour, &mut NoTrace),
         };
+        let analysis = auto::analyse(scene, &options, &mut NoTrace);
+        let (a, ac) = rendered_culled(scene, render::Method::Auto(&analysis), cull, prepared.as_ref());
         out.push((format!("zbuffer cull {cull}"), z.ids.clone(), z.colour.clone()));
-        out.push((format!("auto cull {cull}"), a.ids.clone(), a.colour.clone()));
+        out.push((format!("auto cull {cull}"), a, ac));
     }
     let (p, pc) = rendered(scene, render::Method::Painter(Default::default()), prepared.as_ref());
     let (w, wc) = rendered(scene, render::Method::Warnock, prepared.as_ref());

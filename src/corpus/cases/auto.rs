@@ -16,9 +16,10 @@
 use serde::{Deserialize, Serialize};
 
 use crate::corpus::{Expect, Family, RunError, Tolerance};
-use crate::hidden::auto::render;
-use crate::hidden::zbuffer::{Options, OwnColour};
+use crate::hidden::auto::analyse;
+use crate::hidden::zbuffer::{BACKGROUND, Options};
 use crate::light::Overflow;
+use crate::render::{Method, Path, Request, render};
 use crate::scene::{Scene, SceneSpec};
 use crate::trace::{AutoMethod, ShadingMethod, Tracer};
 
@@ -52,11 +53,19 @@ pub struct AutoCase {
 
 family!(AutoCase, AutoOutput, |case, t| {
     let scene = Scene::from_spec(&case.scene)?;
-    let (frame, analysis) =
-        render(&scene, &Options { cull_back_faces: case.cull_back_faces }, &mut OwnColour, t);
-    let w = frame.width as usize;
-    let names = frame.id_names(&scene);
-    let ids = names.chunks(w.max(1)).map(|r| r.iter().map(|n| n.map(str::to_owned)).collect()).collect();
+    let cull_back_faces = case.cull_back_faces;
+    // The analysis' steps, then the render's. The reference path untraced too: both replays run
+    // the one algorithm the trace shows.
+    let analysis = analyse(&scene, &Options { cull_back_faces }, t);
+    let request = Request {
+        cull_back_faces,
+        path: Path::Reference,
+        ..Request::new(Method::Auto(&analysis)).ids_only()
+    };
+    let answer = render(&scene, &request, t);
+    let name = |id: &u32| (*id != BACKGROUND).then(|| scene.polygons[*id as usize].id.clone());
+    let rows = answer.ids.unwrap_or_default();
+    let ids = rows.chunks(answer.width.max(1) as usize).map(|r| r.iter().map(name).collect()).collect();
     Ok(AutoOutput { method: analysis.method, ids })
 });
 
