@@ -16,8 +16,8 @@
 //! whole outline. Only the centre's parity reads every edge, once per area in which the
 //! polygon has no crossing edge, which ends the polygon's part in that area. So a polygon of n
 //! vertices costs O(n) per area that it reaches without crossing, instead of the O(n²) of
-//! projecting every vertex on every edge normal (the separating-axis test, rejected: a
-//! 4 000-vertex circle took 31 s at 256 × 256).
+//! projecting every vertex on every edge normal (the separating-axis test, rejected: too slow
+//! on a circle of many vertices; BENCHMARKS.md, The algorithms' limits).
 
 use super::Relation;
 

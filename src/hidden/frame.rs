@@ -82,7 +82,7 @@ pub fn rgba8(c: DVec3) -> Rgba8 {
 /// more above that. For v in [0, 1] x is 255 · clamp(v, 0, 1) itself; outside, the saturation
 /// is the clamp. `raster::outline::round_half_away`'s answer without the clamp's NaN handling
 /// and the negative case (the fast path's preparation converts a palette entry for every
-/// polygon: its instructions for the 100 000 small triangles 53.0 M → 50.6 M).
+/// polygon; BENCHMARKS.md, Z-buffer, has what it saved).
 #[inline]
 fn channel8(v: f64) -> u8 {
     let x = v * 255.0;

@@ -35,8 +35,8 @@
 //! pixels times the depth), not once per pixel; each area classifies only the polygons its
 //! parent kept, each by the edges that crossed the parent, and a contained or intersecting
 //! polygon alone is filled row by row from its edge crossings. So an n-vertex polygon costs
-//! about n per area it reaches, not n² (a circle of 4 000 vertices and a triangle at 256 × 256:
-//! 31 s before, see BENCHMARKS.md). (Rejected: classifying by bounding boxes only, which calls
+//! about n per area it reaches, not n² (BENCHMARKS.md, The algorithms' limits, times a circle
+//! of many vertices before and after). (Rejected: classifying by bounding boxes only, which calls
 //! a triangle "intersecting" every area its hypotenuse passes by and subdivides them all to
 //! pixels.)
 
@@ -49,7 +49,8 @@ use crate::raster::{DepthPlane, Outline, Window, each_pixel_in};
 use crate::scene::Scene;
 use crate::trace::{Decision, Step, Tracer, WarnockStep};
 
-/// What the subdivision did, counted (the `--stats` of `chiaro render`).
+/// What the subdivision did, counted (Warnock's report of a render,
+/// [`Report::Warnock`](crate::render::Report::Warnock)).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct WarnockStats {
     /// Areas visited at each recursion depth (index 0: the viewport).

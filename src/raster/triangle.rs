@@ -48,8 +48,8 @@ impl ExactEdge {
 }
 
 /// Three points sorted by y (ties in any order) by three compare-exchanges without a branch:
-/// the library sort branched on the random order of every triangle's vertices (the small
-/// triangles' preparation 5.3 → 4.9 ms).
+/// the library sort branched on the random order of every triangle's vertices (BENCHMARKS.md,
+/// Z-buffer, has the small triangles' preparation before and after).
 #[inline]
 pub(crate) fn sorted_by_y([a, b, c]: [[i32; 2]; 3]) -> [[i32; 2]; 3] {
     let order = |p: [i32; 2], q: [i32; 2]| {

@@ -29,7 +29,7 @@
 //! Phong's at every pixel, on any scene, which the property test checks. Samples would miss
 //! a highlight that falls between them, precisely Gouraud's known failure. The price: the
 //! analysis costs about one Phong pass over the polygons (plus one Gouraud pass), paid once
-//! per scene and reported apart from the render (`--stats` `shading_analysis_seconds`); a
+//! per scene and timed apart from the render (its own time in a render's statistics); a
 //! polygon stops at its first pixel beyond E, and flat and unlit polygons are not rendered.
 //!
 //! Rejected: a bound on |Phong − Gouraud| from the spread of the normals (cheap, but the

@@ -418,9 +418,9 @@ pub enum PngPixels<'a> {
 /// pictures), writing into `w` as it goes. Direct colour is compressed fast (fdeflate) after the
 /// Paeth filter: on a 1920×1080 render the quickest of the settings measured, many times faster
 /// than zlib's default for a larger file (BENCHMARKS.md, PNG encoding). Indexed pictures, the
-/// small pieces a page carries, take zlib at level 3, for the page's size (the painter's cycle:
-/// 3 % larger than at the default 6, its deflating a third faster; fdeflate made it twice as
-/// large), unfiltered: a filter predicts a sample's value, which means nothing for an index.
+/// small pieces a page carries, take zlib at level 3, for the page's size (barely larger than
+/// at the default 6 and quicker; fdeflate's were twice as large: BENCHMARKS.md, PNG encoding),
+/// unfiltered: a filter predicts a sample's value, which means nothing for an index.
 pub fn write_png(w: &mut dyn Write, width: u32, height: u32, pixels: PngPixels, data: &[u8]) -> Result<()> {
     write_png_for(w, width, height, pixels, data, false)
 }

@@ -110,8 +110,8 @@ pub fn plane_tolerance(v: DVec3, plane: &Plane) -> f64 {
 }
 
 /// The most splits of any scene. Memory is not what binds (two pieces of about 0.5 kB a
-/// split: 10 MB), time is: each split adds pieces that every later P's sweep may meet, so
-/// reaching 14 000 splits took 25 s (release build, BENCHMARKS.md).
+/// split: 10 MB), time is: each split adds pieces that every later P's sweep may meet
+/// (BENCHMARKS.md, The algorithms' limits, times a scene that reaches the bound).
 pub const MAX_SPLITS: usize = 10_000;
 
 /// The most splits for `n` polygons: n²/2 + 8 n + 16, at most [`MAX_SPLITS`]. Triangles that
@@ -144,7 +144,8 @@ pub struct PaintedPiece {
     pub cuts: Vec<Cut>,
 }
 
-/// What the depth sort did, counted (always, tracing or not: the `--stats` of `chiaro render`).
+/// What the depth sort did, counted (always, tracing or not: the painter's report of a render,
+/// [`Report::Painter`](crate::render::Report::Painter)).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct PainterStats {
     /// Tests run, by letter (a)–(f).
@@ -160,7 +161,7 @@ pub struct PainterStats {
     /// Pieces of splits dropped as slivers (below the sliver area, owning no pixel centre).
     pub slivers_dropped: usize,
     /// Pairs no test, swap or split could order (no plane of either cuts the other): one was
-    /// painted as it was, so the picture may be wrong there; `chiaro render` refuses it.
+    /// painted as it was, so the picture may be wrong there (a caller should refuse the picture).
     pub unresolved: usize,
     /// Whether the bound on splits was reached (the rest painted as unresolved).
     pub split_bound_reached: bool,

@@ -39,7 +39,8 @@ pub fn painter_with<T: Tracer>(
 
 /// Paints `order` (farthest first) over the background, unshaded: at each pixel the index in
 /// `order` of the piece painted last there, and that piece's depth at the pixel centre. A
-/// prefix of the order gives the picture part-way through (the lecture figure's `--step`).
+/// prefix of the order gives the picture part-way through (a lecture figure drawn at a step
+/// of the trace).
 pub fn paint(scene: &Scene, order: &[PaintedPiece]) -> (Vec<Option<usize>>, Vec<f64>) {
     let frame = paint_pieces(scene, order, None::<&mut OwnColour>, &mut NoTrace);
     let pieces = frame.ids.iter().map(|&k| (k != BACKGROUND).then_some(k as usize)).collect();

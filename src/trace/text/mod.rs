@@ -87,8 +87,8 @@ pub fn sentences(steps: &[Step]) -> Vec<Sentence> {
     steps.iter().map(|s| narrator.say(s)).collect()
 }
 
-/// Writes a trace as sentences: one line per step, numbered from 0 (the numbers `--step N`
-/// takes), indented by nesting.
+/// Writes a trace as sentences: one line per step, numbered from 0 (a step's index in the
+/// trace, as a figure drawn part-way through counts them), indented by nesting.
 ///
 /// # Errors
 ///

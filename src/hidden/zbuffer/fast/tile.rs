@@ -47,7 +47,8 @@ impl<'a> Tile<'a> {
     }
 
     /// Before each polygon: adds the lanes' u32 counts to the totals when the next polygon
-    /// might overflow them (once a polygon cost 5 % more instructions).
+    /// might overflow them (adding them up after every polygon cost more instructions:
+    /// BENCHMARKS.md, Z-buffer).
     #[inline(always)]
     pub(super) fn next_polygon(&mut self) {
         if self.room == 0 {
