@@ -132,7 +132,7 @@ pub fn covers(vertices: &[DVec3], x: i64, y: i64) -> bool {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use glam::DVec3;
 
     use super::*;
@@ -190,19 +190,16 @@ mod tests {
         assert_eq!(picture(&upper, 4, 4), ["####", ".###", "..##", "...#"]);
     }
 
+    /// A U shape: a 6 × 4 block with a notch 2 wide and 2 deep cut from the top middle.
+    pub(in crate::raster) fn notched_block() -> Vec<DVec3> {
+        [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [4.0, 2.0], [4.0, 0.0], [6.0, 0.0], [6.0, 4.0], [0.0, 4.0]]
+            .map(|[x, y]| v(x, y))
+            .to_vec()
+    }
+
     #[test]
     fn a_concave_polygon_has_two_spans_on_the_rows_of_its_notch() {
-        // A U shape: a 6 × 4 block with a notch 2 wide and 2 deep cut from the top middle.
-        let u = [
-            v(0.0, 0.0),
-            v(2.0, 0.0),
-            v(2.0, 2.0),
-            v(4.0, 2.0),
-            v(4.0, 0.0),
-            v(6.0, 0.0),
-            v(6.0, 4.0),
-            v(0.0, 4.0),
-        ];
+        let u = notched_block();
         assert_eq!(picture(&u, 6, 4), ["##..##", "##..##", "######", "######"]);
         let s = spans(&u, 6, 4);
         assert_eq!(s.len(), 6);

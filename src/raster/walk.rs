@@ -196,24 +196,13 @@ pub fn walk<S: Shader, T: Tracer>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::raster::span::tests::notched_block;
 
     #[test]
     fn a_window_walks_exactly_the_viewports_pixels_inside_it() {
         // A triangle and a U shape (two spans on a row), in windows at the edges and inside.
         let v = |x: f64, y: f64| DVec3::new(x, y, 0.0);
-        let shapes = [
-            vec![v(0.3, 0.2), v(9.7, 2.1), v(3.1, 7.9)],
-            vec![
-                v(0.0, 0.0),
-                v(2.0, 0.0),
-                v(2.0, 2.0),
-                v(4.0, 2.0),
-                v(4.0, 0.0),
-                v(6.0, 0.0),
-                v(6.0, 4.0),
-                v(0.0, 4.0),
-            ],
-        ];
+        let shapes = [vec![v(0.3, 0.2), v(9.7, 2.1), v(3.1, 7.9)], notched_block()];
         let windows = [(0..10, 0..8), (2..5, 1..4), (3..4, 0..1), (7..10, 5..8), (4..4, 0..8)];
         for shape in &shapes {
             let mut all = Vec::new();

@@ -31,16 +31,10 @@ fn check(scene: &Scene, cull: bool) -> Result<AutoMethod, TestCaseError> {
         let request =
             Request { cull_back_faces: cull, outputs, path, ..Request::new(Method::Auto(&analysis)) };
         let answer = chiaro::render::render(scene, &request, &mut NoTrace);
+        let got = (answer.ids.as_ref(), answer.colour.as_ref());
         prop_assert_eq!(
-            answer.ids.as_ref(),
-            Some(&reference.ids),
-            "auto ({:?}, {:?})",
-            analysis.method,
-            path
-        );
-        prop_assert_eq!(
-            answer.colour.as_ref(),
-            Some(&reference.colour),
+            got,
+            (Some(&reference.ids), Some(&reference.colour)),
             "auto ({:?}, {:?})",
             analysis.method,
             path
