@@ -35,8 +35,8 @@
 //! pixels times the depth), not once per pixel; each area classifies only the polygons its
 //! parent kept, each by the edges that crossed the parent, and a contained or intersecting
 //! polygon alone is filled row by row from its edge crossings. So an n-vertex polygon costs
-//! about n per area it reaches, not n² (a circle of 4 000 vertices and a triangle at 256 × 256:
-//! 31 s before, see BENCHMARKS.md). (Rejected: classifying by bounding boxes only, which calls
+//! about n per area it reaches, not n² (BENCHMARKS.md, The algorithms' limits, times a circle
+//! of many vertices before and after). (Rejected: classifying by bounding boxes only, which calls
 //! a triangle "intersecting" every area its hypotenuse passes by and subdivides them all to
 //! pixels.)
 
@@ -45,12 +45,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::geom::{AreaPolygon, PixelArea, Rect, Relation};
 use crate::hidden::frame::Frame;
-use crate::raster::{DepthPlane, Outline, for_each_span_in};
+use crate::raster::{DepthPlane, Outline, Window, each_pixel_in};
 use crate::scene::Scene;
-use crate::trace::NoTrace;
 use crate::trace::{Decision, Step, Tracer, WarnockStep};
 
-/// What the subdivision did, counted (the `--stats` of `chiaro render`).
+/// What the subdivision did, counted (Warnock's report of a render,
+/// [`Report::Warnock`](crate::render::Report::Warnock)).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct WarnockStats {
     /// Areas visited at each recursion depth (index 0: the viewport).
@@ -168,10 +168,8 @@ pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Frame
                 frame.depth[at] = dp.at_pixel(k, j);
             };
             if only_covered {
-                // The polygon's spans on the area's rows, clipped to its columns.
-                for_each_span_in(&p.outline, x + w, y..y + h, &mut NoTrace, |span| {
-                    (span.x_first.max(x)..=span.x_last).for_each(|k| set(k, span.y));
-                });
+                // The polygon's pixels within the area.
+                each_pixel_in(&p.outline, Window { columns: x..x + w, rows: y..y + h }, set);
             } else {
                 (y..y + h).for_each(|j| (x..x + w).for_each(|k| set(k, j)));
             }

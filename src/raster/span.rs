@@ -1,6 +1,8 @@
 //! The spans of a polygon: for each covered row, the runs of covered pixels and where the row's
 //! centre line meets the polygon's edges at their ends.
 
+use std::ops::{ControlFlow, Range};
+
 use glam::DVec3;
 
 use super::outline::{Crossing, Outline};
@@ -68,10 +70,28 @@ pub fn for_each_span<T: Tracer>(outline: &Outline, width: u32, height: u32, t: &
 pub fn for_each_span_in<T: Tracer>(
     outline: &Outline,
     width: u32,
-    rows: std::ops::Range<u32>,
+    rows: Range<u32>,
     t: &mut T,
     mut f: impl FnMut(&Span),
 ) {
+    let all = spans_within(outline, 0..width, rows, t, |s| {
+        f(s);
+        ControlFlow::<()>::Continue(())
+    });
+    debug_assert!(all.is_continue());
+}
+
+/// The spans of `outline` on the pixels `columns` × `rows`, each clipped to the columns as a
+/// span is to the viewport (its crossings kept), offered to `f` row by row from the top, left
+/// to right within a row, until `f` stops (`Break`, then the answer). Traced: one
+/// `Raster(Span)` step per span, as offered.
+pub(super) fn spans_within<T: Tracer, B>(
+    outline: &Outline,
+    columns: Range<u32>,
+    rows: Range<u32>,
+    t: &mut T,
+    mut f: impl FnMut(&Span) -> ControlFlow<B>,
+) -> ControlFlow<B> {
     let mut crossings = Vec::with_capacity(outline.len());
     let mine = outline.rows(rows.end);
     for y in mine.start.max(rows.start)..mine.end {
@@ -79,8 +99,8 @@ pub fn for_each_span_in<T: Tracer>(
         // Parity: crossings 0–1, 2–3, ... bound the runs; each covers ceil(x_l − ½)..ceil(x_r − ½).
         for pair in crossings.chunks_exact(2) {
             let (l, r) = (&pair[0], &pair[1]);
-            let first = l.p.max(0);
-            let end = r.p.min(i64::from(width));
+            let first = l.p.max(i64::from(columns.start));
+            let end = r.p.min(i64::from(columns.end));
             if first >= end {
                 continue;
             }
@@ -92,9 +112,10 @@ pub fn for_each_span_in<T: Tracer>(
                 right: span_end(r),
             };
             t.emit(|| span.step());
-            f(&span);
+            f(&span)?;
         }
     }
+    ControlFlow::Continue(())
 }
 
 /// The spans of a polygon's screen projection, untraced.
@@ -111,7 +132,7 @@ pub fn covers(vertices: &[DVec3], x: i64, y: i64) -> bool {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use glam::DVec3;
 
     use super::*;
@@ -169,19 +190,16 @@ mod tests {
         assert_eq!(picture(&upper, 4, 4), ["####", ".###", "..##", "...#"]);
     }
 
+    /// A U shape: a 6 × 4 block with a notch 2 wide and 2 deep cut from the top middle.
+    pub(in crate::raster) fn notched_block() -> Vec<DVec3> {
+        [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [4.0, 2.0], [4.0, 0.0], [6.0, 0.0], [6.0, 4.0], [0.0, 4.0]]
+            .map(|[x, y]| v(x, y))
+            .to_vec()
+    }
+
     #[test]
     fn a_concave_polygon_has_two_spans_on_the_rows_of_its_notch() {
-        // A U shape: a 6 × 4 block with a notch 2 wide and 2 deep cut from the top middle.
-        let u = [
-            v(0.0, 0.0),
-            v(2.0, 0.0),
-            v(2.0, 2.0),
-            v(4.0, 2.0),
-            v(4.0, 0.0),
-            v(6.0, 0.0),
-            v(6.0, 4.0),
-            v(0.0, 4.0),
-        ];
+        let u = notched_block();
         assert_eq!(picture(&u, 6, 4), ["##..##", "##..##", "######", "######"]);
         let s = spans(&u, 6, 4);
         assert_eq!(s.len(), 6);
