@@ -9,7 +9,8 @@
 //!    method; traced as each method traces it), and polygons seen edge-on (no depth plane) set
 //!    aside; each drawn polygon keeps its depth plane and, once asked, its outline. Made once
 //!    per render and borrowed by the method and by the answer: no method recomputes them. (The
-//!    z-buffer's fast path prepares each polygon the same way straight into its tiles.)
+//!    fast path, the z-buffer's and auto's painting, prepares each polygon the same way straight
+//!    into its tiles.)
 //! 2. **The method**: untraced and unshaded, the z-buffer takes its fast path
 //!    ([`zbuffer::fast`]) on `threads` bands, and auto's painting choices the same rasteriser
 //!    without a depth buffer; traced or shaded, the reference paths. Both paths give the same
@@ -228,6 +229,7 @@ pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Ans
         Method::Auto(a) if a.method == AutoMethod::ZBuffer && fast => {
             return fast_zbuffer(scene, request, Some(a.method));
         }
+        Method::Auto(a) if fast => return fast_paint(scene, a, request),
         _ => {}
     }
     // Step 1, the drawn polygons, prepared once for the method and the answer. The painter's
@@ -254,14 +256,7 @@ pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Ans
                     depth_tests: s.depth_tests,
                 })
             } else {
-                let frame = if fast {
-                    let mut frame = Frame::new(0, 0, scene.background, 0.0);
-                    fast::TiledScene::ordered(scene, &drawn, &a.order)
-                        .paint_into(chosen == AutoMethod::BackFaces, &mut frame);
-                    frame
-                } else {
-                    auto::paint_of(scene, &drawn, a, &mut Stage::of(scene, request.colouring), t)
-                };
+                let frame = auto::paint_of(scene, &drawn, a, &mut Stage::of(scene, request.colouring), t);
                 answer(scene, Some(&drawn), frame, outputs, |()| Report::Auto { chosen, depth_tests: 0 })
             }
         }
@@ -394,6 +389,18 @@ fn fast_zbuffer(scene: &Scene, request: &Request<'_>, auto: Option<AutoMethod>) 
             report: report(stats),
         }
     }
+}
+
+/// Auto's painting without a depth buffer by the fast path's rasteriser, each polygon of the
+/// order prepared straight into its tiles; the drawn polygons made only when a depth is wanted
+/// (from their planes: the painting keeps none).
+fn fast_paint(scene: &Scene, analysis: &Analysis, request: &Request<'_>) -> Answer {
+    let chosen = analysis.method;
+    let mut frame = Frame::new(0, 0, scene.background, 0.0);
+    fast::TiledScene::ordered(scene, &analysis.order, analysis.counts)
+        .paint_into(chosen == AutoMethod::BackFaces, &mut frame);
+    let drawn = request.outputs.depth.then(|| Drawn::new(scene, request.cull_back_faces, &mut NoTrace));
+    answer(scene, drawn.as_ref(), frame, request.outputs, |()| Report::Auto { chosen, depth_tests: 0 })
 }
 
 impl Counts {

@@ -52,7 +52,7 @@ mod tile;
 use glam::DVec3;
 
 use super::{BACKGROUND, Frame, Options, Rgba8, Stats, ZFrame, initial_depth, rgba8};
-use crate::hidden::drawn::{Drawn, DrawnPolygon, Fate};
+use crate::hidden::drawn::{DrawnPolygon, Fate};
 use crate::hidden::frame::PolygonCounts;
 use crate::raster::triangle::{TriangleSpans, first_row, sorted_by_y};
 use crate::raster::{DepthPlane, Outline, for_each_span_in, snap};
@@ -166,14 +166,17 @@ impl TiledScene {
         prepared
     }
 
-    /// Prepares the polygons `order` (scene indices of polygons `drawn`; any other is left out)
-    /// in that order, for [`paint_into`](Self::paint_into) (`hidden::auto`'s painting order).
-    pub(crate) fn ordered(scene: &Scene, drawn: &Drawn<'_>, order: &[usize]) -> TiledScene {
-        let mut prepared = TiledScene::empty(scene, drawn.counts());
+    /// Prepares the polygons `order` (scene indices, culled already; an edge-on one is left
+    /// out) in that order, each as the pipeline's first step prepares it, for
+    /// [`paint_into`](Self::paint_into); `counts` are the counts reported (`hidden::auto`'s).
+    pub(crate) fn ordered(scene: &Scene, order: &[usize], counts: PolygonCounts) -> TiledScene {
+        let mut prepared = TiledScene::empty(scene, counts);
         prepared.colours.extend(scene.polygons.iter().map(|p| p.colours[0]));
         prepared.finish_palettes();
-        for polygon in order.iter().filter_map(|&i| drawn.get(i)) {
-            prepared.add(polygon);
+        for &i in order {
+            if let Fate::Drawn(polygon) = DrawnPolygon::prepare(scene, i, false, &mut NoTrace) {
+                prepared.add(&polygon);
+            }
         }
         prepared
     }
