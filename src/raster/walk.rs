@@ -172,7 +172,7 @@ pub fn walk<S: Shader, T: Tracer>(
     }
     let (w, h) = (scene.viewport.width, scene.viewport.height);
     // Inlined into the walk's pixel loop: called a pixel, it cost the painter's paint pass and the
-    // shaded z-buffer a fifth of their instructions (BENCHMARKS.md, "The drawn polygons").
+    // shaded z-buffer up to a fifth of their instructions (BENCHMARKS.md, "The drawn polygons").
     let walked = visit_pixels(
         outline,
         w,
