@@ -68,7 +68,7 @@ pub fn test_projected<T: Tracer>(polygon: usize, plane: &Plane, vz: f64, t: &mut
 /// the eye form (world space), with an orthographic one the direction form (world space,
 /// V = −forward); without a camera the projected form when the scene's `viewer` is along z,
 /// else the direction form with the viewer.
-pub fn facing<T: Tracer>(scene: &Scene, polygon: usize, t: &mut T) -> Facing {
+pub(crate) fn facing<T: Tracer>(scene: &Scene, polygon: usize, t: &mut T) -> Facing {
     let p = &scene.polygons[polygon];
     match &scene.camera {
         Some(cam) => match cam.projection {

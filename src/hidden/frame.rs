@@ -93,7 +93,7 @@ fn channel8(v: f64) -> u8 {
 impl<C: Copy, R> Frame<C, R> {
     /// The bytes a frame holds per pixel with all three buffers: a colour, an id and a depth
     /// (what [`Frame::new`] allocates).
-    pub const BYTES_PER_PIXEL: u64 =
+    pub(crate) const BYTES_PER_PIXEL: u64 =
         (std::mem::size_of::<C>() + std::mem::size_of::<u32>() + std::mem::size_of::<f64>()) as u64;
 
     /// The visible polygon at pixel (x, y), if any.
@@ -113,7 +113,7 @@ impl<C: Copy, R> Frame<C, R> {
     }
 
     /// The same buffers and counts with the report `f` makes of this one.
-    pub fn map_report<Q>(self, f: impl FnOnce(R) -> Q) -> Frame<C, Q> {
+    pub(crate) fn map_report<Q>(self, f: impl FnOnce(R) -> Q) -> Frame<C, Q> {
         let Frame { width, height, ids, depth, colour, counts, report } = self;
         Frame { width, height, ids, depth, colour, counts, report: f(report) }
     }
@@ -127,7 +127,7 @@ impl<C: Copy, R: Default> Frame<C, R> {
 
     /// The frame before any polygon: no ids, and the depth and colour buffers only where a
     /// value to fill them with is given (a method that keeps none allocates none).
-    pub fn blank(width: u32, height: u32, depth: Option<f64>, colour: Option<C>) -> Frame<C, R> {
+    pub(crate) fn blank(width: u32, height: u32, depth: Option<f64>, colour: Option<C>) -> Frame<C, R> {
         let n = width as usize * height as usize;
         Frame {
             width,

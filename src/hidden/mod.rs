@@ -9,7 +9,7 @@
 
 pub mod auto;
 pub mod backface;
-pub mod deferred;
+pub(crate) mod deferred;
 pub mod frame;
 pub mod painter;
 pub mod warnock;

@@ -99,7 +99,7 @@ pub fn warnock<T: Tracer>(scene: &Scene, t: &mut T) -> Frame<DVec3, WarnockStats
 /// Warnock's algorithm on the polygons `drawn` only (scene indices, in scene order): the
 /// others, back faces removed before hidden-surface removal, are never classified. The frame's
 /// counts are left to the caller, who chose `drawn`.
-pub fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Frame<DVec3, WarnockStats> {
+pub(crate) fn warnock_of<T: Tracer>(scene: &Scene, drawn: &[usize], t: &mut T) -> Frame<DVec3, WarnockStats> {
     let convention = scene.depth;
     let key = move |z: f64| convention.far_key(z);
     let background = convention.farthest();

@@ -71,7 +71,7 @@ pub fn initial_depth(convention: DepthConvention) -> f64 {
 
 /// The strict depth test: the verdict on a new depth `z` against the `stored` one.
 #[inline]
-pub fn depth_test(convention: DepthConvention, z: f64, stored: f64) -> DepthVerdict {
+pub(crate) fn depth_test(convention: DepthConvention, z: f64, stored: f64) -> DepthVerdict {
     if convention.nearer(z, stored) {
         DepthVerdict::Replaced
     } else if z == stored {

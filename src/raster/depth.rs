@@ -51,7 +51,7 @@ impl DepthPlane {
 
     /// z0 + dz_dy·y, the part of z that is constant along a row.
     #[inline]
-    pub fn row(&self, y: f64) -> f64 {
+    pub(crate) fn row(&self, y: f64) -> f64 {
         self.z0 + self.dz_dy * y
     }
 

@@ -65,7 +65,7 @@ impl Outline {
     }
 
     /// The outline of the points (x, y).
-    pub fn from_xy(points: impl IntoIterator<Item = DVec2>) -> Outline {
+    pub(crate) fn from_xy(points: impl IntoIterator<Item = DVec2>) -> Outline {
         let points: Vec<DVec2> = points.into_iter().collect();
         let fixed: Vec<[i64; 2]> = points.iter().map(|p| [snap(p.x), snap(p.y)]).collect();
         let y_min = fixed.iter().map(|v| v[1]).min().unwrap_or(0);
@@ -89,7 +89,7 @@ impl Outline {
     }
 
     /// The rows whose centre lines may cross the outline, clipped to `0..height`.
-    pub fn rows(&self, height: u32) -> std::ops::Range<u32> {
+    pub(crate) fn rows(&self, height: u32) -> std::ops::Range<u32> {
         // Row j's centre line is at 256·j + 128; it is inside when y_min <= it < y_max.
         let first = ceil_div(i128::from(self.y_min - HALF), i128::from(ONE));
         let end = ceil_div(i128::from(self.y_max - HALF), i128::from(ONE));

@@ -65,7 +65,7 @@ pub fn for_each_span<T: Tracer>(outline: &Outline, width: u32, height: u32, t: &
 }
 
 /// [`for_each_span`] over the rows `rows` only (a band or tile of the viewport).
-pub fn for_each_span_in<T: Tracer>(
+pub(crate) fn for_each_span_in<T: Tracer>(
     outline: &Outline,
     width: u32,
     rows: std::ops::Range<u32>,

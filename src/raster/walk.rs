@@ -98,7 +98,7 @@ pub fn visit_pixels<T: Tracer>(
 
 /// Each pixel (column, row) of a polygon with `vertices` on a `width` × `height` grid, by the
 /// walk, untraced: coverage alone, for a measurement that needs no shade or depth rule.
-pub fn each_pixel(vertices: &[DVec3], width: u32, height: u32, mut pixel: impl FnMut(u32, u32)) {
+pub(crate) fn each_pixel(vertices: &[DVec3], width: u32, height: u32, mut pixel: impl FnMut(u32, u32)) {
     let _ = visit_pixels(&Outline::new(vertices), width, height, false, &mut NoTrace, |visit, _| {
         if let Visit::Pixel(span, x) = visit {
             pixel(x, span.y);

@@ -50,7 +50,7 @@ use crate::trace::{Facing, NoTrace, SceneStep, ShadingCheck, ShadingReason, Step
 pub const DEFAULT_TOLERANCE: f64 = 1.0 / 255.0;
 
 /// A vertex normal within this distance of the plane's normal counts as planar.
-pub const PLANAR_NORMAL: f64 = 1e-12;
+pub(crate) const PLANAR_NORMAL: f64 = 1e-12;
 
 /// Why the automatic shading choice could not prepare a scene.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -93,7 +93,7 @@ impl Shading {
     }
 
     /// The method of polygon `i`.
-    pub fn method_of(&self, i: usize) -> Method {
+    pub(crate) fn method_of(&self, i: usize) -> Method {
         self.per_polygon.as_ref().and_then(|m| m.get(i).copied()).unwrap_or(self.method)
     }
 

@@ -128,7 +128,7 @@ impl<'a> PolygonShader<'a> {
 
     /// Phong shading *without* the renormalisation of step 3: the known failure the accuracy
     /// study measures. Not for rendering.
-    pub fn phong_unrenormalised(polygon: &ShadePolygon<'a>, lights: &'a Lights) -> Self {
+    pub(crate) fn phong_unrenormalised(polygon: &ShadePolygon<'a>, lights: &'a Lights) -> Self {
         let kind = Kind::Phong { walk: phong(polygon), renormalise: false, lit: !lights.is_empty() };
         PolygonShader { lights, material: polygon.material, kind }
     }

@@ -83,7 +83,8 @@ use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
 pub use cut::Cut;
-pub use paint::{PainterReport, paint, painter, painter_of, painter_with};
+pub(crate) use paint::painter_of;
+pub use paint::{PainterReport, paint, painter, painter_with};
 
 use crate::geom::{Plane, side_tolerance};
 use crate::raster::DepthPlane;
@@ -243,7 +244,7 @@ pub fn depth_sort_with<T: Tracer>(
 
 /// [`depth_sort_with`] of the polygons `drawn` only (scene indices, in scene order): the
 /// others, back faces removed before hidden-surface removal, are neither sorted nor painted.
-pub fn depth_sort_of<T: Tracer>(
+pub(crate) fn depth_sort_of<T: Tracer>(
     scene: &Scene,
     options: &PainterOptions,
     drawn: &[usize],

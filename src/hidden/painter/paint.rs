@@ -52,7 +52,7 @@ pub fn paint(scene: &Scene, order: &[PaintedPiece]) -> (Vec<Option<usize>>, Vec<
 /// where the two show the same polygon they show the same colour; a pixel painted over is
 /// shaded again (the painter's overdraw), and the colours are the background where nothing is
 /// painted. The frame's counts are left to the caller, who chose `drawn`.
-pub fn painter_of<S: Shader, T: Tracer>(
+pub(crate) fn painter_of<S: Shader, T: Tracer>(
     scene: &Scene,
     options: &PainterOptions,
     drawn: &[usize],

@@ -10,7 +10,7 @@ use crate::colour::{Hls, Hsv, HueOrigin, Rgb};
 use crate::trace::NoTrace;
 
 /// The offsets (degrees, or RGB units) the colour tables probe at.
-pub const EPSILONS: [f64; 5] = [1e-12, 1e-9, 1e-6, 1e-3, 1e-1];
+pub(crate) const EPSILONS: [f64; 5] = [1e-12, 1e-9, 1e-6, 1e-3, 1e-1];
 
 fn hue_distance(a: f64, b: f64) -> f64 {
     let d = (a - b).rem_euclid(360.0);

@@ -273,7 +273,7 @@ pub fn painter_run(scene: &Scene) -> PainterRun {
 }
 
 /// The tilts of the cyclic sticks in the painter's table (depth change per pixel).
-pub const STICK_TILTS: [f64; 6] = [0.1, 1e-3, 1e-6, 1e-7, 1e-8, 1e-9];
+pub(crate) const STICK_TILTS: [f64; 6] = [0.1, 1e-3, 1e-6, 1e-7, 1e-8, 1e-9];
 
 /// The scenes of the painter's table, named (each valid: the tilts and slopes are finite).
 pub fn painter_scenes() -> Vec<(String, Result<Scene, SceneError>)> {

@@ -14,9 +14,9 @@ pub use colour::{
     near_grey, near_grey_errors,
 };
 pub use hidden::{
-    HiddenMethod, JITTERS, Jitter, JitterChange, PainterRun, SMALL_POLYGONS, STICK_TILTS, WarnockRun,
-    cyclic_sticks, jitter_change, jitter_scene, painter_cycles, painter_run, painter_scenes, piercing_pair,
-    small_polygons, vertex_jitter, warnock_run, warnock_small_polygons,
+    HiddenMethod, JITTERS, Jitter, JitterChange, PainterRun, SMALL_POLYGONS, WarnockRun, cyclic_sticks,
+    jitter_change, jitter_scene, painter_cycles, painter_run, painter_scenes, piercing_pair, small_polygons,
+    vertex_jitter, warnock_run, warnock_small_polygons,
 };
 pub use light::{grazing_light, grazing_terms, highlight_half_width, large_exponent};
 

@@ -166,7 +166,7 @@ impl TiledScene {
 
     /// Prepares the polygons `order` (scene indices, none edge-on) in that order, for
     /// [`paint_into`](Self::paint_into); `counts` are the counts reported (`hidden::auto`'s).
-    pub fn ordered(scene: &Scene, order: &[usize], counts: PolygonCounts) -> TiledScene {
+    pub(crate) fn ordered(scene: &Scene, order: &[usize], counts: PolygonCounts) -> TiledScene {
         let mut prepared = TiledScene::empty(scene, counts);
         prepared.colours.extend(scene.polygons.iter().map(|p| p.colours[0]));
         prepared.finish_palettes();
