@@ -28,7 +28,7 @@ pub struct PolygonCounts {
 /// The polygons a method draws: not removed as back faces (each test traced into `t` when
 /// `cull_back_faces`), not edge-on (no depth plane); in scene order, with the counts of the
 /// rest.
-pub fn drawn<T: Tracer>(scene: &Scene, cull_back_faces: bool, t: &mut T) -> (Vec<usize>, PolygonCounts) {
+pub(crate) fn drawn<T: Tracer>(scene: &Scene, cull_back_faces: bool, t: &mut T) -> (Vec<usize>, PolygonCounts) {
     let mut counts = PolygonCounts { polygons: scene.polygons.len() as u64, ..PolygonCounts::default() };
     let mut drawn = Vec::with_capacity(scene.polygons.len());
     for (i, p) in scene.polygons.iter().enumerate() {
