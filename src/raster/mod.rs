@@ -52,5 +52,5 @@ pub use depth::DepthPlane;
 pub use outline::{Outline, SUBPIXEL_BITS, snap};
 pub(crate) use span::for_each_span_in;
 pub use span::{Span, covers, for_each_span, spans};
-pub use walk::{Fragment, OwnColour, Shader, Shading, Visit, Window, visit_pixels, visit_pixels_in, walk};
-pub(crate) use walk::{each_pixel, each_pixel_in};
+pub use walk::{Fragment, OwnColour, Shader, Shading, Visit, visit_pixels, walk};
+pub(crate) use walk::{Window, each_pixel, each_pixel_in, visit_pixels_in};

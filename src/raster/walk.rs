@@ -75,7 +75,7 @@ pub enum Visit<'a> {
 /// The pixels a walk covers: `columns` × `rows`, the viewport or an area or band of it. A span
 /// is clipped to the window's columns as it is to the viewport's (its crossings kept).
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Window {
+pub(crate) struct Window {
     /// The columns, left to right.
     pub columns: Range<u32>,
     /// The rows, top to bottom.
@@ -106,7 +106,7 @@ pub fn visit_pixels<T: Tracer>(
 
 /// [`visit_pixels`] within `window` only (an area of Warnock's, the rows two pieces of the
 /// painter's could share).
-pub fn visit_pixels_in<T: Tracer>(
+pub(crate) fn visit_pixels_in<T: Tracer>(
     outline: &Outline,
     window: Window,
     trace_spans: bool,
