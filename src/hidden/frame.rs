@@ -28,7 +28,11 @@ pub struct PolygonCounts {
 /// The polygons a method draws: not removed as back faces (each test traced into `t` when
 /// `cull_back_faces`), not edge-on (no depth plane); in scene order, with the counts of the
 /// rest.
-pub fn drawn<T: Tracer>(scene: &Scene, cull_back_faces: bool, t: &mut T) -> (Vec<usize>, PolygonCounts) {
+pub(crate) fn drawn<T: Tracer>(
+    scene: &Scene,
+    cull_back_faces: bool,
+    t: &mut T,
+) -> (Vec<usize>, PolygonCounts) {
     let mut counts = PolygonCounts { polygons: scene.polygons.len() as u64, ..PolygonCounts::default() };
     let mut drawn = Vec::with_capacity(scene.polygons.len());
     for (i, p) in scene.polygons.iter().enumerate() {
@@ -93,7 +97,7 @@ fn channel8(v: f64) -> u8 {
 impl<C: Copy, R> Frame<C, R> {
     /// The bytes a frame holds per pixel with all three buffers: a colour, an id and a depth
     /// (what [`Frame::new`] allocates).
-    pub const BYTES_PER_PIXEL: u64 =
+    pub(crate) const BYTES_PER_PIXEL: u64 =
         (std::mem::size_of::<C>() + std::mem::size_of::<u32>() + std::mem::size_of::<f64>()) as u64;
 
     /// The visible polygon at pixel (x, y), if any.
@@ -113,7 +117,7 @@ impl<C: Copy, R> Frame<C, R> {
     }
 
     /// The same buffers and counts with the report `f` makes of this one.
-    pub fn map_report<Q>(self, f: impl FnOnce(R) -> Q) -> Frame<C, Q> {
+    pub(crate) fn map_report<Q>(self, f: impl FnOnce(R) -> Q) -> Frame<C, Q> {
         let Frame { width, height, ids, depth, colour, counts, report } = self;
         Frame { width, height, ids, depth, colour, counts, report: f(report) }
     }
@@ -127,7 +131,7 @@ impl<C: Copy, R: Default> Frame<C, R> {
 
     /// The frame before any polygon: no ids, and the depth and colour buffers only where a
     /// value to fill them with is given (a method that keeps none allocates none).
-    pub fn blank(width: u32, height: u32, depth: Option<f64>, colour: Option<C>) -> Frame<C, R> {
+    pub(crate) fn blank(width: u32, height: u32, depth: Option<f64>, colour: Option<C>) -> Frame<C, R> {
         let n = width as usize * height as usize;
         Frame {
             width,
