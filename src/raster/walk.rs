@@ -75,7 +75,7 @@ pub enum Visit<'a> {
 /// The pixels a walk covers: `columns` × `rows`, the viewport or an area or band of it. A span
 /// is clipped to the window's columns as it is to the viewport's (its crossings kept).
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Window {
+pub(crate) struct Window {
     /// The columns, left to right.
     pub columns: Range<u32>,
     /// The rows, top to bottom.
@@ -106,7 +106,7 @@ pub fn visit_pixels<T: Tracer>(
 
 /// [`visit_pixels`] within `window` only (an area of Warnock's, the rows two pieces of the
 /// painter's could share).
-pub fn visit_pixels_in<T: Tracer>(
+pub(crate) fn visit_pixels_in<T: Tracer>(
     outline: &Outline,
     window: Window,
     trace_spans: bool,
@@ -133,12 +133,12 @@ pub fn visit_pixels_in<T: Tracer>(
 
 /// Each pixel (column, row) of a polygon with `vertices` on a `width` × `height` grid, by the
 /// walk, untraced: coverage alone, for a measurement that needs no shade or depth rule.
-pub fn each_pixel(vertices: &[DVec3], width: u32, height: u32, pixel: impl FnMut(u32, u32)) {
+pub(crate) fn each_pixel(vertices: &[DVec3], width: u32, height: u32, pixel: impl FnMut(u32, u32)) {
     each_pixel_in(&Outline::new(vertices), Window::viewport(width, height), pixel);
 }
 
 /// Each pixel (column, row) of `outline` within `window`, by the walk, untraced.
-pub fn each_pixel_in(outline: &Outline, window: Window, mut pixel: impl FnMut(u32, u32)) {
+pub(crate) fn each_pixel_in(outline: &Outline, window: Window, mut pixel: impl FnMut(u32, u32)) {
     let _ = visit_pixels_in(outline, window, false, &mut NoTrace, |visit, _| {
         if let Visit::Pixel(span, x) = visit {
             pixel(x, span.y);
