@@ -10,6 +10,7 @@
 pub mod auto;
 pub mod backface;
 pub(crate) mod deferred;
+pub(crate) mod drawn;
 pub mod frame;
 pub mod painter;
 pub mod warnock;

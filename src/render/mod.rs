@@ -5,9 +5,12 @@
 //! the charts, the benchmarks — renders through [`render`], so the methods cannot drift apart.
 //!
 //! What the pipeline does, in order:
-//! 1. **The drawn polygons**: back faces removed when culling is asked (for every method;
-//!    traced as each method traces it), and polygons seen edge-on (no depth plane) set aside.
-//!    The painter's and Warnock's algorithms then see only the drawn polygons.
+//! 1. **The drawn polygons** (`hidden::drawn`): back faces removed when culling is asked (for every
+//!    method; traced as each method traces it), and polygons seen edge-on (no depth plane) set
+//!    aside; each drawn polygon keeps its depth plane and, once asked, its outline. Made once
+//!    per render and borrowed by the method and by the answer: no method recomputes them. (The
+//!    fast path, the z-buffer's and auto's painting, prepares each polygon the same way straight
+//!    into its tiles.)
 //! 2. **The method**: untraced and unshaded, the z-buffer takes its fast path
 //!    ([`zbuffer::fast`]) on `threads` bands, and auto's painting choices the same rasteriser
 //!    without a depth buffer; traced or shaded, the reference paths. Both paths give the same
@@ -28,17 +31,18 @@ pub use halftone::{halftone, luminance};
 use glam::DVec3;
 
 use crate::hidden::auto::Analysis;
-use crate::hidden::frame::{PolygonCounts, drawn};
+use crate::hidden::drawn::Drawn;
+use crate::hidden::frame::PolygonCounts;
 use crate::hidden::painter::{PainterOptions, PainterStats};
 use crate::hidden::warnock::WarnockStats;
 use crate::hidden::zbuffer::{
     self, BACKGROUND, Fragment, Frame, Options, OwnColour, Rgba8, Shader, fast, rgba8,
 };
 use crate::hidden::{auto, deferred, painter, warnock};
-use crate::raster::{DepthPlane, Span};
+use crate::raster::Span;
 use crate::scene::Scene;
 use crate::shade::{Shading, StageShader};
-use crate::trace::{AutoMethod, Tracer};
+use crate::trace::{AutoMethod, NoTrace, Tracer};
 
 /// The hidden-surface method of a render, with its options.
 #[derive(Debug, Clone, Copy)]
@@ -215,56 +219,62 @@ pub struct Answer {
 /// Renders `scene` as `request` asks, traced into `t` (the fast path when `t` is `NoTrace` and
 /// the colouring is the polygons' own).
 pub fn render<T: Tracer>(scene: &Scene, request: &Request<'_>, t: &mut T) -> Answer {
-    let options = Options { cull_back_faces: request.cull_back_faces };
     let shaded = matches!(request.colouring, Colouring::Shaded(_));
     let fast = takes_fast_path(request.path, t.enabled(), shaded);
     let outputs = request.outputs;
+    let cull = request.cull_back_faces;
     match request.method {
-        Method::ZBuffer if fast => fast_zbuffer(scene, &options, request, None),
+        // The fast path prepares each polygon as step 1 does, into its tiles in the same pass.
+        Method::ZBuffer if fast => return fast_zbuffer(scene, request, None),
+        Method::Auto(a) if a.method == AutoMethod::ZBuffer && fast => {
+            return fast_zbuffer(scene, request, Some(a.method));
+        }
+        Method::Auto(a) if fast => return fast_paint(scene, a, request),
+        _ => {}
+    }
+    // Step 1, the drawn polygons, prepared once for the method and the answer. The painter's
+    // and Warnock's back-face tests are traced here, before their own steps; the z-buffer
+    // traces each in its polygon's turn, and auto's analysis culled untraced.
+    let drawn = match request.method {
+        Method::Painter(_) | Method::Warnock => Drawn::new(scene, cull, t),
+        Method::ZBuffer | Method::Auto(_) => Drawn::new(scene, cull, &mut NoTrace),
+    };
+    match request.method {
         Method::ZBuffer => {
-            let frame = zbuffer::render(scene, &options, &mut Stage::of(scene, request.colouring), t);
-            answer(scene, frame, outputs, |s| Report::ZBuffer {
+            let frame = zbuffer::render_of(scene, &drawn, &mut Stage::of(scene, request.colouring), t);
+            answer(scene, Some(&drawn), frame, outputs, |s| Report::ZBuffer {
                 depth_tests: s.depth_tests,
                 replacements: s.replacements,
             })
         }
-        Method::Auto(a) if a.method == AutoMethod::ZBuffer && fast => {
-            fast_zbuffer(scene, &options, request, Some(a.method))
-        }
         Method::Auto(a) => {
             let chosen = a.method;
             if chosen == AutoMethod::ZBuffer {
-                let frame = zbuffer::render(scene, &options, &mut Stage::of(scene, request.colouring), t);
-                answer(scene, frame, outputs, |s| Report::Auto { chosen, depth_tests: s.depth_tests })
+                let frame = zbuffer::render_of(scene, &drawn, &mut Stage::of(scene, request.colouring), t);
+                answer(scene, Some(&drawn), frame, outputs, |s| Report::Auto {
+                    chosen,
+                    depth_tests: s.depth_tests,
+                })
             } else {
-                let frame = if fast {
-                    let mut frame = Frame::new(0, 0, scene.background, 0.0);
-                    fast::TiledScene::ordered(scene, &a.order, a.counts)
-                        .paint_into(chosen == AutoMethod::BackFaces, &mut frame);
-                    frame
-                } else {
-                    auto::paint(scene, a, &mut Stage::of(scene, request.colouring), t)
-                };
-                answer(scene, frame, outputs, |()| Report::Auto { chosen, depth_tests: 0 })
+                let frame = auto::paint_of(scene, &drawn, a, &mut Stage::of(scene, request.colouring), t);
+                answer(scene, Some(&drawn), frame, outputs, |()| Report::Auto { chosen, depth_tests: 0 })
             }
         }
         Method::Painter(popts) => {
-            let (drawn, counts) = drawn(scene, request.cull_back_faces, t);
             let mut stage = Stage::of(scene, request.colouring);
             let shader = shaded.then_some(&mut stage);
             let mut frame = painter::painter_of(scene, &popts, &drawn, shader, t);
-            frame.counts = counts;
-            answer(scene, frame, outputs, |r| Report::Painter(r.stats))
+            frame.counts = drawn.counts();
+            answer(scene, Some(&drawn), frame, outputs, |r| Report::Painter(r.stats))
         }
         Method::Warnock => {
-            let (drawn, counts) = drawn(scene, request.cull_back_faces, t);
             let mut frame = warnock::warnock_of(scene, &drawn, t);
-            frame.counts = counts;
+            frame.counts = drawn.counts();
             if shaded {
                 let stage = &mut Stage::of(scene, request.colouring);
-                frame.colour = deferred::shade_visible(scene, &frame.ids, stage, t);
+                frame.colour = deferred::shade_visible(scene, &drawn, &frame.ids, stage, t);
             }
-            answer(scene, frame, outputs, Report::Warnock)
+            answer(scene, Some(&drawn), frame, outputs, Report::Warnock)
         }
     }
 }
@@ -352,8 +362,8 @@ impl Shader for Stage<'_> {
 
 /// The z-buffer's fast path (or auto's choice of it): straight into 8-bit colour when no f64
 /// colour is wanted, on the request's threads.
-fn fast_zbuffer(scene: &Scene, options: &Options, request: &Request<'_>, auto: Option<AutoMethod>) -> Answer {
-    let prepared = fast::TiledScene::new(scene, options);
+fn fast_zbuffer(scene: &Scene, request: &Request<'_>, auto: Option<AutoMethod>) -> Answer {
+    let prepared = fast::TiledScene::new(scene, &Options { cull_back_faces: request.cull_back_faces });
     let report = |s: zbuffer::Stats| match auto {
         Some(chosen) => Report::Auto { chosen, depth_tests: s.depth_tests },
         None => Report::ZBuffer { depth_tests: s.depth_tests, replacements: s.replacements },
@@ -361,7 +371,8 @@ fn fast_zbuffer(scene: &Scene, options: &Options, request: &Request<'_>, auto: O
     if request.outputs.colour {
         let mut frame = Frame::new(0, 0, scene.background, 0.0);
         prepared.render_bands_into(request.threads, &mut frame);
-        answer(scene, frame, request.outputs, report)
+        // The fast frame keeps its depths: the answer needs no plane.
+        answer(scene, None, frame, request.outputs, report)
     } else {
         let mut frame: Frame<Rgba8, zbuffer::Stats> = Frame::new(0, 0, rgba8(scene.background), 0.0);
         prepared.render_bands_into(request.threads, &mut frame);
@@ -380,6 +391,18 @@ fn fast_zbuffer(scene: &Scene, options: &Options, request: &Request<'_>, auto: O
     }
 }
 
+/// Auto's painting without a depth buffer by the fast path's rasteriser, each polygon of the
+/// order prepared straight into its tiles; the drawn polygons made only when a depth is wanted
+/// (from their planes: the painting keeps none).
+fn fast_paint(scene: &Scene, analysis: &Analysis, request: &Request<'_>) -> Answer {
+    let chosen = analysis.method;
+    let mut frame = Frame::new(0, 0, scene.background, 0.0);
+    fast::TiledScene::ordered(scene, &analysis.order, analysis.counts)
+        .paint_into(chosen == AutoMethod::BackFaces, &mut frame);
+    let drawn = request.outputs.depth.then(|| Drawn::new(scene, request.cull_back_faces, &mut NoTrace));
+    answer(scene, drawn.as_ref(), frame, request.outputs, |()| Report::Auto { chosen, depth_tests: 0 })
+}
+
 impl Counts {
     /// The shared counts of a frame: its polygons, culled and edge-on, and the pixels its ids
     /// show a polygon at.
@@ -391,10 +414,12 @@ impl Counts {
 
 /// The answer holding the buffers `outputs` asks for, from a method's finished f64 frame and
 /// its report in the pipeline's terms. What the method kept no buffer of is made here: a depth
-/// (auto's painting) from the visible polygon's plane at the pixel centre, a colour (the
-/// painter's and Warnock's unshaded) from each polygon's own colour.
+/// (auto's painting) from the visible polygon's plane (`drawn`'s: given wherever a frame may
+/// keep no depth) at the pixel centre, a colour (the painter's and Warnock's unshaded) from
+/// each polygon's own colour.
 fn answer<R>(
     scene: &Scene,
+    drawn: Option<&Drawn<'_>>,
     frame: Frame<DVec3, R>,
     outputs: Outputs,
     report: impl FnOnce(R) -> Report,
@@ -407,18 +432,14 @@ fn answer<R>(
         }
         let far = zbuffer::initial_depth(scene.depth);
         let w = width as usize;
-        // Each polygon's depth plane once, not once a pixel.
-        let planes: Vec<Option<DepthPlane>> =
-            scene.polygons.iter().map(|p| DepthPlane::from_vertices(&p.vertices)).collect();
         ids.iter()
             .enumerate()
             .map(|(at, &id)| {
                 if id == BACKGROUND {
                     return far;
                 }
-                planes[id as usize]
-                    .as_ref()
-                    .map_or(far, |plane| plane.at_pixel((at % w) as u32, (at / w) as u32))
+                let plane = drawn.and_then(|d| d.get(id as usize)).map(|p| p.depth);
+                plane.map_or(far, |plane| plane.at_pixel((at % w) as u32, (at / w) as u32))
             })
             .collect()
     });
@@ -501,5 +522,41 @@ mod tests {
         // Auto paints ids and colours (28), or takes the z-buffer's fast path (16).
         assert_eq!(bytes_per_pixel(MethodKind::Auto, false, image, Path::Fastest, false), 4 + 24 + 4);
         assert_eq!(bytes_per_pixel(MethodKind::ZBuffer, false, image, Path::Reference, false), 36 + 4);
+    }
+
+    #[test]
+    fn culling_traces_each_back_face_test_once_where_the_method_traces_it() {
+        use crate::trace::{Recorder, Step, ZStep};
+        // A front face and, behind it, the same square wound the other way: a back face.
+        let front =
+            [[1.0, 1.0], [1.0, 5.0], [7.0, 5.0], [7.0, 1.0]].map(|[x, y]| DVec3::new(x, y, 1.0)).to_vec();
+        let back: Vec<DVec3> = front.iter().rev().map(|v| DVec3::new(v.x, v.y, 2.0)).collect();
+        let spec = SceneSpec::from_polygons(8, 6, DepthConvention::NearIsSmall, [front, back]);
+        let scene = Scene::from_spec(&spec).unwrap();
+        for method in [Method::ZBuffer, Method::Painter(PainterOptions::default()), Method::Warnock] {
+            let mut t = Recorder::new();
+            let request = Request { cull_back_faces: true, ..Request::new(method).ids_only() };
+            let answer = render(&scene, &request, &mut t);
+            assert_eq!((answer.counts.culled, answer.counts.visible), (1, 24), "{method:?}");
+            let tested: Vec<usize> = t
+                .steps()
+                .iter()
+                .enumerate()
+                .filter_map(|(at, s)| matches!(s, Step::BackFace(_)).then_some(at))
+                .collect();
+            assert_eq!(tested.len(), 2, "{method:?}: one test a polygon");
+            if let Method::ZBuffer = method {
+                // In each polygon's turn, right after its `Z(Polygon)`.
+                for at in tested {
+                    assert!(
+                        matches!(t.steps()[at - 1], Step::Z(ZStep::Polygon { .. })),
+                        "{:?}",
+                        t.steps()[at - 1]
+                    );
+                }
+            } else {
+                assert_eq!(tested, [0, 1], "{method:?}: before the method's own steps");
+            }
+        }
     }
 }

@@ -3,8 +3,8 @@
 use std::ops::ControlFlow;
 
 use super::{Entry, Sorter, plane_tolerance};
-use crate::geom::{Plane, projections_overlap, side_tolerance};
-use crate::raster::{Outline, Visit, Window, visit_pixels_in};
+use crate::geom::{Plane, projections_overlap_convex, side_tolerance};
+use crate::raster::{Visit, Window, visit_pixels_in};
 use crate::trace::{NoTrace, PainterTest, Tracer};
 
 impl<T: Tracer> Sorter<'_, T> {
@@ -25,7 +25,8 @@ impl<T: Tracer> Sorter<'_, T> {
             (PainterTest::D, &|| self.behind(ep, eq, ep.source >= eq.source)),
             (PainterTest::E, &|| self.in_front(eq, ep, ep.source >= eq.source)),
             (PainterTest::F, &|| {
-                !projections_overlap(&ep.vertices, &eq.vertices) && !self.share_a_pixel(ep, eq)
+                !projections_overlap_convex(&ep.vertices, &eq.vertices, || ep.is_convex(), || eq.is_convex())
+                    && !self.share_a_pixel(ep, eq)
             }),
         ];
         let mut outcome = Vec::with_capacity(6);
@@ -75,8 +76,8 @@ impl<T: Tracer> Sorter<'_, T> {
             return false;
         }
         let mut first = Vec::new();
-        let outline = Outline::new(&self.scene.polygons[a.source].vertices);
-        let _ = visit_pixels_in(&outline, window.clone(), false, &mut NoTrace, |visit, _| {
+        let outline = self.source(a.source).outline();
+        let _ = visit_pixels_in(outline, window.clone(), false, &mut NoTrace, |visit, _| {
             if let Visit::Span(s) = visit {
                 first.push((s.y, s.x_first, s.x_last));
             }
@@ -92,8 +93,8 @@ impl<T: Tracer> Sorter<'_, T> {
         // The walk over b's pixels stops at the first that a's spans on its row hold too and
         // both pieces keep.
         let mut row: &[(u32, u32, u32)] = &[];
-        let outline = Outline::new(&self.scene.polygons[b.source].vertices);
-        visit_pixels_in(&outline, window, false, &mut NoTrace, |visit, _| match visit {
+        let outline = self.source(b.source).outline();
+        visit_pixels_in(outline, window, false, &mut NoTrace, |visit, _| match visit {
             Visit::Span(s) => {
                 let from = first.partition_point(|f| f.0 < s.y);
                 let to = from + first[from..].iter().take_while(|f| f.0 == s.y).count();

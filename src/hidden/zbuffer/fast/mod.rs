@@ -52,12 +52,12 @@ mod tile;
 use glam::DVec3;
 
 use super::{BACKGROUND, Frame, Options, Rgba8, Stats, ZFrame, initial_depth, rgba8};
-use crate::hidden::backface;
+use crate::hidden::drawn::{DrawnPolygon, Fate};
 use crate::hidden::frame::PolygonCounts;
 use crate::raster::triangle::{TriangleSpans, first_row, sorted_by_y};
 use crate::raster::{DepthPlane, Outline, for_each_span_in, snap};
 use crate::scene::{DepthConvention, Scene};
-use crate::trace::{Facing, NoTrace};
+use crate::trace::NoTrace;
 use tile::Tile;
 
 /// Rows per tile: at 1920 pixels a row, a tile's depths and ids (1.5 MB) stay in cache (a
@@ -146,32 +146,37 @@ impl Pixel for Rgba8 {
 }
 
 impl TiledScene {
-    /// Prepares `scene`: back faces removed when asked, edge-on polygons dropped.
+    /// Prepares `scene`: back faces removed when asked, edge-on polygons dropped. Each polygon
+    /// is prepared as the pipeline's first step prepares it (`DrawnPolygon::prepare`) and
+    /// added to the tiles in the same pass, with its palette entry: a second pass over the
+    /// scene's polygons (or over a list of them prepared first, `hidden::drawn::Drawn`) missed
+    /// the cache (BENCHMARKS.md, "The drawn polygons").
     pub fn new(scene: &Scene, options: &Options) -> TiledScene {
         let counts = PolygonCounts { polygons: scene.polygons.len() as u64, ..PolygonCounts::default() };
         let mut prepared = TiledScene::empty(scene, counts);
         for (i, p) in scene.polygons.iter().enumerate() {
-            // The palette is filled in the same pass (a second walk over the scene's polygons
-            // missed the cache on each one's colours).
             prepared.colours.push(p.colours[0]);
-            if options.cull_back_faces && backface::facing(scene, i, &mut NoTrace) == Facing::Back {
-                prepared.counts.culled += 1;
-            } else if !prepared.add(scene, i) {
-                prepared.counts.edge_on += 1;
+            let fate = DrawnPolygon::prepare(scene, i, options.cull_back_faces, &mut NoTrace);
+            prepared.counts.count(&fate);
+            if let Fate::Drawn(polygon) = fate {
+                prepared.add(&polygon);
             }
         }
         prepared.finish_palettes();
         prepared
     }
 
-    /// Prepares the polygons `order` (scene indices, none edge-on) in that order, for
+    /// Prepares the polygons `order` (scene indices, culled already; an edge-on one is left
+    /// out) in that order, each as the pipeline's first step prepares it, for
     /// [`paint_into`](Self::paint_into); `counts` are the counts reported (`hidden::auto`'s).
     pub(crate) fn ordered(scene: &Scene, order: &[usize], counts: PolygonCounts) -> TiledScene {
         let mut prepared = TiledScene::empty(scene, counts);
         prepared.colours.extend(scene.polygons.iter().map(|p| p.colours[0]));
         prepared.finish_palettes();
         for &i in order {
-            prepared.add(scene, i);
+            if let Fate::Drawn(polygon) = DrawnPolygon::prepare(scene, i, false, &mut NoTrace) {
+                prepared.add(&polygon);
+            }
         }
         prepared
     }
@@ -208,12 +213,9 @@ impl TiledScene {
         TiledScene { vectors, ..self }
     }
 
-    /// Adds polygon `i` of `scene` to the tiles its rows reach; false when it is edge-on.
-    fn add(&mut self, scene: &Scene, i: usize) -> bool {
-        let vertices = &scene.polygons[i].vertices;
-        let Some(plane) = DepthPlane::from_vertices(vertices) else {
-            return false;
-        };
+    /// Adds a drawn polygon to the tiles its rows reach.
+    fn add(&mut self, polygon: &DrawnPolygon<'_>) {
+        let vertices = polygon.vertices;
         let inside = vertices.iter().all(|v| v.x.abs() < GUARD && v.y.abs() < GUARD);
         let (shape, rows) = if vertices.len() == 3 && inside {
             // Within the guard band a snapped coordinate is below 2^23: i32 holds it.
@@ -223,19 +225,18 @@ impl TiledScene {
             let rows = clip(first_row(v[0][1].into()))..clip(first_row(v[2][1].into()));
             (TileShape::Triangle(v), rows)
         } else {
-            let outline = Outline::new(vertices);
+            let outline = polygon.outline_owned();
             let rows = outline.rows(self.height);
             self.outlines.push(outline);
             (TileShape::General(self.outlines.len() as u32 - 1), rows)
         };
         if !rows.is_empty() {
-            let entry = TileEntry { plane, shape, id: i as u32 };
+            let entry = TileEntry { plane: polygon.depth, shape, id: polygon.index as u32 };
             let tiles = (rows.start / TILE_ROWS) as usize..=((rows.end - 1) / TILE_ROWS) as usize;
             for tile in &mut self.tiles[tiles] {
                 tile.push(entry);
             }
         }
-        true
     }
 
     /// Renders into `frame` (resized to this scene; its buffers are reused).
