@@ -51,6 +51,15 @@ impl Cut {
     }
 }
 
+/// Whether a piece cut by `cuts` keeps pixel (x, y): its centre (x + 0.5, y + 0.5) on the kept
+/// side of every cut. The one rule the painter paints by, and tests (f) and the sliver check
+/// ask.
+#[inline]
+pub(crate) fn keeps_pixel(cuts: &[Cut], x: u32, y: u32) -> bool {
+    let (xc, yc) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
+    cuts.iter().all(|c| c.keeps(xc, yc))
+}
+
 impl<T: Tracer> Sorter<'_, T> {
     /// Whether a piece of `source` within `cuts` would paint a pixel: a sliver that would (a
     /// needle across a pixel centre, or a piece of a sliver polygon) is kept, or its pixels
@@ -59,11 +68,7 @@ impl<T: Tracer> Sorter<'_, T> {
         let (w, h) = (self.scene.viewport.width, self.scene.viewport.height);
         // The walk stops at the first pixel the piece keeps.
         visit_pixels(self.source(source).outline(), w, h, false, &mut NoTrace, |visit, _| match visit {
-            Visit::Pixel(span, x)
-                if cuts.iter().all(|c| c.keeps(f64::from(x) + 0.5, f64::from(span.y) + 0.5)) =>
-            {
-                ControlFlow::Break(())
-            }
+            Visit::Pixel(span, x) if keeps_pixel(cuts, x, span.y) => ControlFlow::Break(()),
             _ => ControlFlow::Continue(()),
         })
         .is_break()
@@ -131,5 +136,29 @@ impl<T: Tracer> Sorter<'_, T> {
             }));
         }
         true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pixel_is_kept_by_its_centre_on_the_kept_side_of_every_cut() {
+        // x − 1 ≥ 0: pixel 0's centre 0.5 is outside, pixel 1's 1.5 inside.
+        let right_of_1 = Cut { a: 1.0, b: 0.0, c: -1.0, tol: 1e-9, negative: false };
+        assert!(!keeps_pixel(&[right_of_1], 0, 0));
+        assert!(keeps_pixel(&[right_of_1], 1, 0));
+        // The line x = 0.5 through pixel 0's centre: on it, the centre goes to the side a hair
+        // right of it, the kept side of x − 0.5 ≥ 0 and not of the other piece's.
+        let through_centre = Cut { a: 1.0, b: 0.0, c: -0.5, tol: 1e-9, negative: false };
+        assert!(keeps_pixel(&[through_centre], 0, 7));
+        assert!(!keeps_pixel(&[Cut { negative: true, ..through_centre }], 0, 7));
+        // Every cut must keep it: y − 2 ≥ 0 as well rejects row 1 (centre 1.5), keeps row 2.
+        let below_2 = Cut { a: 0.0, b: 1.0, c: -2.0, tol: 1e-9, negative: false };
+        assert!(!keeps_pixel(&[right_of_1, below_2], 1, 1));
+        assert!(keeps_pixel(&[right_of_1, below_2], 1, 2));
+        // No cut: a whole polygon keeps every pixel.
+        assert!(keeps_pixel(&[], 3, 3));
     }
 }

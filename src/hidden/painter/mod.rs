@@ -32,7 +32,7 @@
 //! "moving this again means a cycle", and the split may have broken that cycle (kept, a stale
 //! mark on a three-polygon cycle cut through one member forbade the order the other two then
 //! needed, and one was painted over a nearer one). Splits are bounded by [`split_bound`]
-//! (n²/2 + 8 n + 16 for n polygons, at most [`MAX_SPLITS`] = 10 000, or
+//! (n²/2 + 8 n + 16 for n polygons drawn, at most [`MAX_SPLITS`] = 10 000, or
 //! [`PainterOptions::max_splits`]):
 //! at the bound the trace says `SplitBoundReached`, `PainterStats::split_bound_reached` is set,
 //! and from then on P is painted wherever a split would be needed: a wrong picture, which the

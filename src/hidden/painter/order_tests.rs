@@ -2,6 +2,7 @@
 
 use std::ops::ControlFlow;
 
+use super::cut::keeps_pixel;
 use super::{Entry, Sorter, plane_tolerance};
 use crate::geom::{Plane, projections_overlap_convex, side_tolerance};
 use crate::raster::{Visit, Window, visit_pixels_in};
@@ -86,10 +87,6 @@ impl<T: Tracer> Sorter<'_, T> {
         if first.is_empty() {
             return false;
         }
-        let keeps = |e: &Entry, x: u32, y: u32| {
-            let (xc, yc) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
-            e.cuts.iter().all(|c| c.keeps(xc, yc))
-        };
         // The walk over b's pixels stops at the first that a's spans on its row hold too and
         // both pieces keep.
         let mut row: &[(u32, u32, u32)] = &[];
@@ -103,8 +100,8 @@ impl<T: Tracer> Sorter<'_, T> {
             }
             Visit::Pixel(s, x)
                 if row.iter().any(|&(_, x0, x1)| (x0..=x1).contains(&x))
-                    && keeps(a, x, s.y)
-                    && keeps(b, x, s.y) =>
+                    && keeps_pixel(&a.cuts, x, s.y)
+                    && keeps_pixel(&b.cuts, x, s.y) =>
             {
                 ControlFlow::Break(())
             }

@@ -3,6 +3,7 @@
 
 use glam::DVec3;
 
+use super::cut::keeps_pixel;
 use super::{PaintedPiece, PainterOptions, PainterStats, depth_sort_of};
 use crate::hidden::drawn::Drawn;
 use crate::hidden::frame::{BACKGROUND, Frame};
@@ -91,8 +92,7 @@ fn paint_pieces<S: Shader, T: Tracer>(
         // The spans are not traced here: the paint order is the painter's story. The method's
         // rule: the piece's side of every cut.
         walk(scene, piece.source, source.outline(), &source.depth, false, shading, t, |x, y, z, _| {
-            let (xc, yc) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
-            piece.cuts.iter().all(|c| c.keeps(xc, yc)).then(|| {
+            keeps_pixel(&piece.cuts, x, y).then(|| {
                 let i = y as usize * w + x as usize;
                 ids[i] = k as u32;
                 depth[i] = z;
