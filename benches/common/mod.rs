@@ -1,6 +1,10 @@
 //! What several benchmarks share.
 
-/// A small deterministic generator (xorshift64*), so every run measures the same scenes.
+/// A small deterministic generator (xorshift64*), so every run measures the same scenes. Not
+/// the library's one generator (`chiaro::random::Lcg`, which the charts, stability tables and
+/// fuzz seeds use): BENCHMARKS.md's history was measured on the scenes these draws make, and
+/// `scripts/` draws them again bit for bit for `chiaro render`; another generator would make
+/// other scenes and break every comparison with what was measured before.
 pub struct Rng(pub u64);
 
 impl Rng {

@@ -9,7 +9,8 @@ pub const W: u32 = 1920;
 /// The viewport's height.
 pub const H: u32 = 1080;
 
-/// A small deterministic generator (xorshift), so every run draws the same scenes.
+/// A small deterministic generator (xorshift), so every run draws the same scenes (kept, not
+/// the library's `chiaro::random::Lcg`, for the reason [`super::Rng`] gives).
 pub struct Xorshift(pub u64);
 
 impl Xorshift {
