@@ -57,10 +57,10 @@ impl<'s> DrawnPolygon<'s> {
         self.outline.get_or_init(|| Box::new(Outline::new(self.vertices)))
     }
 
-    /// Its outline for a caller that keeps its own copy (the fast path's tiles): the one made,
-    /// or, when none was asked for yet, a new one not kept here (not made twice).
-    pub fn outline_owned(&self) -> Outline {
-        self.outline.get().map_or_else(|| Outline::new(self.vertices), |o| Outline::clone(o))
+    /// Its outline, for a caller that keeps the outline and not the polygon (the fast path's
+    /// tiles): the one made, moved out, or made now.
+    pub fn into_outline(self) -> Outline {
+        self.outline.into_inner().map_or_else(|| Outline::new(self.vertices), |o| *o)
     }
 }
 
@@ -185,9 +185,11 @@ mod tests {
         assert_eq!(all.polygons().iter().map(|p| p.index).collect::<Vec<_>>(), [0, 1]);
         assert!(matches!(all.fate(2), Fate::EdgeOn));
         let p = all.get(1).unwrap();
-        assert_eq!(p.outline_owned(), Outline::new(&scene.polygons[1].vertices), "made, not kept");
-        assert!(p.outline.get().is_none());
+        let outline = Outline::new(&scene.polygons[1].vertices);
+        assert!(p.outline.get().is_none(), "not made before it is asked for");
+        assert_eq!(p.clone().into_outline(), outline, "made when moved out unasked");
         assert!(std::ptr::eq(p.outline(), p.outline()), "kept once made");
+        assert_eq!(p.clone().into_outline(), outline, "the one kept, moved out");
         assert_eq!(Some(p.depth), DepthPlane::from_vertices(&scene.polygons[1].vertices));
     }
 }

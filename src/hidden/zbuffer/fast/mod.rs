@@ -159,7 +159,7 @@ impl TiledScene {
             let fate = DrawnPolygon::prepare(scene, i, options.cull_back_faces, &mut NoTrace);
             prepared.counts.count(&fate);
             if let Fate::Drawn(polygon) = fate {
-                prepared.add(&polygon);
+                prepared.add(polygon);
             }
         }
         prepared.finish_palettes();
@@ -175,7 +175,7 @@ impl TiledScene {
         prepared.finish_palettes();
         for &i in order {
             if let Fate::Drawn(polygon) = DrawnPolygon::prepare(scene, i, false, &mut NoTrace) {
-                prepared.add(&polygon);
+                prepared.add(polygon);
             }
         }
         prepared
@@ -214,8 +214,8 @@ impl TiledScene {
     }
 
     /// Adds a drawn polygon to the tiles its rows reach.
-    fn add(&mut self, polygon: &DrawnPolygon<'_>) {
-        let vertices = polygon.vertices;
+    fn add(&mut self, polygon: DrawnPolygon<'_>) {
+        let (vertices, plane, id) = (polygon.vertices, polygon.depth, polygon.index as u32);
         let inside = vertices.iter().all(|v| v.x.abs() < GUARD && v.y.abs() < GUARD);
         let (shape, rows) = if vertices.len() == 3 && inside {
             // Within the guard band a snapped coordinate is below 2^23: i32 holds it.
@@ -225,13 +225,13 @@ impl TiledScene {
             let rows = clip(first_row(v[0][1].into()))..clip(first_row(v[2][1].into()));
             (TileShape::Triangle(v), rows)
         } else {
-            let outline = polygon.outline_owned();
+            let outline = polygon.into_outline();
             let rows = outline.rows(self.height);
             self.outlines.push(outline);
             (TileShape::General(self.outlines.len() as u32 - 1), rows)
         };
         if !rows.is_empty() {
-            let entry = TileEntry { plane: polygon.depth, shape, id: polygon.index as u32 };
+            let entry = TileEntry { plane, shape, id };
             let tiles = (rows.start / TILE_ROWS) as usize..=((rows.end - 1) / TILE_ROWS) as usize;
             for tile in &mut self.tiles[tiles] {
                 tile.push(entry);
