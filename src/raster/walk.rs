@@ -118,8 +118,9 @@ pub(crate) fn visit_pixels_in<T: Tracer>(
         visit(Visit::Span(span), t)?;
         span.xs().try_for_each(|x| visit(Visit::Pixel(span, x), t))
     };
-    if trace_spans {
-        // Every span's step comes before what the visits trace, so the spans are gathered first.
+    if trace_spans && t.enabled() {
+        // Every span's step comes before what the visits trace, so the spans are gathered first
+        // (untraced, nothing is recorded and they stream).
         let mut spans = Vec::new();
         let _ = spans_within(outline, columns, rows, t, |s| {
             spans.push(*s);
